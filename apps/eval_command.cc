@@ -1,0 +1,131 @@
+#include "apps/eval_command.h"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset/input_error.h"
+#include "dataset/seqinfo.h"
+#include "dataset/trackeval_layout.h"
+#include "metrics/evaluator.h"
+#include "metrics/report.h"
+
+namespace tgrsim::apps {
+namespace {
+
+// Everything `tgrsim eval` reads from its command line.
+struct EvalArguments {
+  // TrackEval layout form
+  std::string gt_folder;
+  std::string trackers_folder;
+  std::string benchmark;
+  std::string split{"train"};
+  std::vector<std::string> trackers;
+  std::string seqmap;
+  std::string gt_file{"gt/gt.txt"};
+  std::string tracker_sub_folder{"data"};
+  // one-sequence form
+  std::string gt;
+  std::string pred;
+  std::optional<int> seq_length;
+  // both
+  std::string metrics{"HOTA,CLEAR,Identity,TGR_HOTA,TGRP_HOTA"};
+  bool preproc{false};
+  std::string json;
+  int threads{0};
+};
+
+void RunEval(const EvalArguments& args) {
+  const bool layout_form = !args.gt_folder.empty() || !args.trackers_folder.empty() || !args.benchmark.empty();
+  const bool single_form = !args.gt.empty() || !args.pred.empty();
+  if (layout_form == single_form) {
+    throw dataset::InputError(
+        "eval: give either --gt-folder, --trackers-folder and --benchmark (TrackEval layout) or --gt and --pred "
+        "(one sequence)");
+  }
+  metrics::EvalOptions options;
+  options.metrics = metrics::MetricSelection::Parse(args.metrics);
+  options.preproc.enabled = args.preproc;
+  options.num_threads = args.threads;
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<metrics::TrackerEvaluation> evaluations;
+  if (layout_form) {
+    if (args.seq_length) throw dataset::InputError("eval: --seq-length belongs to the --gt/--pred form");
+    dataset::EvalLayoutConfig layout;
+    layout.gt_folder = args.gt_folder;
+    layout.trackers_folder = args.trackers_folder;
+    layout.benchmark = args.benchmark;
+    layout.split = args.split;
+    layout.trackers = args.trackers;
+    if (!args.seqmap.empty()) layout.seqmap_file = args.seqmap;
+    layout.gt_file = args.gt_file;
+    layout.tracker_sub_folder = args.tracker_sub_folder;
+    options.preproc.benchmark = args.benchmark;
+    const dataset::EvalPlan plan = dataset::ResolveEvalPlan(layout);
+    evaluations = metrics::EvaluatePlan(plan, options);
+  } else {
+    if (args.gt.empty() || args.pred.empty()) throw dataset::InputError("eval: --gt and --pred go together");
+    std::optional<int> seq_length = args.seq_length;
+    if (seq_length && *seq_length < 1) {
+      throw dataset::InputError("eval: --seq-length must be at least 1, got " + std::to_string(*seq_length));
+    }
+    // MOTChallenge layout: <seq>/gt/gt.txt beside <seq>/seqinfo.ini
+    const std::filesystem::path seqinfo = std::filesystem::path(args.gt).parent_path().parent_path() / "seqinfo.ini";
+    std::error_code error;
+    if (!seq_length && std::filesystem::is_regular_file(seqinfo, error)) {
+      seq_length = dataset::ReadSeqInfo(seqinfo).seq_length;
+    }
+    metrics::TrackerEvaluation evaluation;
+    evaluation.tracker = std::filesystem::path(args.pred).stem().string();
+    evaluation.sequence_names = {std::filesystem::path(args.gt).parent_path().parent_path().filename().string()};
+    if (evaluation.sequence_names[0].empty()) evaluation.sequence_names[0] = "sequence";
+    evaluation.sequences = {metrics::EvaluateFiles(args.gt, args.pred, seq_length, options)};
+    evaluation.combined = metrics::CombineScores(evaluation.sequences, options.metrics);
+    evaluations.push_back(std::move(evaluation));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (!args.json.empty()) {
+    dataset::WriteFileAtomically(args.json, metrics::ToJson(evaluations).dump(1) + "\n");
+  }
+  std::cout << metrics::FormatTables(evaluations);
+  size_t num_sequences = 0;
+  for (const auto& evaluation : evaluations) num_sequences += evaluation.sequences.size();
+  std::cout << "\nEvaluated " << evaluations.size() << " tracker(s) on " << num_sequences / std::max<size_t>(1, evaluations.size())
+            << " sequence(s) in " << seconds << " s" << (args.json.empty() ? "" : "; wrote " + args.json) << "\n";
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app) {
+  auto args = std::make_shared<EvalArguments>();
+  CLI::App* eval = app.add_subcommand(
+      "eval", "Score MOTChallenge tracker output with HOTA, CLEAR, Identity and TGRHOTA, as TrackEval does");
+  eval->add_option("--gt-folder", args->gt_folder, "TrackEval GT_FOLDER (holds <BENCH>-<SPLIT>/ and seqmaps/)");
+  eval->add_option("--trackers-folder", args->trackers_folder, "TrackEval TRACKERS_FOLDER");
+  eval->add_option("--benchmark", args->benchmark, "benchmark name, e.g. MOT17, TUD, TGRDB");
+  eval->add_option("--split", args->split, "split to evaluate")->capture_default_str();
+  eval->add_option("--trackers", args->trackers, "trackers to evaluate (default: every tracker folder)")
+      ->delimiter(',');
+  eval->add_option("--seqmap", args->seqmap, "seqmap file (default: GT_FOLDER/seqmaps/<BENCH>-<SPLIT>.txt)");
+  eval->add_option("--gt-file", args->gt_file, "GT file inside each sequence folder (TGRDB: gt/gt_body.txt)")
+      ->capture_default_str();
+  eval->add_option("--tracker-sub-folder", args->tracker_sub_folder, "folder inside each tracker holding <seq>.txt")
+      ->capture_default_str();
+  eval->add_option("--gt", args->gt, "one-sequence form: ground-truth file");
+  eval->add_option("--pred", args->pred, "one-sequence form: tracker file");
+  eval->add_option("--seq-length", args->seq_length,
+                   "one-sequence form: number of frames (default: ../seqinfo.ini beside gt/, else the last frame)");
+  eval->add_option("--metrics", args->metrics, "comma-separated: HOTA,CLEAR,Identity,TGR_HOTA,TGRP_HOTA")
+      ->capture_default_str();
+  eval->add_flag("--preproc", args->preproc, "MOTChallenge distractor preprocessing (TrackEval DO_PREPROC)");
+  eval->add_option("--json", args->json, "write {tracker: {sequence|COMBINED: {field: value}}} to this file");
+  eval->add_option("--threads", args->threads, "worker threads (default: one per core)")->check(CLI::NonNegativeNumber);
+  eval->callback([args] { RunEval(*args); });
+}
+
+}  // namespace tgrsim::apps

@@ -1,0 +1,36 @@
+// tgrsim: simulation-driven test harness for multi-person trackers on a tour-guide robot.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/eval_command.h"
+#include "dataset/input_error.h"
+
+namespace {
+constexpr int kExitBadInput = 2;     // bad input: a file, a flag
+constexpr int kExitInternal = 3;     // a bug: an invariant broke
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tgrsim: synthetic tour-guide-robot tracking scenarios, tracker and evaluator"};
+  app.require_subcommand(1);
+  tgrsim::apps::AddEvalCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    std::cerr << "tgrsim: " << error.what() << "\n";
+    return kExitBadInput;
+  } catch (const tgrsim::dataset::InputError& error) {
+    std::cerr << "tgrsim: " << error.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::cerr << "tgrsim: internal error: " << error.what() << "\n";
+    return kExitInternal;
+  }
+  return 0;
+}

@@ -1,0 +1,15 @@
+# Compiler warnings and sanitizers shared by every tgrsim target.
+add_library(tgrsim_options INTERFACE)
+add_library(tgrsim::options ALIAS tgrsim_options)
+
+target_compile_options(tgrsim_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
+  -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(TGRSIM_WARNINGS_AS_ERRORS)
+  target_compile_options(tgrsim_options INTERFACE -Werror)
+endif()
+if(TGRSIM_SANITIZE)
+  target_compile_options(tgrsim_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(tgrsim_options INTERFACE -fsanitize=address,undefined)
+endif()

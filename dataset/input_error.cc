@@ -1,0 +1,63 @@
+#include "dataset/input_error.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace tgrsim::dataset {
+
+std::string LocatedMessage(std::string_view file, int line, std::string_view message) {
+  std::string text(file);
+  text += ':';
+  text += std::to_string(line);
+  text += ": ";
+  text += message;
+  return text;
+}
+
+std::string ReadTextFile(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path.string() + ": is a directory, expected a file");
+  }
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    const bool exists = std::filesystem::exists(path, error);
+    throw InputError(path.string() + (exists ? ": cannot be read" : ": no such file"));
+  }
+  std::ostringstream buffer;
+  buffer << stream.rdbuf();
+  if (stream.bad()) {
+    throw InputError(path.string() + ": read failed");
+  }
+  return std::move(buffer).str();
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, std::string_view text) {
+  const std::filesystem::path temporary = path.string() + ".tmp-tgrsim";
+  {
+    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+    if (!stream) {
+      throw InputError(path.string() + ": cannot be written (" + std::strerror(errno) + ")");
+    }
+    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+    stream.flush();
+    if (!stream) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw InputError(path.string() + ": write failed");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw InputError(path.string() + ": cannot be written (" + error.message() + ")");
+  }
+}
+
+}  // namespace tgrsim::dataset

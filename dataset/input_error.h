@@ -1,0 +1,25 @@
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace tgrsim::dataset {
+
+// Error in data a user gave us (a file, a flag); the CLI prints it and exits with code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Returns "file:line: message", the form every input error located in a file takes.
+std::string LocatedMessage(std::string_view file, int line, std::string_view message);
+
+// Reads a whole file into memory; throws InputError naming the path when it cannot.
+std::string ReadTextFile(const std::filesystem::path& path);
+
+// Writes text to a temporary name beside path, then renames it, so no half-written file is left.
+void WriteFileAtomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace tgrsim::dataset
