@@ -1,1 +1,45 @@
+# Unit tests: one test file per source file, discovered by ctest and labelled by kind.
+add_library(tgrsim_test_support INTERFACE)
+target_include_directories(tgrsim_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tgrsim_test_support INTERFACE
+  TGRSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(tgrsim_test_support INTERFACE GTest::gtest GTest::gmock GTest::gtest_main tgrsim::options)
 
+# tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label]) adds one gtest executable.
+function(tgrsim_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE tgrsim_test_support ${ARG_LIBS})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tgrsim_add_test(dataset_test
+  SOURCES
+    dataset/input_error_test.cc
+    dataset/mot_file_test.cc
+    dataset/seqinfo_test.cc
+    dataset/trackeval_layout_test.cc
+  LIBS tgrsim::dataset)
+
+tgrsim_add_test(metrics_test
+  SOURCES
+    metrics/box_iou_test.cc
+    metrics/clear_test.cc
+    metrics/eval_sequence_test.cc
+    metrics/evaluator_test.cc
+    metrics/hota_test.cc
+    metrics/identity_test.cc
+    metrics/linear_assignment_test.cc
+    metrics/report_test.cc
+    metrics/tgr_hota_test.cc
+    metrics/test_sequences.cc
+  LIBS tgrsim::metrics)
+
+tgrsim_add_test(apps_test
+  SOURCES apps/eval_command_test.cc
+  LIBS tgrsim::dataset nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>")
+add_dependencies(apps_test tgrsim)

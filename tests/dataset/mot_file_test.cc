@@ -1,0 +1,139 @@
+#include "dataset/mot_file.h"
+
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dataset/input_error.h"
+
+namespace tgrsim::dataset {
+namespace {
+
+using ::testing::MatchesRegex;
+
+// Returns the message of the InputError that parsing throws, or "" when it does not throw.
+std::string ParseError(const std::string& text, MotFileKind kind, int seq_length = 10) {
+  try {
+    ParseMotText(text, "seq/gt.txt", kind, seq_length);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ParseMotTextTest, ReadsGroundTruthColumns) {
+  const auto rows = ParseMotText("1,3,10.5,20,30,40,1,1,0.75\n2,3,11,21,31,41,0,7,0.5\n", "gt.txt",
+                                 MotFileKind::kGroundTruth, 5);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].frame_index, 1);
+  EXPECT_EQ(rows[0].id, 3);
+  EXPECT_DOUBLE_EQ(rows[0].x, 10.5);
+  EXPECT_DOUBLE_EQ(rows[0].height, 40.0);
+  EXPECT_EQ(rows[0].zero_marked, 1);
+  EXPECT_EQ(rows[0].class_id, 1);
+  EXPECT_DOUBLE_EQ(rows[0].visibility, 0.75);
+  EXPECT_EQ(rows[1].zero_marked, 0);
+  EXPECT_EQ(rows[1].class_id, 7);
+  EXPECT_EQ(rows[1].line, 2);
+}
+
+TEST(ParseMotTextTest, ReadsTrackerRowsWithAndWithoutOptionalColumns) {
+  const auto rows = ParseMotText("1,5,1,2,3,4\n1,6,1,2,3,4,0.9,-1,-1,-1\n", "t.txt", MotFileKind::kTracker, 1);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[0].confidence, 1.0);
+  EXPECT_EQ(rows[0].class_id, 1);
+  EXPECT_DOUBLE_EQ(rows[1].confidence, 0.9);
+  EXPECT_EQ(rows[1].class_id, -1);
+}
+
+TEST(ParseMotTextTest, AcceptsSpacesCrlfBlankLinesAndTrailingComma) {
+  const auto rows = ParseMotText("1 2 3 4 5 6\r\n\n  \n2, 2, 3.0 ,4,5,6,\r\n", "t.txt", MotFileKind::kTracker, 2);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].line, 4);
+  EXPECT_DOUBLE_EQ(rows[1].x, 3.0);
+}
+
+TEST(ParseMotTextTest, EmptyTextGivesNoRows) {
+  EXPECT_TRUE(ParseMotText("", "t.txt", MotFileKind::kTracker, 1).empty());
+}
+
+TEST(ParseMotTextTest, NonNumericFieldNamesLineColumnAndValue) {
+  EXPECT_THAT(ParseError("1,1,1,1,1,1\n2,1,abc,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:2: column 3 \\(x\\) value 'abc' is not a number"));
+}
+
+TEST(ParseMotTextTest, MissingFieldIsReported) {
+  EXPECT_THAT(ParseError("1,1,,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 3 \\(x\\) is missing.*"));
+}
+
+TEST(ParseMotTextTest, TooFewColumnsForTracker) {
+  EXPECT_THAT(ParseError("1,1,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: has 5 columns, expected at least 6 for a tracker"));
+}
+
+TEST(ParseMotTextTest, TooFewColumnsForGroundTruth) {
+  EXPECT_THAT(ParseError("1,1,1,1,1,1,1\n", MotFileKind::kGroundTruth),
+              MatchesRegex("seq/gt\\.txt:1: has 7 columns, expected at least 8 for ground truth"));
+}
+
+TEST(ParseMotTextTest, NanAndInfinityAreRejected) {
+  EXPECT_THAT(ParseError("1,1,nan,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 3 \\(x\\) value 'nan' is not finite"));
+  EXPECT_THAT(ParseError("1,1,1,1,inf,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 5 \\(width\\) value 'inf' is not finite"));
+  EXPECT_THAT(ParseError("1,1,1,1,1,1,-inf\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 7 \\(confidence\\) value '-inf' is not finite"));
+}
+
+TEST(ParseMotTextTest, NegativeSizeIsRejected) {
+  EXPECT_THAT(ParseError("1,1,1,1,-3.5,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: width -3.5 is negative"));
+  EXPECT_THAT(ParseError("1,1,1,1,1,-2,1,1\n", MotFileKind::kGroundTruth),
+              MatchesRegex("seq/gt\\.txt:1: height -2 is negative"));
+}
+
+TEST(ParseMotTextTest, FrameOutsideSequenceIsRejected) {
+  EXPECT_THAT(ParseError("0,1,1,1,1,1\n", MotFileKind::kTracker, 10),
+              MatchesRegex("seq/gt\\.txt:1: frame 0 is outside 1\\.\\.10 \\(seqLength\\)"));
+  EXPECT_THAT(ParseError("1,1,1,1,1,1\n11,1,1,1,1,1\n", MotFileKind::kTracker, 10),
+              MatchesRegex("seq/gt\\.txt:2: frame 11 is outside 1\\.\\.10 \\(seqLength\\)"));
+}
+
+TEST(ParseMotTextTest, NonIntegralFrameOrIdIsRejected) {
+  EXPECT_THAT(ParseError("1.5,1,1,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 1 \\(frame\\) value '1.5' is not an integer"));
+  EXPECT_THAT(ParseError("1,2.25,1,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 2 \\(id\\) value '2.25' is not an integer"));
+}
+
+TEST(ParseMotTextTest, IdTwiceInOneFrameNamesBothLines) {
+  EXPECT_THAT(ParseError("1,4,1,1,1,1\n2,4,1,1,1,1\n1,4,5,5,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:3: id 4 appears twice in frame 1 \\(also on line 1\\)"));
+}
+
+TEST(ParseMotTextTest, GroundTruthDuplicateAmongIgnoredRowsIsAllowed) {
+  // TrackEval checks unique ids after dropping rows whose consider flag is 0
+  EXPECT_EQ(ParseError("1,4,1,1,1,1,1,1\n1,4,1,1,1,1,0,1\n", MotFileKind::kGroundTruth), "");
+  EXPECT_THAT(ParseError("1,4,1,1,1,1,1,1\n1,4,1,1,1,1,1,1\n", MotFileKind::kGroundTruth),
+              MatchesRegex("seq/gt\\.txt:2: id 4 appears twice in frame 1 \\(also on line 1\\)"));
+}
+
+TEST(FormatMotTextTest, RoundTripsThroughTheParser) {
+  std::vector<MotRow> rows(2);
+  rows[0] = MotRow{3, 7, 0.1, 2.5, 30.25, 60.0, 0.875, 1, -1, -1.0, 0};
+  rows[1] = MotRow{4, 8, 1e-3, 1e5, 1.0 / 3.0, 2.0, 0.5, 1, -1, -1.0, 0};
+  const auto parsed = ParseMotText(FormatMotText(rows, MotFileKind::kTracker), "t", MotFileKind::kTracker, 4);
+  ASSERT_EQ(parsed.size(), 2u);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(parsed[k].frame_index, rows[k].frame_index);
+    EXPECT_EQ(parsed[k].id, rows[k].id);
+    EXPECT_EQ(parsed[k].x, rows[k].x);  // exact: shortest round-trip text
+    EXPECT_EQ(parsed[k].width, rows[k].width);
+    EXPECT_EQ(parsed[k].confidence, rows[k].confidence);
+  }
+}
+
+}  // namespace
+}  // namespace tgrsim::dataset

@@ -1,0 +1,79 @@
+#include "metrics/eval_sequence.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dataset/input_error.h"
+#include "test_sequences.h"
+
+namespace tgrsim::metrics {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::MatchesRegex;
+using testing::Box;
+
+TEST(PrepareSequenceTest, RelabelsIdsBySortedValueAndKeepsFileOrderInFrames) {
+  const std::vector<dataset::MotRow> gt = {Box(2, 50, 0, 0, 10, 10), Box(1, 7, 0, 0, 10, 10), Box(2, 7, 20, 0, 10, 10)};
+  const std::vector<dataset::MotRow> tracker = {Box(2, 9, 20, 0, 10, 10), Box(2, 3, 0, 0, 10, 10)};
+  const EvalSequence s = testing::Prepare(gt, tracker, 3);
+  EXPECT_EQ(s.num_frames, 3);
+  EXPECT_EQ(s.num_gt_ids, 2);
+  EXPECT_EQ(s.num_tracker_ids, 2);
+  EXPECT_THAT(s.gt_original_ids, ElementsAre(7, 50));
+  EXPECT_THAT(s.tracker_original_ids, ElementsAre(3, 9));
+  EXPECT_THAT(std::vector<int>(s.Frame(0).gt_ids.begin(), s.Frame(0).gt_ids.end()), ElementsAre(0));
+  const FrameView frame2 = s.Frame(1);
+  EXPECT_THAT(std::vector<int>(frame2.gt_ids.begin(), frame2.gt_ids.end()), ElementsAre(1, 0));
+  EXPECT_THAT(std::vector<int>(frame2.tracker_ids.begin(), frame2.tracker_ids.end()), ElementsAre(1, 0));
+  EXPECT_DOUBLE_EQ(frame2.Similarity(0, 1), 1.0);  // gt 50 at (0,0) vs tracker 3 at (0,0)
+  EXPECT_DOUBLE_EQ(frame2.Similarity(1, 0), 1.0);  // gt 7 at (20,0) vs tracker 9 at (20,0)
+  EXPECT_TRUE(s.Frame(2).gt_ids.empty());
+}
+
+TEST(PrepareSequenceTest, DropsGroundTruthWithZeroConsiderFlag) {
+  std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 50, 0, 10, 10)};
+  gt[1].zero_marked = 0;
+  const EvalSequence s = testing::Prepare(gt, {}, 1);
+  EXPECT_EQ(s.NumGtDets(), 1);
+  EXPECT_EQ(s.num_gt_ids, 1);
+}
+
+TEST(PrepareSequenceTest, PreprocessingRemovesTrackerBoxesOnDistractors) {
+  std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 50, 0, 10, 10), Box(1, 3, 100, 0, 10, 10)};
+  gt[1].class_id = 7;  // static person: a distractor
+  gt[2].class_id = 9;  // occluder: dropped from gt, but not a distractor
+  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 51, 0, 10, 10),
+                                                Box(1, 3, 100, 0, 10, 10)};
+  PreprocConfig preproc{true, "MOT17"};
+  const EvalSequence s = PrepareSequence(gt, tracker, 1, preproc, "gt", "tr");
+  EXPECT_EQ(s.NumGtDets(), 1);
+  EXPECT_THAT(s.tracker_original_ids, ElementsAre(1, 3));
+  // without preprocessing every box stays
+  const EvalSequence plain = testing::Prepare(gt, tracker, 1);
+  EXPECT_EQ(plain.NumGtDets(), 3);
+  EXPECT_EQ(plain.NumTrackerDets(), 3);
+}
+
+TEST(PrepareSequenceTest, TrackerClassOtherThanPedestrianIsRejected) {
+  std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10)};
+  tracker[0].class_id = 3;
+  tracker[0].line = 12;
+  try {
+    PrepareSequence({}, tracker, 1, PreprocConfig{}, "gt.txt", "data/seq.txt");
+    FAIL() << "no error";
+  } catch (const dataset::InputError& error) {
+    EXPECT_THAT(error.what(), MatchesRegex("data/seq\\.txt:12: class 3 is not pedestrian.*"));
+  }
+}
+
+TEST(PrepareSequenceTest, UnknownGtClassWithPreprocessingIsRejected) {
+  std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10)};
+  gt[0].class_id = -1;
+  gt[0].line = 4;
+  EXPECT_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT17"}, "gt.txt", "t"), dataset::InputError);
+  EXPECT_NO_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT15"}, "gt.txt", "t"));
+}
+
+}  // namespace
+}  // namespace tgrsim::metrics
