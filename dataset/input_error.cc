@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 namespace tgrsim::dataset {
@@ -23,17 +22,22 @@ std::string ReadTextFile(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, error)) {
     throw InputError(path.string() + ": is a directory, expected a file");
   }
-  std::ifstream stream(path, std::ios::binary);
+  std::ifstream stream(path, std::ios::binary | std::ios::ate);
   if (!stream) {
     const bool exists = std::filesystem::exists(path, error);
     throw InputError(path.string() + (exists ? ": cannot be read" : ": no such file"));
   }
-  std::ostringstream buffer;
-  buffer << stream.rdbuf();
-  if (stream.bad()) {
+  const std::streamoff size = stream.tellg();
+  std::string text;
+  if (size > 0) {
+    text.resize(static_cast<size_t>(size));
+    stream.seekg(0);
+    stream.read(text.data(), size);
+  }
+  if (!stream) {
     throw InputError(path.string() + ": read failed");
   }
-  return std::move(buffer).str();
+  return text;
 }
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view text) {

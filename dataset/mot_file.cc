@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -16,40 +17,74 @@ constexpr int kTrackerMinColumns = 6;      // frame, id and the box
 constexpr int kMaxColumns = 16;            // MOTChallenge files have at most 10; the rest is ignored
 constexpr double kIntLimit = 2147483647.0;
 
-// Splits one line into its fields: comma-separated (spaces around fields allowed) when the line
-// has a comma, otherwise whitespace-separated. Returns the number of fields, or -1 for an empty
-// field between commas (its 1-based position in *missing_field).
-int SplitFields(std::string_view line, std::string_view* fields, int max_fields, int* missing_field) {
+// Splits one line into fields separated by commas and/or spaces ("1,2,3", "1, 2, 3" and "1 2 3"
+// all give three fields; a trailing comma is allowed, as TrackEval allows it). Parses each field
+// on the way with the fast decimal path: simple[k] tells whether values[k] holds its value.
+// Returns the number of fields, or -1 for an empty field between commas (its 1-based position
+// in *missing_field).
+int ScanFields(std::string_view line, std::string_view* fields, double* values, bool* simple, int max_fields,
+               int* missing_field) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  constexpr int kMaxDigits = 15;
+  const char* p = line.data();
+  const char* const end = p + line.size();
   auto is_space = [](char c) { return c == ' ' || c == '\t'; };
   int count = 0;
-  size_t pos = 0;
-  const bool comma_mode = line.find(',') != std::string_view::npos;
-  while (pos < line.size()) {
-    while (pos < line.size() && is_space(line[pos])) ++pos;
-    if (pos >= line.size()) break;
-    size_t end = pos;
-    if (comma_mode) {
-      end = line.find(',', pos);
-      if (end == std::string_view::npos) end = line.size();
-    } else {
-      while (end < line.size() && !is_space(line[end])) ++end;
+  bool after_comma = false;
+  while (true) {
+    while (p < end && is_space(*p)) ++p;
+    if (p == end) break;  // end of line (after a trailing comma too)
+    if (*p == ',') {
+      if (after_comma || count == 0) {
+        *missing_field = count + 1;
+        return -1;
+      }
+      after_comma = true;
+      ++p;
+      continue;
     }
-    size_t last = end;
-    while (last > pos && is_space(line[last - 1])) --last;
-    if (last == pos) {
-      // an empty field; a trailing separator at the end of the row is allowed, as TrackEval does
-      *missing_field = count + 1;
-      return -1;
+    // one field: digits with an optional sign and point take the fast path
+    const char* start = p;
+    bool negative = false;
+    if (*p == '-' || *p == '+') {
+      negative = *p == '-';
+      ++p;
     }
-    if (count < max_fields) fields[count] = line.substr(pos, last - pos);
+    uint64_t mantissa = 0;
+    int digits = 0;
+    int decimals = 0;
+    bool seen_point = false;
+    bool any_digit = false;
+    bool fast = true;
+    for (; p < end && *p != ',' && !is_space(*p); ++p) {
+      const char c = *p;
+      if (c >= '0' && c <= '9') {
+        any_digit = true;
+        if (mantissa == 0 && c == '0') {
+          if (seen_point) ++decimals;  // leading zeros are not significant
+          continue;
+        }
+        if (++digits > kMaxDigits) fast = false;
+        mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
+        if (seen_point) ++decimals;
+      } else if (c == '.' && !seen_point) {
+        seen_point = true;
+      } else {
+        fast = false;
+      }
+    }
+    fast = fast && any_digit && decimals <= kMaxDigits;
+    if (count < max_fields) {
+      fields[count] = std::string_view(start, static_cast<size_t>(p - start));
+      simple[count] = fast;
+      if (fast) {
+        // mantissa and 10^k are exact doubles, so one division rounds correctly (Clinger's fast path)
+        const double magnitude = static_cast<double>(mantissa) / kPow10[decimals];
+        values[count] = negative ? -magnitude : magnitude;
+      }
+    }
     ++count;
-    pos = end;
-    if (comma_mode && pos < line.size()) {
-      ++pos;  // the comma
-      size_t rest = pos;
-      while (rest < line.size() && is_space(line[rest])) ++rest;
-      if (rest == line.size()) break;  // trailing comma
-    }
+    after_comma = false;
   }
   return count;
 }
@@ -106,8 +141,7 @@ class LineParser {
     return value;
   }
 
-  int Integral(std::string_view field, int column, int line) const {
-    const double value = Number(field, column, line);
+  int Integral(double value, std::string_view field, int column, int line) const {
     if (value != std::floor(value) || std::fabs(value) > kIntLimit) {
       Fail(line, ColumnLabel(column, kind_) + " value " + Quoted(field) + " is not an integer");
     }
@@ -115,8 +149,7 @@ class LineParser {
   }
 
   // Truncates toward zero, as numpy's astype(int) does for the flag and class columns.
-  int Truncated(std::string_view field, int column, int line) const {
-    const double value = Number(field, column, line);
+  int Truncated(double value, std::string_view field, int column, int line) const {
     if (std::fabs(value) > kIntLimit) {
       Fail(line, ColumnLabel(column, kind_) + " value " + Quoted(field) + " is out of range");
     }
@@ -129,23 +162,30 @@ class LineParser {
 };
 
 void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser, MotFileKind kind) {
-  std::vector<size_t> order;
-  order.reserve(rows.size());
-  for (size_t i = 0; i < rows.size(); ++i) {
-    if (kind == MotFileKind::kGroundTruth && rows[i].zero_marked == 0) continue;
-    order.push_back(i);
+  auto counted = [&](const MotRow& row) { return kind != MotFileKind::kGroundTruth || row.zero_marked != 0; };
+  int max_frame = 0;
+  for (const MotRow& row : rows) max_frame = std::max(max_frame, row.frame_index);
+  // bucket row indices by frame (counting sort, stable), then look for an id twice in a bucket
+  std::vector<int> begin(static_cast<size_t>(max_frame) + 2, 0);
+  for (const MotRow& row : rows) {
+    if (counted(row)) ++begin[static_cast<size_t>(row.frame_index) + 1];
   }
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    if (rows[a].frame_index != rows[b].frame_index) return rows[a].frame_index < rows[b].frame_index;
-    return rows[a].id < rows[b].id;
-  });
-  for (size_t k = 1; k < order.size(); ++k) {
-    const MotRow& previous = rows[order[k - 1]];
-    const MotRow& current = rows[order[k]];
-    if (previous.frame_index == current.frame_index && previous.id == current.id) {
-      parser.Fail(current.line, "id " + std::to_string(current.id) + " appears twice in frame " +
-                                    std::to_string(current.frame_index) + " (also on line " +
-                                    std::to_string(previous.line) + ")");
+  for (size_t f = 1; f < begin.size(); ++f) begin[f] += begin[f - 1];
+  std::vector<int> order(static_cast<size_t>(begin.back()));
+  std::vector<int> fill(begin.begin(), begin.end() - 1);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (counted(rows[i])) order[static_cast<size_t>(fill[static_cast<size_t>(rows[i].frame_index)]++)] = static_cast<int>(i);
+  }
+  auto row_at = [&](int k) -> const MotRow& { return rows[static_cast<size_t>(order[static_cast<size_t>(k)])]; };
+  for (size_t f = 1; f + 1 < begin.size(); ++f) {
+    for (int k = begin[f]; k < begin[f + 1]; ++k) {
+      for (int earlier = begin[f]; earlier < k; ++earlier) {
+        if (row_at(earlier).id == row_at(k).id) {
+          parser.Fail(row_at(k).line, "id " + std::to_string(row_at(k).id) + " appears twice in frame " +
+                                          std::to_string(row_at(k).frame_index) + " (also on line " +
+                                          std::to_string(row_at(earlier).line) + ")");
+        }
+      }
     }
   }
 }
@@ -157,9 +197,11 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
   const LineParser parser(file_label, kind);
   const int min_columns = kind == MotFileKind::kGroundTruth ? kGroundTruthMinColumns : kTrackerMinColumns;
   std::vector<MotRow> rows;
-  rows.reserve(text.size() / 40 + 1);
+  rows.reserve(static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
 
   std::string_view fields[kMaxColumns];
+  double values[kMaxColumns];
+  bool simple[kMaxColumns];
   int line_number = 0;
   size_t pos = 0;
   while (pos < text.size()) {
@@ -169,10 +211,10 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     pos = end + 1;
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank line
+    if (std::all_of(line.begin(), line.end(), [](char c) { return c == ' ' || c == '\t'; })) continue;  // blank
 
     int missing_field = 0;
-    const int count = SplitFields(line, fields, kMaxColumns, &missing_field);
+    const int count = ScanFields(line, fields, values, simple, kMaxColumns, &missing_field);
     if (count < 0) {
       parser.Fail(line_number, ColumnLabel(missing_field - 1, kind) + " is missing (empty field)");
     }
@@ -182,18 +224,19 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
                                    (kind == MotFileKind::kGroundTruth ? " for ground truth" : " for a tracker"));
     }
     // every field must be a finite number, as TrackEval converts the whole row to float
-    for (int column = 6; column < std::min(count, kMaxColumns); ++column) {
-      parser.Number(fields[column], column, line_number);
+    const int num_values = std::min(count, kMaxColumns);
+    for (int column = 0; column < num_values; ++column) {
+      if (!simple[column]) values[column] = parser.Number(fields[column], column, line_number);
     }
 
     MotRow row;
     row.line = line_number;
-    row.frame_index = parser.Integral(fields[0], 0, line_number);
-    row.id = parser.Integral(fields[1], 1, line_number);
-    row.x = parser.Number(fields[2], 2, line_number);
-    row.y = parser.Number(fields[3], 3, line_number);
-    row.width = parser.Number(fields[4], 4, line_number);
-    row.height = parser.Number(fields[5], 5, line_number);
+    row.frame_index = parser.Integral(values[0], fields[0], 0, line_number);
+    row.id = parser.Integral(values[1], fields[1], 1, line_number);
+    row.x = values[2];
+    row.y = values[3];
+    row.width = values[4];
+    row.height = values[5];
     if (row.width < 0.0) {
       parser.Fail(line_number, "width " + std::string(fields[4]) + " is negative");
     }
@@ -205,13 +248,13 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
                                    std::to_string(seq_length) + " (seqLength)");
     }
     if (kind == MotFileKind::kGroundTruth) {
-      row.confidence = parser.Number(fields[6], 6, line_number);
-      row.zero_marked = parser.Truncated(fields[6], 6, line_number);
-      row.class_id = parser.Truncated(fields[7], 7, line_number);
-      if (count >= 9) row.visibility = parser.Number(fields[8], 8, line_number);
+      row.confidence = values[6];
+      row.zero_marked = parser.Truncated(values[6], fields[6], 6, line_number);
+      row.class_id = parser.Truncated(values[7], fields[7], 7, line_number);
+      if (count >= 9) row.visibility = values[8];
     } else {
-      if (count >= 7) row.confidence = parser.Number(fields[6], 6, line_number);
-      if (count >= 8) row.class_id = parser.Truncated(fields[7], 7, line_number);
+      if (count >= 7) row.confidence = values[6];
+      if (count >= 8) row.class_id = parser.Truncated(values[7], fields[7], 7, line_number);
     }
     rows.push_back(row);
   }

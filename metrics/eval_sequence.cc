@@ -20,11 +20,26 @@ constexpr int kMaxValidClass = 13;
 constexpr int kDistractorClasses[] = {2, 7, 8, 12};  // person_on_vehicle, static_person, distractor, reflection
 constexpr double kPreprocIouThreshold = 0.5;       // TrackEval: tracker boxes matched at IoU >= 0.5
 
-// Groups rows by frame, keeping file order inside a frame.
-std::vector<std::vector<const MotRow*>> BucketByFrame(std::span<const MotRow> rows, int seq_length) {
-  std::vector<std::vector<const MotRow*>> frames(static_cast<size_t>(seq_length));
-  for (const MotRow& row : rows) frames[static_cast<size_t>(row.frame_index - 1)].push_back(&row);
-  return frames;
+// Rows grouped by frame, file order kept inside a frame: frame t holds rows[begin[t]..begin[t+1]).
+struct FrameBuckets {
+  std::vector<size_t> begin;           // size seq_length + 1
+  std::vector<const MotRow*> rows;
+
+  std::span<const MotRow* const> Frame(int t) const {
+    const auto frame = static_cast<size_t>(t);
+    return std::span<const MotRow* const>(rows).subspan(begin[frame], begin[frame + 1] - begin[frame]);
+  }
+};
+
+FrameBuckets BucketByFrame(std::span<const MotRow> rows, int seq_length) {
+  FrameBuckets buckets;
+  buckets.begin.assign(static_cast<size_t>(seq_length) + 1, 0);
+  for (const MotRow& row : rows) ++buckets.begin[static_cast<size_t>(row.frame_index)];
+  for (size_t k = 1; k < buckets.begin.size(); ++k) buckets.begin[k] += buckets.begin[k - 1];
+  buckets.rows.resize(rows.size());
+  std::vector<size_t> fill(buckets.begin.begin(), buckets.begin.end() - 1);
+  for (const MotRow& row : rows) buckets.rows[fill[static_cast<size_t>(row.frame_index - 1)]++] = &row;
+  return buckets;
 }
 
 bool IsDistractor(int class_id, bool mot20) {
@@ -80,16 +95,21 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
     }
   }
 
-  const auto gt_frames = BucketByFrame(gt, seq_length);
-  auto tracker_frames = BucketByFrame(tracker, seq_length);
+  const FrameBuckets gt_frames = BucketByFrame(gt, seq_length);
+  const FrameBuckets tracker_frames = BucketByFrame(tracker, seq_length);
+  auto keep_gt = [&](const MotRow& row) {
+    return row.zero_marked != 0 && (!class_preproc || row.class_id == kPedestrianClass);
+  };
 
   // distractor preprocessing: drop tracker boxes matched to gt of a distractor class
+  std::vector<char> tracker_removed(tracker.size(), 0);
+  auto keep_tracker = [&](const MotRow& row) { return !tracker_removed[static_cast<size_t>(&row - tracker.data())]; };
   if (class_preproc) {
     LinearAssignmentSolver solver;
     std::vector<double> scores;
     for (int t = 0; t < seq_length; ++t) {
-      const auto& frame_gt = gt_frames[static_cast<size_t>(t)];
-      auto& frame_tracker = tracker_frames[static_cast<size_t>(t)];
+      const auto frame_gt = gt_frames.Frame(t);
+      const auto frame_tracker = tracker_frames.Frame(t);
       if (frame_gt.empty() || frame_tracker.empty()) continue;
       ComputeBoxIou(frame_gt, frame_tracker, scores);
       for (double& score : scores) {
@@ -97,67 +117,74 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
       }
       const Assignment& matches = solver.SolveMaximize(scores, static_cast<int>(frame_gt.size()),
                                                        static_cast<int>(frame_tracker.size()));
-      std::vector<char> remove(frame_tracker.size(), 0);
       for (size_t k = 0; k < matches.row_indices.size(); ++k) {
         const auto i = static_cast<size_t>(matches.row_indices[k]);
         const auto j = static_cast<size_t>(matches.col_indices[k]);
         if (scores[i * frame_tracker.size() + j] > std::numeric_limits<double>::epsilon() &&
             IsDistractor(frame_gt[i]->class_id, mot20)) {
-          remove[j] = 1;
+          tracker_removed[static_cast<size_t>(frame_tracker[j] - tracker.data())] = 1;
         }
       }
-      std::vector<const MotRow*> kept;
-      for (size_t j = 0; j < frame_tracker.size(); ++j) {
-        if (!remove[j]) kept.push_back(frame_tracker[j]);
-      }
-      frame_tracker = std::move(kept);
     }
   }
-
-  auto keep_gt = [&](const MotRow& row) {
-    return row.zero_marked != 0 && (!class_preproc || row.class_id == kPedestrianClass);
-  };
 
   EvalSequence sequence;
   sequence.num_frames = seq_length;
   std::vector<int> gt_id_list;
   std::vector<int> tracker_id_list;
-  for (int t = 0; t < seq_length; ++t) {
-    for (const MotRow* row : gt_frames[static_cast<size_t>(t)]) {
-      if (keep_gt(*row)) gt_id_list.push_back(row->id);
-    }
-    for (const MotRow* row : tracker_frames[static_cast<size_t>(t)]) tracker_id_list.push_back(row->id);
+  for (const MotRow& row : gt) {
+    if (keep_gt(row)) gt_id_list.push_back(row.id);
   }
-  sequence.gt_original_ids = SortedDistinct(gt_id_list);
-  sequence.tracker_original_ids = SortedDistinct(tracker_id_list);
+  for (const MotRow& row : tracker) {
+    if (keep_tracker(row)) tracker_id_list.push_back(row.id);
+  }
+  const size_t num_gt_dets = gt_id_list.size();
+  const size_t num_tracker_dets = tracker_id_list.size();
+  sequence.gt_original_ids = SortedDistinct(std::move(gt_id_list));
+  sequence.tracker_original_ids = SortedDistinct(std::move(tracker_id_list));
   sequence.num_gt_ids = static_cast<int>(sequence.gt_original_ids.size());
   sequence.num_tracker_ids = static_cast<int>(sequence.tracker_original_ids.size());
 
   sequence.gt_begin.assign(static_cast<size_t>(seq_length) + 1, 0);
   sequence.tracker_begin.assign(static_cast<size_t>(seq_length) + 1, 0);
   sequence.similarity_begin.assign(static_cast<size_t>(seq_length) + 1, 0);
-  sequence.gt_ids.reserve(gt_id_list.size());
-  sequence.tracker_ids.reserve(tracker_id_list.size());
+  sequence.gt_ids.reserve(num_gt_dets);
+  sequence.tracker_ids.reserve(num_tracker_dets);
   std::vector<const MotRow*> kept_gt;
+  std::vector<const MotRow*> kept_tracker;
   for (int t = 0; t < seq_length; ++t) {
     const auto frame = static_cast<size_t>(t);
     kept_gt.clear();
-    for (const MotRow* row : gt_frames[frame]) {
+    kept_tracker.clear();
+    for (const MotRow* row : gt_frames.Frame(t)) {
       if (keep_gt(*row)) kept_gt.push_back(row);
     }
-    const auto& frame_tracker = tracker_frames[frame];
-    for (const MotRow* row : kept_gt) sequence.gt_ids.push_back(Rank(sequence.gt_original_ids, row->id));
-    for (const MotRow* row : frame_tracker) {
-      sequence.tracker_ids.push_back(Rank(sequence.tracker_original_ids, row->id));
+    for (const MotRow* row : tracker_frames.Frame(t)) {
+      if (keep_tracker(*row)) kept_tracker.push_back(row);
     }
-    const size_t offset = sequence.similarity.size();
-    for (const MotRow* g : kept_gt) {
-      for (const MotRow* p : frame_tracker) sequence.similarity.push_back(BoxIou(*g, *p));
+    for (const MotRow* row : kept_gt) sequence.gt_ids.push_back(Rank(sequence.gt_original_ids, row->id));
+    for (const MotRow* row : kept_tracker) {
+      sequence.tracker_ids.push_back(Rank(sequence.tracker_original_ids, row->id));
     }
     sequence.gt_begin[frame + 1] = static_cast<int>(sequence.gt_ids.size());
     sequence.tracker_begin[frame + 1] = static_cast<int>(sequence.tracker_ids.size());
-    sequence.similarity_begin[frame] = offset;
-    sequence.similarity_begin[frame + 1] = sequence.similarity.size();
+    sequence.similarity_begin[frame + 1] = sequence.similarity_begin[frame] + kept_gt.size() * kept_tracker.size();
+  }
+  sequence.similarity.resize(sequence.similarity_begin.back());
+  for (int t = 0; t < seq_length; ++t) {
+    // recomputing the kept boxes is cheaper than storing them
+    kept_gt.clear();
+    kept_tracker.clear();
+    for (const MotRow* row : gt_frames.Frame(t)) {
+      if (keep_gt(*row)) kept_gt.push_back(row);
+    }
+    for (const MotRow* row : tracker_frames.Frame(t)) {
+      if (keep_tracker(*row)) kept_tracker.push_back(row);
+    }
+    double* out = sequence.similarity.data() + sequence.similarity_begin[static_cast<size_t>(t)];
+    for (const MotRow* g : kept_gt) {
+      for (const MotRow* p : kept_tracker) *out++ = BoxIou(*g, *p);
+    }
   }
   return sequence;
 }

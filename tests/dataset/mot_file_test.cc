@@ -1,5 +1,6 @@
 #include "dataset/mot_file.h"
 
+#include <cstdlib>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -132,6 +133,25 @@ TEST(FormatMotTextTest, RoundTripsThroughTheParser) {
     EXPECT_EQ(parsed[k].x, rows[k].x);  // exact: shortest round-trip text
     EXPECT_EQ(parsed[k].width, rows[k].width);
     EXPECT_EQ(parsed[k].confidence, rows[k].confidence);
+  }
+}
+
+}  // namespace
+}  // namespace tgrsim::dataset
+
+namespace tgrsim::dataset {
+namespace {
+
+TEST(ParseMotTextTest, NumbersReadExactlyAsStrtod) {
+  // the parser's fast decimal path must give the same double as a correctly rounded reader
+  const char* samples[] = {"113.84", "0.1", "-0.3", "274.5", "57.307", "130.05", "1e3", "2.5E-1", "0.000001",
+                           "123456789012345", "1234567890123456789", "0.30000000000000004", "+7.25", "1.",
+                           ".5", "-0", "99999.99999", "3.141592653589793", "00012.5000"};
+  for (const char* sample : samples) {
+    const std::string line = std::string("1,1,") + sample + ",0,1,1\n";
+    const auto rows = ParseMotText(line, "t", MotFileKind::kTracker, 1);
+    ASSERT_EQ(rows.size(), 1u) << sample;
+    EXPECT_EQ(rows[0].x, std::strtod(sample, nullptr)) << sample;
   }
 }
 
