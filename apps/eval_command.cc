@@ -1,6 +1,7 @@
 #include "apps/eval_command.h"
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -95,8 +96,11 @@ void RunEval(const EvalArguments& args) {
   std::cout << metrics::FormatTables(evaluations);
   size_t num_sequences = 0;
   for (const auto& evaluation : evaluations) num_sequences += evaluation.sequences.size();
-  std::cout << "\nEvaluated " << evaluations.size() << " tracker(s) on " << num_sequences / std::max<size_t>(1, evaluations.size())
-            << " sequence(s) in " << seconds << " s" << (args.json.empty() ? "" : "; wrote " + args.json) << "\n";
+  char elapsed[32];
+  std::snprintf(elapsed, sizeof(elapsed), "%.3f s", seconds);
+  std::cout << "\nEvaluated " << evaluations.size() << " tracker(s) on "
+            << num_sequences / std::max<size_t>(1, evaluations.size()) << " sequence(s) in " << elapsed
+            << (args.json.empty() ? "" : "; wrote " + args.json) << "\n";
 }
 
 }  // namespace

@@ -6,11 +6,10 @@ add_library(tgrsim_metrics
   evaluator.cc
   hota.cc
   identity.cc
-  linear_assignment.cc
   report.cc
   tgr_hota.cc)
 add_library(tgrsim::metrics ALIAS tgrsim_metrics)
 target_include_directories(tgrsim_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_metrics
-  PUBLIC tgrsim::dataset nlohmann_json::nlohmann_json
+  PUBLIC tgrsim::dataset tgrsim::assignment nlohmann_json::nlohmann_json
   PRIVATE tgrsim::options Threads::Threads)

@@ -5,9 +5,12 @@
 #include <limits>
 #include <vector>
 
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
+
+using assignment::Assignment;
+using assignment::LinearAssignmentSolver;
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();

@@ -5,9 +5,12 @@
 
 #include "dataset/input_error.h"
 #include "metrics/box_iou.h"
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
+
+using assignment::Assignment;
+using assignment::LinearAssignmentSolver;
 namespace {
 
 using dataset::MotRow;

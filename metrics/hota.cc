@@ -4,9 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
+
+using assignment::Assignment;
+using assignment::LinearAssignmentSolver;
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();  // numpy.finfo(float).eps

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <vector>
 
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
+
+using assignment::Assignment;
+using assignment::LinearAssignmentSolver;
 namespace {
 
 constexpr double kMatchThreshold = 0.5;  // TrackEval Identity: IoU >= 0.5, no epsilon

@@ -103,6 +103,11 @@ std::string Cell(const NamedValue& field) {
   return buffer;
 }
 
+std::string TrimRight(std::string text) {
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
 void AppendPadded(std::string& line, const std::string& text, size_t width) {
   line += text;
   line.append(text.size() < width ? width - text.size() : 1, ' ');
@@ -135,7 +140,7 @@ std::string FormatTables(const std::vector<TrackerEvaluation>& evaluations) {
       std::string line;
       AppendPadded(line, title, name_width);
       for (const NamedValue& field : header_group.fields) AppendPadded(line, field.name, kValueWidth);
-      out += "\n" + line + "\n";
+      out += "\n" + TrimRight(line) + "\n";
       auto print_row = [&](const std::string& name, const SequenceScores& scores) {
         const FieldGroup group = SummaryFields(scores)[g];
         std::string row;
@@ -143,7 +148,7 @@ std::string FormatTables(const std::vector<TrackerEvaluation>& evaluations) {
         for (size_t f = 0; f < group.fields.size(); ++f) {
           AppendPadded(row, Cell(group.fields[f]), std::max(kValueWidth, header_group.fields[f].name.size() + 1));
         }
-        out += row + "\n";
+        out += TrimRight(row) + "\n";
       };
       for (size_t s = 0; s < evaluation.sequences.size(); ++s) {
         print_row(evaluation.sequence_names[s], evaluation.sequences[s]);

@@ -2,9 +2,12 @@
 
 #include <vector>
 
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
+
+using assignment::Assignment;
+using assignment::LinearAssignmentSolver;
 namespace {
 
 constexpr int kUnbound = -1;

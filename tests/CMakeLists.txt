@@ -24,6 +24,10 @@ tgrsim_add_test(dataset_test
     dataset/trackeval_layout_test.cc
   LIBS tgrsim::dataset)
 
+tgrsim_add_test(assignment_test
+  SOURCES assignment/linear_assignment_test.cc
+  LIBS tgrsim::assignment nlohmann_json::nlohmann_json)
+
 tgrsim_add_test(metrics_test
   SOURCES
     metrics/box_iou_test.cc
@@ -32,7 +36,6 @@ tgrsim_add_test(metrics_test
     metrics/evaluator_test.cc
     metrics/hota_test.cc
     metrics/identity_test.cc
-    metrics/linear_assignment_test.cc
     metrics/report_test.cc
     metrics/tgr_hota_test.cc
     metrics/test_sequences.cc

@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "metrics/box_iou.h"
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 #include "test_sequences.h"
 
 namespace tgrsim::metrics {
+
+using assignment::Assignment;
+using assignment::SolveLinearSumAssignment;
 namespace {
 
 using testing::Box;

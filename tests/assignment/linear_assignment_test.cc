@@ -1,4 +1,4 @@
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-namespace tgrsim::metrics {
+namespace tgrsim::assignment {
 namespace {
 
 // Minimum total cost over every injective assignment of the smaller side, by enumeration.
@@ -136,4 +136,4 @@ TEST(LinearAssignmentTest, InvalidMatricesAreRejected) {
 }
 
 }  // namespace
-}  // namespace tgrsim::metrics
+}  // namespace tgrsim::assignment

@@ -1,4 +1,4 @@
-#include "metrics/linear_assignment.h"
+#include "assignment/linear_assignment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace tgrsim::metrics {
+namespace tgrsim::assignment {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
@@ -165,4 +165,4 @@ Assignment SolveLinearSumAssignment(std::span<const double> cost, int num_rows, 
   return solver.Solve(cost, num_rows, num_cols);
 }
 
-}  // namespace tgrsim::metrics
+}  // namespace tgrsim::assignment

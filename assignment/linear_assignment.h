@@ -3,7 +3,7 @@
 #include <span>
 #include <vector>
 
-namespace tgrsim::metrics {
+namespace tgrsim::assignment {
 
 // Pairs of a rectangular assignment, sorted by row: row_indices[k] is matched to col_indices[k].
 struct Assignment {
@@ -39,4 +39,4 @@ class LinearAssignmentSolver {
 // Convenience form of LinearAssignmentSolver::Solve for one-off problems.
 Assignment SolveLinearSumAssignment(std::span<const double> cost, int num_rows, int num_cols);
 
-}  // namespace tgrsim::metrics
+}  // namespace tgrsim::assignment
