@@ -6,6 +6,7 @@ add_library(tgrsim_metrics
   evaluator.cc
   hota.cc
   identity.cc
+  numpy_sum.cc
   report.cc
   tgr_hota.cc)
 add_library(tgrsim::metrics ALIAS tgrsim_metrics)

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "assignment/linear_assignment.h"
+#include "metrics/numpy_sum.h"
 
 namespace tgrsim::metrics {
 
@@ -84,13 +85,12 @@ HotaMatching ComputeHotaMatching(const EvalSequence& sequence) {
     const size_t num_gt = frame.gt_ids.size();
     const size_t num_tracker = frame.tracker_ids.size();
     if (num_gt == 0 || num_tracker == 0) continue;
-    row_sum.assign(num_gt, 0.0);
+    // numpy's order: similarity.sum(1) pairwise along a row, sum(0) row after row
+    row_sum.resize(num_gt);
     col_sum.assign(num_tracker, 0.0);
     for (size_t i = 0; i < num_gt; ++i) {
-      for (size_t j = 0; j < num_tracker; ++j) {
-        row_sum[i] += frame.Similarity(i, j);
-        col_sum[j] += frame.Similarity(i, j);
-      }
+      row_sum[i] = NumpyPairwiseSum(&frame.similarity[i * num_tracker], num_tracker);
+      for (size_t j = 0; j < num_tracker; ++j) col_sum[j] += frame.Similarity(i, j);
     }
     for (size_t i = 0; i < num_gt; ++i) {
       double* potential_row = &potential[static_cast<size_t>(frame.gt_ids[i]) * num_tracker_ids];

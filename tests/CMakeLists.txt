@@ -36,6 +36,7 @@ tgrsim_add_test(metrics_test
     metrics/evaluator_test.cc
     metrics/hota_test.cc
     metrics/identity_test.cc
+    metrics/numpy_sum_test.cc
     metrics/report_test.cc
     metrics/tgr_hota_test.cc
     metrics/test_sequences.cc
