@@ -17,6 +17,7 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+add_subdirectory(common)
 add_subdirectory(assignment)
 add_subdirectory(dataset)
 add_subdirectory(metrics)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 #include "dataset/seqinfo.h"
 #include "dataset/trackeval_layout.h"
 #include "metrics/evaluator.h"
@@ -43,7 +43,7 @@ void RunEval(const EvalArguments& args) {
   const bool layout_form = !args.gt_folder.empty() || !args.trackers_folder.empty() || !args.benchmark.empty();
   const bool single_form = !args.gt.empty() || !args.pred.empty();
   if (layout_form == single_form) {
-    throw dataset::InputError(
+    throw InputError(
         "eval: give either --gt-folder, --trackers-folder and --benchmark (TrackEval layout) or --gt and --pred "
         "(one sequence)");
   }
@@ -55,7 +55,7 @@ void RunEval(const EvalArguments& args) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<metrics::TrackerEvaluation> evaluations;
   if (layout_form) {
-    if (args.seq_length) throw dataset::InputError("eval: --seq-length belongs to the --gt/--pred form");
+    if (args.seq_length) throw InputError("eval: --seq-length belongs to the --gt/--pred form");
     dataset::EvalLayoutConfig layout;
     layout.gt_folder = args.gt_folder;
     layout.trackers_folder = args.trackers_folder;
@@ -69,10 +69,10 @@ void RunEval(const EvalArguments& args) {
     const dataset::EvalPlan plan = dataset::ResolveEvalPlan(layout);
     evaluations = metrics::EvaluatePlan(plan, options);
   } else {
-    if (args.gt.empty() || args.pred.empty()) throw dataset::InputError("eval: --gt and --pred go together");
+    if (args.gt.empty() || args.pred.empty()) throw InputError("eval: --gt and --pred go together");
     std::optional<int> seq_length = args.seq_length;
     if (seq_length && *seq_length < 1) {
-      throw dataset::InputError("eval: --seq-length must be at least 1, got " + std::to_string(*seq_length));
+      throw InputError("eval: --seq-length must be at least 1, got " + std::to_string(*seq_length));
     }
     // MOTChallenge layout: <seq>/gt/gt.txt beside <seq>/seqinfo.ini
     const std::filesystem::path seqinfo = std::filesystem::path(args.gt).parent_path().parent_path() / "seqinfo.ini";
@@ -91,7 +91,7 @@ void RunEval(const EvalArguments& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!args.json.empty()) {
-    dataset::WriteFileAtomically(args.json, metrics::ToJson(evaluations).dump(1) + "\n");
+    WriteFileAtomically(args.json, metrics::ToJson(evaluations).dump(1) + "\n");
   }
   std::cout << metrics::FormatTables(evaluations);
   size_t num_sequences = 0;

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/eval_command.h"
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 
 namespace {
 constexpr int kExitBadInput = 2;     // bad input: a file, a flag
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;
-  } catch (const tgrsim::dataset::InputError& error) {
+  } catch (const tgrsim::InputError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& error) {

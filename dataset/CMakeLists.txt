@@ -1,9 +1,8 @@
 # MOTChallenge / TrackEval file formats: reading, checking and writing.
 add_library(tgrsim_dataset
-  input_error.cc
   mot_file.cc
   seqinfo.cc
   trackeval_layout.cc)
 add_library(tgrsim::dataset ALIAS tgrsim_dataset)
 target_include_directories(tgrsim_dataset PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tgrsim_dataset PRIVATE tgrsim::options)
+target_link_libraries(tgrsim_dataset PUBLIC tgrsim::common PRIVATE tgrsim::options)

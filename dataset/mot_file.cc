@@ -7,7 +7,7 @@
 #include <numeric>
 #include <string>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 
 namespace tgrsim::dataset {
 namespace {

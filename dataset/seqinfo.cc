@@ -5,7 +5,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 
 namespace tgrsim::dataset {
 namespace {

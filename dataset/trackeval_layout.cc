@@ -4,7 +4,7 @@
 #include <set>
 #include <system_error>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 #include "dataset/seqinfo.h"
 
 namespace tgrsim::dataset {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 #include "metrics/box_iou.h"
 #include "assignment/linear_assignment.h"
 
@@ -80,7 +80,7 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
                              std::string_view tracker_label) {
   for (const MotRow& row : tracker) {
     if (row.class_id > kPedestrianClass) {
-      throw dataset::InputError(dataset::LocatedMessage(
+      throw InputError(LocatedMessage(
           tracker_label, row.line,
           "class " + std::to_string(row.class_id) + " is not pedestrian (1); only pedestrians can be evaluated"));
     }
@@ -90,7 +90,7 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   if (class_preproc) {
     for (const MotRow& row : gt) {
       if (row.class_id < kMinValidClass || row.class_id > kMaxValidClass) {
-        throw dataset::InputError(dataset::LocatedMessage(
+        throw InputError(LocatedMessage(
             gt_label, row.line,
             "class " + std::to_string(row.class_id) +
                 " is not a MOTChallenge class (1..13); fix the gt or evaluate without --preproc"));

@@ -6,7 +6,7 @@
 #include <exception>
 #include <thread>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 #include "dataset/mot_file.h"
 #include "metrics/tgr_hota.h"
 
@@ -59,12 +59,12 @@ MetricSelection MetricSelection::Parse(std::string_view list) {
     } else if (name == "COUNT") {
       // always computed
     } else {
-      throw dataset::InputError("--metrics: unknown metric '" + std::string(item) +
+      throw InputError("--metrics: unknown metric '" + std::string(item) +
                                 "' (expected HOTA, CLEAR, Identity, TGR_HOTA, TGRP_HOTA)");
     }
     any = true;
   }
-  if (!any) throw dataset::InputError("--metrics: no metric given");
+  if (!any) throw InputError("--metrics: no metric given");
   return selection;
 }
 

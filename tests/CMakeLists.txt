@@ -16,9 +16,12 @@ function(tgrsim_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+tgrsim_add_test(common_test
+  SOURCES common/input_error_test.cc
+  LIBS tgrsim::common)
+
 tgrsim_add_test(dataset_test
   SOURCES
-    dataset/input_error_test.cc
     dataset/mot_file_test.cc
     dataset/seqinfo_test.cc
     dataset/trackeval_layout_test.cc

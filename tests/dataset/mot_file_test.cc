@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 
 namespace tgrsim::dataset {
 namespace {

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 #include "test_sequences.h"
 
 namespace tgrsim::metrics {
@@ -62,7 +62,7 @@ TEST(PrepareSequenceTest, TrackerClassOtherThanPedestrianIsRejected) {
   try {
     PrepareSequence({}, tracker, 1, PreprocConfig{}, "gt.txt", "data/seq.txt");
     FAIL() << "no error";
-  } catch (const dataset::InputError& error) {
+  } catch (const InputError& error) {
     EXPECT_THAT(error.what(), MatchesRegex("data/seq\\.txt:12: class 3 is not pedestrian.*"));
   }
 }
@@ -71,7 +71,7 @@ TEST(PrepareSequenceTest, UnknownGtClassWithPreprocessingIsRejected) {
   std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10)};
   gt[0].class_id = -1;
   gt[0].line = 4;
-  EXPECT_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT17"}, "gt.txt", "t"), dataset::InputError);
+  EXPECT_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT17"}, "gt.txt", "t"), InputError);
   EXPECT_NO_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT15"}, "gt.txt", "t"));
 }
 

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 #include "metrics/report.h"
 #include "test_sequences.h"
 
@@ -141,7 +141,7 @@ TEST(EvaluatorTest, OneSequenceFormInfersLengthFromTheFiles) {
   const SequenceScores s = EvaluateFiles(dir / "gt.txt", dir / "pred.txt", std::nullopt, EvalOptions{});
   EXPECT_EQ(s.clear->clr_frames, 4);
   EXPECT_EQ(s.clear->clr_tp, 1);
-  EXPECT_THROW(EvaluateFiles(dir / "gt.txt", dir / "pred.txt", 3, EvalOptions{}), dataset::InputError);
+  EXPECT_THROW(EvaluateFiles(dir / "gt.txt", dir / "pred.txt", 3, EvalOptions{}), InputError);
   fs::remove_all(dir);
 }
 
@@ -155,7 +155,7 @@ TEST(MetricSelectionTest, ParsesNamesCaseInsensitively) {
   try {
     MetricSelection::Parse("HOTA,MOTX");
     FAIL() << "no error";
-  } catch (const dataset::InputError& error) {
+  } catch (const InputError& error) {
     EXPECT_THAT(error.what(), MatchesRegex("--metrics: unknown metric 'MOTX'.*"));
   }
 }

@@ -1,4 +1,4 @@
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,13 +6,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-namespace tgrsim::dataset {
+namespace tgrsim {
 namespace {
 
 using ::testing::MatchesRegex;
 
 std::filesystem::path TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("tgrsim_input_error_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("tgrsim_common_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -62,4 +62,4 @@ TEST(WriteFileAtomicallyTest, MissingFolderThrowsAndWritesNothing) {
 }
 
 }  // namespace
-}  // namespace tgrsim::dataset
+}  // namespace tgrsim

@@ -1,4 +1,4 @@
-#include "dataset/input_error.h"
+#include "common/input_error.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <system_error>
 
-namespace tgrsim::dataset {
+namespace tgrsim {
 
 std::string LocatedMessage(std::string_view file, int line, std::string_view message) {
   std::string text(file);
@@ -64,4 +64,4 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view tex
   }
 }
 
-}  // namespace tgrsim::dataset
+}  // namespace tgrsim

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace tgrsim::dataset {
+namespace tgrsim {
 
 // Error in data a user gave us (a file, a flag); the CLI prints it and exits with code 2.
 class InputError : public std::runtime_error {
@@ -22,4 +22,4 @@ std::string ReadTextFile(const std::filesystem::path& path);
 // Writes text to a temporary name beside path, then renames it, so no half-written file is left.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view text);
 
-}  // namespace tgrsim::dataset
+}  // namespace tgrsim
