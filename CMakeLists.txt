@@ -19,6 +19,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(assignment)
+add_subdirectory(camera_model)
 add_subdirectory(dataset)
 add_subdirectory(metrics)
 add_subdirectory(apps)

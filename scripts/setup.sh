@@ -13,6 +13,13 @@ packages=(
   libbenchmark-dev
   libcli11-dev
   nlohmann-json3-dev
+  libeigen3-dev
+  libyaml-cpp-dev
+  libopencv-dev
+  libopencv-contrib-dev  # cv::omnidir, the reference for the double-sphere camera test
+  libmujoco-dev
+  libqhull-dev           # makes find_package(mujoco) generate (its target names the qhull headers)
+  libosmesa6-dev
 )
 
 missing=()

@@ -20,6 +20,14 @@ tgrsim_add_test(common_test
   SOURCES common/input_error_test.cc
   LIBS tgrsim::common)
 
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d ccalib)
+tgrsim_add_test(camera_model_test
+  SOURCES
+    camera_model/camera_intrinsics_test.cc
+    camera_model/camera_model_test.cc
+    camera_model/cube_map_test.cc
+  LIBS tgrsim::camera_model opencv_core opencv_calib3d opencv_ccalib)
+
 tgrsim_add_test(dataset_test
   SOURCES
     dataset/mot_file_test.cc

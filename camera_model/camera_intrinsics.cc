@@ -1,0 +1,225 @@
+#include "camera_model/camera_intrinsics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <charconv>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/input_error.h"
+
+namespace tgrsim::camera_model {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr int kMonotonicSamples = 4096;  // samples of r'(theta) checked for Kannala-Brandt
+
+// Shortest text that reads back to the same double.
+std::string Number(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+bool Finite(double value) { return std::isfinite(value); }
+
+// Largest angle off the axis the double sphere model can project (Usenko et al. 2018, eq. 43).
+double DoubleSphereMaxTheta(double xi, double alpha) {
+  const double w1 = alpha <= 0.5 ? alpha / (1.0 - alpha) : (1.0 - alpha) / alpha;
+  const double w2 = (w1 + xi) / std::sqrt(2.0 * w1 * xi + xi * xi + 1.0);
+  return std::acos(std::clamp(-w2, -1.0, 1.0));
+}
+
+ModelType ParseModel(const std::string& name, std::string_view label, int line) {
+  for (ModelType type : {ModelType::kPinhole, ModelType::kEquidistant, ModelType::kKannalaBrandt,
+                         ModelType::kDoubleSphere}) {
+    if (name == ModelName(type)) return type;
+  }
+  throw InputError(LocatedMessage(label, line,
+                                  "model '" + name +
+                                      "' is unknown (expected pinhole, equidistant, kannala_brandt, double_sphere)"));
+}
+
+}  // namespace
+
+std::string_view ModelName(ModelType type) {
+  switch (type) {
+    case ModelType::kPinhole:
+      return "pinhole";
+    case ModelType::kEquidistant:
+      return "equidistant";
+    case ModelType::kKannalaBrandt:
+      return "kannala_brandt";
+    case ModelType::kDoubleSphere:
+      return "double_sphere";
+  }
+  return "unknown";
+}
+
+double CameraIntrinsics::MaxTheta() const { return 0.5 * fov_deg * kDegToRad; }
+
+void CameraIntrinsics::ValidateOrThrow() const {
+  if (width_px < 1) throw InputError("camera: width_px must be at least 1, got " + std::to_string(width_px));
+  if (height_px < 1) throw InputError("camera: height_px must be at least 1, got " + std::to_string(height_px));
+  if (!Finite(fx_px) || fx_px <= 0.0) throw InputError("camera: fx_px must be positive, got " + Number(fx_px));
+  if (!Finite(fy_px) || fy_px <= 0.0) throw InputError("camera: fy_px must be positive, got " + Number(fy_px));
+  if (!Finite(cx_px) || cx_px < -0.5 || cx_px > width_px - 0.5) {
+    throw InputError("camera: cx_px must lie in the image (-0.5.." + Number(width_px - 0.5) + "), got " + Number(cx_px));
+  }
+  if (!Finite(cy_px) || cy_px < -0.5 || cy_px > height_px - 0.5) {
+    throw InputError("camera: cy_px must lie in the image (-0.5.." + Number(height_px - 0.5) + "), got " + Number(cy_px));
+  }
+  if (!Finite(fov_deg) || fov_deg <= 0.0) throw InputError("camera: fov_deg must be positive, got " + Number(fov_deg));
+  switch (model) {
+    case ModelType::kPinhole:
+      if (fov_deg >= 180.0) {
+        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the pinhole model (must be < 180)");
+      }
+      break;
+    case ModelType::kEquidistant:
+      if (fov_deg >= 360.0) {
+        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the equidistant model (must be < 360)");
+      }
+      break;
+    case ModelType::kKannalaBrandt: {
+      for (size_t k = 0; k < kb.size(); ++k) {
+        if (!Finite(kb[k])) throw InputError("camera: kb[" + std::to_string(k) + "] is not finite");
+      }
+      if (fov_deg > 360.0) {
+        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be <= 360)");
+      }
+      // the radius must grow with theta over the whole field of view, or unprojection is ambiguous
+      const double max_theta = MaxTheta();
+      for (int i = 0; i <= kMonotonicSamples; ++i) {
+        const double theta = max_theta * i / kMonotonicSamples;
+        const double t2 = theta * theta;
+        const double derivative = 1.0 + t2 * (3.0 * kb[0] + t2 * (5.0 * kb[1] + t2 * (7.0 * kb[2] + t2 * 9.0 * kb[3])));
+        if (!(derivative > 0.0)) {
+          throw InputError("camera: kannala_brandt radius stops growing at theta " + Number(theta / kDegToRad) +
+                           " deg, inside fov_deg " + Number(fov_deg) + "; reduce fov_deg or fix kb");
+        }
+      }
+      break;
+    }
+    case ModelType::kDoubleSphere: {
+      if (!Finite(xi) || xi <= -1.0 || xi > 1.0) throw InputError("camera: xi must lie in (-1, 1], got " + Number(xi));
+      if (!Finite(alpha) || alpha < 0.0 || alpha >= 1.0) {
+        throw InputError("camera: alpha must lie in [0, 1), got " + Number(alpha));
+      }
+      const double limit_deg = 2.0 * DoubleSphereMaxTheta(xi, alpha) / kDegToRad;
+      if (fov_deg >= limit_deg) {
+        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for double_sphere with xi " + Number(xi) +
+                         ", alpha " + Number(alpha) + " (must be < " + Number(limit_deg) + ")");
+      }
+      break;
+    }
+  }
+}
+
+CameraIntrinsics DefaultFisheye(int width_px, int height_px, double fov_deg) {
+  CameraIntrinsics intrinsics;
+  intrinsics.model = ModelType::kEquidistant;
+  intrinsics.width_px = width_px;
+  intrinsics.height_px = height_px;
+  intrinsics.fov_deg = fov_deg;
+  const double radius_px = 0.5 * std::min(width_px, height_px);
+  intrinsics.fx_px = radius_px / intrinsics.MaxTheta();
+  intrinsics.fy_px = intrinsics.fx_px;
+  intrinsics.cx_px = 0.5 * (width_px - 1);
+  intrinsics.cy_px = 0.5 * (height_px - 1);
+  return intrinsics;
+}
+
+CameraIntrinsics ParseCameraYaml(std::string_view text, std::string_view file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& error) {
+    throw InputError(LocatedMessage(file_label, error.mark.line + 1, "YAML syntax: " + error.msg));
+  }
+  if (!root.IsMap()) throw InputError(std::string(file_label) + ": expected a YAML map of camera intrinsics");
+  const int root_line = root.Mark().line + 1;
+  auto require = [&](const char* key) {
+    const YAML::Node node = root[key];
+    if (!node) throw InputError(LocatedMessage(file_label, root_line, std::string("missing key '") + key + "'"));
+    return node;
+  };
+  auto as_double = [&](const YAML::Node& node, const char* key) {
+    try {
+      const double value = node.as<double>();
+      if (!std::isfinite(value)) throw YAML::Exception(node.Mark(), "not finite");
+      return value;
+    } catch (const YAML::Exception&) {
+      throw InputError(LocatedMessage(file_label, node.Mark().line + 1,
+                                      std::string(key) + " must be a finite number, got '" + node.Scalar() + "'"));
+    }
+  };
+  auto as_int = [&](const YAML::Node& node, const char* key) {
+    try {
+      return node.as<int>();
+    } catch (const YAML::Exception&) {
+      throw InputError(LocatedMessage(file_label, node.Mark().line + 1,
+                                      std::string(key) + " must be an integer, got '" + node.Scalar() + "'"));
+    }
+  };
+
+  CameraIntrinsics in;
+  const YAML::Node model = require("model");
+  in.model = ParseModel(model.Scalar(), file_label, model.Mark().line + 1);
+  in.width_px = as_int(require("width_px"), "width_px");
+  in.height_px = as_int(require("height_px"), "height_px");
+  in.fx_px = as_double(require("fx_px"), "fx_px");
+  in.fy_px = as_double(require("fy_px"), "fy_px");
+  in.cx_px = as_double(require("cx_px"), "cx_px");
+  in.cy_px = as_double(require("cy_px"), "cy_px");
+  in.fov_deg = as_double(require("fov_deg"), "fov_deg");
+  if (in.model == ModelType::kKannalaBrandt) {
+    const YAML::Node kb = require("kb");
+    if (!kb.IsSequence() || kb.size() != 4) {
+      throw InputError(LocatedMessage(file_label, kb.Mark().line + 1, "kb must be a list of 4 numbers (k1..k4)"));
+    }
+    for (size_t k = 0; k < 4; ++k) in.kb[k] = as_double(kb[k], "kb");
+  }
+  if (in.model == ModelType::kDoubleSphere) {
+    in.xi = as_double(require("xi"), "xi");
+    in.alpha = as_double(require("alpha"), "alpha");
+  }
+  try {
+    in.ValidateOrThrow();
+  } catch (const InputError& error) {
+    throw InputError(std::string(file_label) + ": " + error.what());
+  }
+  return in;
+}
+
+CameraIntrinsics ReadCameraYaml(const std::filesystem::path& path) {
+  return ParseCameraYaml(ReadTextFile(path), path.string());
+}
+
+std::string FormatCameraYaml(const CameraIntrinsics& in) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "model" << YAML::Value << std::string(ModelName(in.model));
+  out << YAML::Key << "width_px" << YAML::Value << in.width_px;
+  out << YAML::Key << "height_px" << YAML::Value << in.height_px;
+  out << YAML::Key << "fx_px" << YAML::Value << in.fx_px;
+  out << YAML::Key << "fy_px" << YAML::Value << in.fy_px;
+  out << YAML::Key << "cx_px" << YAML::Value << in.cx_px;
+  out << YAML::Key << "cy_px" << YAML::Value << in.cy_px;
+  out << YAML::Key << "fov_deg" << YAML::Value << in.fov_deg;
+  if (in.model == ModelType::kKannalaBrandt) {
+    out << YAML::Key << "kb" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double k : in.kb) out << k;
+    out << YAML::EndSeq;
+  }
+  if (in.model == ModelType::kDoubleSphere) {
+    out << YAML::Key << "xi" << YAML::Value << in.xi;
+    out << YAML::Key << "alpha" << YAML::Value << in.alpha;
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace tgrsim::camera_model

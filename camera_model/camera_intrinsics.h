@@ -1,0 +1,61 @@
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace tgrsim::camera_model {
+
+// Projection models.
+enum class ModelType {
+  kPinhole,        // u = fx x/z + cx; field of view below 180 degrees
+  kEquidistant,    // r = f theta (the default 180-degree fisheye)
+  kKannalaBrandt,  // r = f (theta + k1 theta^3 + k2 theta^5 + k3 theta^7 + k4 theta^9), any theta
+  kDoubleSphere,   // Usenko, Demmel, Cremers 2018, parameters xi and alpha
+};
+
+// Returns "pinhole", "equidistant", "kannala_brandt" or "double_sphere".
+std::string_view ModelName(ModelType type);
+
+// Intrinsics of one camera. Pixel coordinates follow OpenCV: the centre of pixel (i, j) is at
+// u = i, v = j, so the centre of a W x H image is ((W - 1) / 2, (H - 1) / 2). The optical frame C
+// looks along +Cz with +Cx right and +Cy down.
+struct CameraIntrinsics {
+  ModelType model{ModelType::kEquidistant};
+  int width_px{1024};
+  int height_px{1024};
+  double fx_px{0.0};  // focal length along u (px)
+  double fy_px{0.0};  // focal length along v (px)
+  double cx_px{0.0};  // principal point (px)
+  double cy_px{0.0};
+  double fov_deg{180.0};  // full field of view: rays up to fov_deg / 2 off the optical axis are valid
+  std::array<double, 4> kb{};  // Kannala-Brandt k1..k4 (unused by other models)
+  double xi{0.0};     // double sphere xi
+  double alpha{0.0};  // double sphere alpha in [0, 1]
+
+  // Throws InputError naming the first bad value: sizes below 1, focal lengths not positive and
+  // finite, a principal point outside the image, a field of view above what the model supports
+  // (pinhole < 180, equidistant < 360, Kannala-Brandt <= 360 with r(theta) increasing over it,
+  // double sphere within its projection's valid cone), NaN anywhere.
+  void ValidateOrThrow() const;
+
+  // Returns the largest valid angle off the optical axis (rad): fov_deg / 2.
+  double MaxTheta() const;
+};
+
+// The default camera: 180-degree equidistant fisheye, width x height image with the image circle
+// inscribed (f = min(width, height) / 2 / (pi / 2)), principal point at the image centre.
+CameraIntrinsics DefaultFisheye(int width_px = 1024, int height_px = 1024, double fov_deg = 180.0);
+
+// Reads intrinsics from YAML (keys as WriteCameraYaml writes them); throws InputError naming the file,
+// line and value for a missing key, a wrong type, an unknown model, or invalid intrinsics.
+CameraIntrinsics ReadCameraYaml(const std::filesystem::path& path);
+
+// Parses YAML text (see ReadCameraYaml); file_label names it in messages.
+CameraIntrinsics ParseCameraYaml(std::string_view text, std::string_view file_label);
+
+// Returns the YAML text of the intrinsics (camera.yaml beside every generated sequence).
+std::string FormatCameraYaml(const CameraIntrinsics& intrinsics);
+
+}  // namespace tgrsim::camera_model
