@@ -4,7 +4,7 @@ add_library(tgrsim::options ALIAS tgrsim_options)
 
 target_compile_options(tgrsim_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
-  -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough)
 if(TGRSIM_WARNINGS_AS_ERRORS)
   target_compile_options(tgrsim_options INTERFACE -Werror)
 endif()

@@ -58,3 +58,9 @@ tgrsim_add_test(apps_test
   LIBS tgrsim::dataset nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>")
 add_dependencies(apps_test tgrsim)
+
+tgrsim_add_test(sim_render_test
+  SOURCES sim/fisheye_renderer_test.cc
+  LIBS tgrsim::sim opencv_imgcodecs opencv_imgproc
+  LABEL render)
+target_compile_definitions(sim_render_test PRIVATE TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out")

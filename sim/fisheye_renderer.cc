@@ -1,0 +1,264 @@
+#include "sim/fisheye_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/input_error.h"
+#include "sim/frames.h"
+#include "sim/mujoco_guard.h"
+#include "sim/osmesa_context.h"
+
+namespace tgrsim::sim {
+namespace {
+
+using camera_model::FaceViewport;
+
+constexpr int kMaxSceneGeoms = 4000;     // mjvScene capacity
+constexpr float kOutsideMap = -10.0f;    // remap coordinate that samples only the black border
+constexpr double kFarDepth = 1.0;        // depth-buffer value where nothing was drawn
+
+// Sets both eyes of the scene camera to a view from p_WC along the face frame R_WF.
+void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WF, double near_m,
+                 double far_m, double center, double bottom, double top) {
+  // the GL camera looks along -Gz with +Gy up: forward = +Fz, up = -Fy
+  const Eigen::Matrix3d R_WG = R_WF * OpticalToGlRotation().transpose();
+  for (mjvGLCamera& eye : scene.camera) {
+    for (int k = 0; k < 3; ++k) {
+      eye.pos[k] = static_cast<float>(p_WC[k]);
+      eye.forward[k] = static_cast<float>(-R_WG(k, 2));
+      eye.up[k] = static_cast<float>(R_WG(k, 1));
+    }
+    eye.frustum_near = static_cast<float>(near_m);
+    eye.frustum_far = static_cast<float>(far_m);
+    eye.frustum_center = static_cast<float>(center);
+    eye.frustum_bottom = static_cast<float>(bottom);
+    eye.frustum_top = static_cast<float>(top);
+  }
+}
+
+}  // namespace
+
+void RendererConfig::ValidateOrThrow() const {
+  if (face_size_px < 16 || face_size_px % 2 != 0) {
+    throw InputError("renderer: face_size_px must be even and at least 16, got " + std::to_string(face_size_px));
+  }
+  if (!(headlight_ambient >= 0.0f && headlight_ambient <= 1.0f)) {
+    throw InputError("renderer: headlight_ambient must lie in [0, 1], got " + std::to_string(headlight_ambient));
+  }
+  if (!(znear_m > 0.0) || !std::isfinite(znear_m)) {
+    throw InputError("renderer: znear_m must be positive, got " + std::to_string(znear_m));
+  }
+}
+
+struct FisheyeRenderer::Impl {
+  Impl(mjModel& m, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& c)
+      : model(&m), config(c), camera(intrinsics) {
+    config.ValidateOrThrow();
+    lut = camera_model::BuildCubeMapLut(camera, config.face_size_px);
+    atlas_width = lut.layout.width_px;
+    atlas_height = lut.layout.height_px;
+
+    // the off-screen buffer holds the atlas, or a pinhole image as large as the fisheye output
+    m.vis.global.offwidth = std::max(atlas_width, intrinsics.width_px);
+    m.vis.global.offheight = std::max(atlas_height, intrinsics.height_px);
+    m.vis.quality.offsamples = 0;  // MSAA doubles render time and would blend ids
+    for (int k = 0; k < 3; ++k) {
+      m.vis.headlight.ambient[k] = config.headlight_ambient;
+      m.vis.headlight.diffuse[k] = 0.0f;
+      m.vis.headlight.specular[k] = 0.0f;
+    }
+    near_m = config.znear_m;
+    m.vis.map.znear = static_cast<float>(config.znear_m / m.stat.extent);
+    far_m = static_cast<double>(m.vis.map.zfar) * m.stat.extent;
+
+    mjv_defaultOption(&option);
+    mjv_defaultCamera(&free_camera);
+    mjv_defaultScene(&scene);
+    mjr_defaultContext(&context);
+    GuardMujoco("mjv_makeScene", [&] { mjv_makeScene(model, &scene, kMaxSceneGeoms); });
+    GuardMujoco("mjr_makeContext", [&] {
+      mjr_makeContext(model, &context, mjFONTSCALE_100);
+      mjr_setBuffer(mjFB_OFFSCREEN, &context);
+    });
+    if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
+
+    // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip
+    map_x = cv::Mat(lut.height_px, lut.width_px, CV_32FC1);
+    map_y = cv::Mat(lut.height_px, lut.width_px, CV_32FC1);
+    nearest.resize(lut.nearest.size());
+    for (size_t p = 0; p < lut.nearest.size(); ++p) {
+      const bool valid = lut.viewport[p] >= 0;
+      map_x.ptr<float>()[p] = valid ? lut.map_x[p] : kOutsideMap;
+      map_y.ptr<float>()[p] = valid ? static_cast<float>(atlas_height - 1) - lut.map_y[p] : kOutsideMap;
+      if (valid) {
+        const int x = lut.nearest[p] % atlas_width;
+        const int y = lut.nearest[p] / atlas_width;
+        nearest[p] = (atlas_height - 1 - y) * atlas_width + x;
+      } else {
+        nearest[p] = -1;
+      }
+    }
+    atlas_rgb.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
+    atlas_depth.resize(static_cast<size_t>(atlas_width) * atlas_height);
+    atlas_ids.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
+  }
+
+  ~Impl() {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+  }
+
+  // Renders every viewport of the atlas with the current scene flags.
+  void RenderFaces(const Eigen::Isometry3d& X_WC) {
+    const Eigen::Matrix3d R_WC = X_WC.rotation();
+    for (const FaceViewport& vp : lut.layout.viewports) {
+      const Eigen::Matrix3d R_WF = R_WC * camera_model::FaceRotation(vp.face);
+      // face coordinates (a, b) at the near plane; GL's +y is -b
+      SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m,
+                  -vp.b_max * near_m, -vp.b_min * near_m);
+      const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
+      GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
+    }
+  }
+
+  void SetSegmentation(bool on) {
+    scene.flags[mjRND_SEGMENT] = on ? 1 : 0;
+    scene.flags[mjRND_IDCOLOR] = on ? 1 : 0;
+    scene.flags[mjRND_SHADOW] = !on && config.shadows ? 1 : 0;
+  }
+
+  mjModel* model;
+  RendererConfig config;
+  camera_model::CameraModel camera;
+  camera_model::CubeMapLut lut;
+  int atlas_width{0};
+  int atlas_height{0};
+  double near_m{0.0};  // near clip plane (m)
+  double far_m{0.0};   // far clip plane (m)
+  OsMesaContext gl;  // must be current before mjr_makeContext
+  mjvOption option{};
+  mjvCamera free_camera{};
+  mjvScene scene{};
+  mjrContext context{};
+  cv::Mat map_x;
+  cv::Mat map_y;
+  std::vector<int> nearest;
+  std::vector<unsigned char> atlas_rgb;
+  std::vector<float> atlas_depth;
+  std::vector<unsigned char> atlas_ids;
+};
+
+FisheyeRenderer::FisheyeRenderer(mjModel& model, const camera_model::CameraIntrinsics& intrinsics,
+                                 const RendererConfig& config)
+    : impl_(std::make_unique<Impl>(model, intrinsics, config)) {}
+
+FisheyeRenderer::~FisheyeRenderer() = default;
+
+const camera_model::CameraModel& FisheyeRenderer::camera() const { return impl_->camera; }
+const camera_model::CubeMapLut& FisheyeRenderer::lut() const { return impl_->lut; }
+
+FisheyeImages FisheyeRenderer::Render(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs) {
+  Impl& s = *impl_;
+  const mjrRect atlas{0, 0, s.atlas_width, s.atlas_height};
+  GuardMujoco("mjv_updateScene", [&] {
+    mjv_updateScene(s.model, &data, &s.option, nullptr, &s.free_camera, mjCAT_ALL, &s.scene);
+  });
+  if (outputs.color || outputs.range) {
+    s.SetSegmentation(false);
+    s.RenderFaces(X_WC);
+    GuardMujoco("mjr_readPixels", [&] {
+      mjr_readPixels(outputs.color ? s.atlas_rgb.data() : nullptr, outputs.range ? s.atlas_depth.data() : nullptr,
+                     atlas, &s.context);
+    });
+  }
+  if (outputs.instance) {
+    s.SetSegmentation(true);
+    s.RenderFaces(X_WC);
+    GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(s.atlas_ids.data(), nullptr, atlas, &s.context); });
+    s.SetSegmentation(false);
+  }
+
+  FisheyeImages images;
+  const int width = s.lut.width_px;
+  const int height = s.lut.height_px;
+  if (outputs.color) {
+    const cv::Mat atlas_rgb(s.atlas_height, s.atlas_width, CV_8UC3, s.atlas_rgb.data());
+    cv::remap(atlas_rgb, images.color_rgb, s.map_x, s.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  }
+  if (outputs.range) images.range_m = cv::Mat(height, width, CV_32FC1);
+  if (outputs.instance) {
+    images.geom_id = cv::Mat(height, width, CV_32SC1);
+    images.body_id = cv::Mat(height, width, CV_32SC1);
+  }
+  if (outputs.range || outputs.instance) {
+    const double n = s.near_m;
+    const double f = s.far_m;
+    const int num_scene_geoms = s.scene.ngeom;
+    // nearest sampling: never blend depths or ids across a surface or a face border
+    cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+      for (int v = rows.start; v < rows.end; ++v) {
+        for (int u = 0; u < width; ++u) {
+          const size_t p = static_cast<size_t>(v) * width + u;
+          const int texel = s.nearest[p];
+          if (outputs.range) {
+            float range = 0.0f;
+            if (texel >= 0) {
+              const double d = static_cast<double>(s.atlas_depth[static_cast<size_t>(texel)]);
+              // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
+              if (d < kFarDepth) {
+                range = static_cast<float>(n * f / (f - d * (f - n)) * static_cast<double>(s.lut.inv_cos[p]));
+              }
+            }
+            images.range_m.ptr<float>()[p] = range;
+          }
+          if (outputs.instance) {
+            int geom = -1;
+            if (texel >= 0) {
+              const unsigned char* rgb = &s.atlas_ids[static_cast<size_t>(texel) * 3];
+              const int id = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];  // segid + 1; 0 is background
+              if (id > 0 && id <= num_scene_geoms && s.scene.geoms[id - 1].objtype == mjOBJ_GEOM) {
+                geom = s.scene.geoms[id - 1].objid;
+              }
+            }
+            images.geom_id.ptr<int>()[p] = geom;
+            images.body_id.ptr<int>()[p] = geom >= 0 ? s.model->geom_bodyid[geom] : -1;
+          }
+        }
+      }
+    });
+  }
+  return images;
+}
+
+cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px,
+                                       int height_px) {
+  Impl& s = *impl_;
+  if (width_px < 1 || height_px < 1 || width_px > s.model->vis.global.offwidth ||
+      height_px > s.model->vis.global.offheight) {
+    throw InputError("renderer: pinhole size " + std::to_string(width_px) + " x " + std::to_string(height_px) +
+                     " does not fit the off-screen buffer");
+  }
+  if (!(fovy_deg > 0.0 && fovy_deg < 180.0)) {
+    throw InputError("renderer: pinhole fovy_deg must lie in (0, 180), got " + std::to_string(fovy_deg));
+  }
+  GuardMujoco("mjv_updateScene", [&] {
+    mjv_updateScene(s.model, &data, &s.option, nullptr, &s.free_camera, mjCAT_ALL, &s.scene);
+  });
+  s.SetSegmentation(false);
+  const double top = s.near_m * std::tan(0.5 * fovy_deg * std::numbers::pi / 180.0);
+  SetGlCamera(s.scene, X_WC.translation(), X_WC.rotation(), s.near_m, s.far_m, 0.0, -top, top);
+  const mjrRect rect{0, 0, width_px, height_px};
+  cv::Mat bottom_up(height_px, width_px, CV_8UC3);
+  GuardMujoco("mjr_render", [&] { mjr_render(rect, &s.scene, &s.context); });
+  GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(bottom_up.data, nullptr, rect, &s.context); });
+  cv::Mat image;
+  cv::flip(bottom_up, image, 0);
+  return image;
+}
+
+}  // namespace tgrsim::sim

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
+
+#include "camera_model/camera_model.h"
+#include "camera_model/cube_map.h"
+
+namespace tgrsim::sim {
+
+// Renderer settings; defaults are the measured speed/quality trade-off on 2 cores (llvmpipe).
+struct RendererConfig {
+  int face_size_px{512};            // cube face W: 1024 x 1024 fisheye output from W = 512 faces
+  bool shadows{false};              // shadow-casting lights cost about 2x render time
+  float headlight_ambient{0.45f};   // the headlight is ambient only: a lit one follows the faces, seams
+  double znear_m{0.05};             // near clip plane (m); the far plane is the model's (zfar * extent)
+
+  // Throws InputError naming a bad value.
+  void ValidateOrThrow() const;
+};
+
+// Which images Render produces.
+struct RenderOutputs {
+  bool color{true};
+  bool range{true};
+  bool instance{true};
+};
+
+// One rendered fisheye view. Pixels outside the field of view: black, range 0, ids -1.
+struct FisheyeImages {
+  cv::Mat color_rgb;  // CV_8UC3, channels R, G, B (convert to BGR to write with OpenCV)
+  cv::Mat range_m;    // CV_32FC1, metric distance along each pixel's ray (m); 0 where nothing was hit
+  cv::Mat geom_id;    // CV_32SC1, model geom id seen by each pixel, -1 for none
+  cv::Mat body_id;    // CV_32SC1, model body id of that geom, -1 for none
+};
+
+// Renders seamless fisheye RGB, range and instance images of a MuJoCo scene off-screen: the cube
+// faces (or half faces) the field of view needs are rendered after one scene update into one
+// off-screen buffer, read once per pass, and remapped with the camera model's look-up table
+// (linear for colour, nearest for range and ids). Owns the OSMesa and MuJoCo render contexts.
+class FisheyeRenderer {
+ public:
+  // Sets the model's off-screen buffer size, sample count and headlight for this renderer (so the
+  // model must not be shared with another renderer), creates the contexts, builds the LUT.
+  FisheyeRenderer(mjModel& model, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& config);
+  ~FisheyeRenderer();
+  FisheyeRenderer(const FisheyeRenderer&) = delete;
+  FisheyeRenderer& operator=(const FisheyeRenderer&) = delete;
+
+  // Renders the state `data` seen from the optical camera pose X_WC.
+  FisheyeImages Render(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs = {});
+
+  // Renders one pinhole RGB image (CV_8UC3, R, G, B) of width x height pixels with the given
+  // vertical field of view, for comparison and debugging; sizes must fit the off-screen buffer.
+  cv::Mat RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px,
+                        int height_px);
+
+  // Returns the camera model.
+  const camera_model::CameraModel& camera() const;
+  // Returns the cube-map look-up table.
+  const camera_model::CubeMapLut& lut() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tgrsim::sim

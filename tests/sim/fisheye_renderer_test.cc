@@ -1,0 +1,175 @@
+#include "sim/fisheye_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/mujoco_model.h"
+#include "test_scene.h"
+
+namespace tgrsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One model, state and renderer shared by the tests of this file (context creation costs ~0.4 s).
+class FisheyeRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = LoadModelFromXml(testing::kTestSceneXml, "render_test_room.xml").release();
+    data_ = MakeData(*model_).release();
+    renderer_ = new FisheyeRenderer(*model_, camera_model::DefaultFisheye(1024, 1024, 180.0), RendererConfig{});
+    images_ = new FisheyeImages(renderer_->Render(*data_, testing::TestCameraPose()));
+  }
+  static void TearDownTestSuite() {
+    delete images_;
+    delete renderer_;
+    DataPtr(data_).reset();
+    ModelPtr(model_).reset();
+  }
+
+  static mjModel* model_;
+  static mjData* data_;
+  static FisheyeRenderer* renderer_;
+  static FisheyeImages* images_;
+};
+
+mjModel* FisheyeRendererTest::model_ = nullptr;
+mjData* FisheyeRendererTest::data_ = nullptr;
+FisheyeRenderer* FisheyeRendererTest::renderer_ = nullptr;
+FisheyeImages* FisheyeRendererTest::images_ = nullptr;
+
+TEST_F(FisheyeRendererTest, InstanceAndRangeAgreeWithRayCasts) {
+  const Eigen::Isometry3d X_WC = testing::TestCameraPose();
+  const camera_model::CameraModel& camera = renderer_->camera();
+  int checked = 0;
+  int same_id = 0;
+  std::vector<double> range_errors;
+  for (int v = 6; v < 1024; v += 17) {
+    for (int u = 6; u < 1024; u += 17) {
+      const auto ray_C = camera.Unproject(Eigen::Vector2d(u, v));
+      if (!ray_C) continue;
+      const Eigen::Vector3d ray_W = X_WC.rotation() * *ray_C;
+      const Eigen::Vector3d p_WC = X_WC.translation();
+      int hit_geom = -1;
+      const mjtNum distance = mj_ray(model_, data_, p_WC.data(), ray_W.data(), nullptr, 1, -1, &hit_geom);
+      const int rendered = images_->geom_id.at<int>(v, u);
+      ++checked;
+      if (rendered == hit_geom) {
+        ++same_id;
+        if (hit_geom >= 0) range_errors.push_back(std::fabs(images_->range_m.at<float>(v, u) - distance));
+      }
+      if (hit_geom >= 0 && rendered == hit_geom) {
+        EXPECT_EQ(images_->body_id.at<int>(v, u), model_->geom_bodyid[hit_geom]);
+      }
+    }
+  }
+  ASSERT_GT(checked, 2000);
+  const double id_agreement = static_cast<double>(same_id) / checked;
+  std::nth_element(range_errors.begin(), range_errors.begin() + range_errors.size() / 2, range_errors.end());
+  const double median_error_m = range_errors[range_errors.size() / 2];
+  std::printf("pixels %d, ids equal %.4f, median range error %.2f mm\n", checked, id_agreement, 1e3 * median_error_m);
+  EXPECT_GE(id_agreement, 0.995);
+  EXPECT_LT(median_error_m, 0.005);
+}
+
+TEST_F(FisheyeRendererTest, NoSeamsAtCubeFaceBorders) {
+  // mean colour difference of neighbouring pixels: across a face border vs inside a face
+  const camera_model::CubeMapLut& lut = renderer_->lut();
+  const cv::Mat& rgb = images_->color_rgb;
+  double border_sum = 0.0;
+  double inside_sum = 0.0;
+  long border_pairs = 0;
+  long inside_pairs = 0;
+  auto difference = [&](int u0, int v0, int u1, int v1) {
+    const cv::Vec3b a = rgb.at<cv::Vec3b>(v0, u0);
+    const cv::Vec3b b = rgb.at<cv::Vec3b>(v1, u1);
+    return (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
+  };
+  for (int v = 0; v + 1 < lut.height_px; ++v) {
+    for (int u = 0; u + 1 < lut.width_px; ++u) {
+      const auto face = [&](int uu, int vv) { return lut.viewport[static_cast<size_t>(vv) * lut.width_px + uu]; };
+      const int here = face(u, v);
+      if (here < 0) continue;
+      for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{0, 1}}) {
+        const int there = face(u + du, v + dv);
+        if (there < 0) continue;
+        const double d = difference(u, v, u + du, v + dv);
+        if (there != here) {
+          border_sum += d;
+          ++border_pairs;
+        } else {
+          inside_sum += d;
+          ++inside_pairs;
+        }
+      }
+    }
+  }
+  ASSERT_GT(border_pairs, 1000);
+  const double border_mean = border_sum / border_pairs;
+  const double inside_mean = inside_sum / inside_pairs;
+  std::printf("mean colour difference: across face borders %.3f, inside faces %.3f (of 255)\n", border_mean,
+              inside_mean);
+  EXPECT_LE(border_mean, inside_mean);
+}
+
+TEST_F(FisheyeRendererTest, OutsideTheFieldOfViewIsEmpty) {
+  // the image corner is outside the inscribed 180-degree circle
+  EXPECT_EQ(images_->geom_id.at<int>(0, 0), -1);
+  EXPECT_EQ(images_->range_m.at<float>(0, 0), 0.0f);
+  EXPECT_EQ(images_->color_rgb.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
+  // straight ahead is the pillar (centre (2.5, 1.2), radius 0.3): from (-0.4, 0.3) along
+  // (cos 12, sin 12) the axis meets it after 3.0237 - sqrt(0.09 - 0.0772) = 2.911 m. Pixel (512, 512)
+  // is half a pixel off the axis, near the pillar's edge where range changes ~2.5 mm per mm.
+  EXPECT_EQ(images_->geom_id.at<int>(512, 512), mj_name2id(model_, mjOBJ_GEOM, "pillar"));
+  EXPECT_NEAR(images_->range_m.at<float>(512, 512), 2.911, 0.03);
+}
+
+TEST_F(FisheyeRendererTest, PinholeSeesWhatTheFisheyeCentreSees) {
+  const cv::Mat pinhole = renderer_->RenderPinhole(*data_, testing::TestCameraPose(), 90.0, 1024, 1024);
+  ASSERT_EQ(pinhole.rows, 1024);
+  // both look along +Cz: the centre pixels show the same wall colour
+  const cv::Vec3b a = pinhole.at<cv::Vec3b>(512, 512);
+  const cv::Vec3b b = images_->color_rgb.at<cv::Vec3b>(512, 512);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 6);
+  const fs::path out = fs::path(TGRSIM_RENDER_OUTPUT_DIR);
+  fs::create_directories(out);
+  cv::Mat bgr;
+  cv::cvtColor(pinhole, bgr, cv::COLOR_RGB2BGR);
+  cv::imwrite((out / "pinhole_rgb.png").string(), bgr);
+}
+
+TEST_F(FisheyeRendererTest, WritesImagesToLookAt) {
+  const fs::path out = fs::path(TGRSIM_RENDER_OUTPUT_DIR);
+  fs::create_directories(out);
+  cv::Mat bgr;
+  cv::cvtColor(images_->color_rgb, bgr, cv::COLOR_RGB2BGR);
+  ASSERT_TRUE(cv::imwrite((out / "fisheye_rgb.png").string(), bgr));
+  // range: 0..8 m as a colour map, black where nothing
+  cv::Mat range_8u;
+  images_->range_m.convertTo(range_8u, CV_8UC1, 255.0 / 8.0);
+  cv::Mat range_color;
+  cv::applyColorMap(range_8u, range_color, cv::COLORMAP_TURBO);
+  range_color.setTo(cv::Scalar::all(0), images_->range_m == 0.0f);
+  ASSERT_TRUE(cv::imwrite((out / "fisheye_range.png").string(), range_color));
+  // instances: one colour per geom
+  cv::Mat instance(images_->geom_id.size(), CV_8UC3, cv::Scalar::all(0));
+  for (int v = 0; v < instance.rows; ++v) {
+    for (int u = 0; u < instance.cols; ++u) {
+      const int id = images_->geom_id.at<int>(v, u);
+      if (id < 0) continue;
+      const unsigned h = static_cast<unsigned>(id + 1) * 2654435761u;
+      instance.at<cv::Vec3b>(v, u) = cv::Vec3b(h & 255, (h >> 8) & 255, (h >> 16) & 255);
+    }
+  }
+  ASSERT_TRUE(cv::imwrite((out / "fisheye_instance.png").string(), instance));
+  EXPECT_TRUE(fs::exists(out / "fisheye_rgb.png"));
+}
+
+}  // namespace
+}  // namespace tgrsim::sim
