@@ -2,3 +2,8 @@
 add_executable(evaluate_bench metrics/evaluate_bench.cc)
 target_include_directories(evaluate_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(evaluate_bench PRIVATE tgrsim::metrics tgrsim::dataset benchmark::benchmark tgrsim::options)
+
+add_executable(render_bench sim/render_bench.cc)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_bench PRIVATE TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(render_bench PRIVATE tgrsim::sim benchmark::benchmark tgrsim::options)

@@ -97,6 +97,7 @@ ClearResult ComputeClear(const EvalSequence& sequence) {
     for (const int g : frame.gt_ids) ++gt_id_count[static_cast<size_t>(g)];
     matched_now.assign(num_gt_ids, kNone);
     int num_matches = 0;
+    double frame_iou_sum = 0.0;  // added to MOTP_sum per frame, as TrackEval does
     for (size_t k = 0; k < assignment.row_indices.size(); ++k) {
       const auto i = static_cast<size_t>(assignment.row_indices[k]);
       const auto j = static_cast<size_t>(assignment.col_indices[k]);
@@ -108,8 +109,9 @@ ClearResult ComputeClear(const EvalSequence& sequence) {
       prev_tracker_id[g] = p;
       matched_now[g] = p;
       ++num_matches;
-      r.motp_sum += frame.Similarity(i, j);
+      frame_iou_sum += frame.Similarity(i, j);
     }
+    r.motp_sum += frame_iou_sum;
     // a gt fragments when it becomes tracked after not being tracked in the last update
     for (size_t g = 0; g < num_gt_ids; ++g) {
       if (prev_timestep_tracker_id[g] == kNone && matched_now[g] != kNone) ++gt_frag_count[g];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "assignment/linear_assignment.h"
 #include "metrics/numpy_sum.h"
@@ -138,25 +139,37 @@ HotaMatching ComputeHotaMatching(const EvalSequence& sequence) {
 }
 
 void FillAssociation(std::span<const PairTpCounts> pairs, const HotaMatching& matching, HotaResult& result) {
-  result.ass_a.fill(0.0);
-  result.ass_re.fill(0.0);
-  result.ass_pr.fill(0.0);
-  for (const PairTpCounts& pair : pairs) {
-    const double gt_count = matching.gt_id_count[static_cast<size_t>(pair.gt_id)];
-    const double tracker_count = matching.tracker_id_count[static_cast<size_t>(pair.tracker_id)];
-    for (size_t a = 0; a < kNumAlphas; ++a) {
-      const auto matches = static_cast<double>(pair.tp[a]);
-      if (matches == 0.0) continue;
-      result.ass_a[a] += matches * (matches / std::max(1.0, gt_count + tracker_count - matches));
-      result.ass_re[a] += matches * (matches / std::max(1.0, gt_count));
-      result.ass_pr[a] += matches * (matches / std::max(1.0, tracker_count));
-    }
-  }
+  // TrackEval sums each (gt id x tracker id) matrix with numpy.sum: same tree here, over the
+  // non-zero entries in row-major order
+  const size_t num_tracker_ids = matching.tracker_id_count.size();
+  const size_t size = matching.gt_id_count.size() * num_tracker_ids;
+  std::vector<const PairTpCounts*> ordered;
+  ordered.reserve(pairs.size());
+  for (const PairTpCounts& pair : pairs) ordered.push_back(&pair);
+  std::sort(ordered.begin(), ordered.end(), [](const PairTpCounts* a, const PairTpCounts* b) {
+    return a->gt_id != b->gt_id ? a->gt_id < b->gt_id : a->tracker_id < b->tracker_id;
+  });
+  std::vector<SparseEntry> ass_a;
+  std::vector<SparseEntry> ass_re;
+  std::vector<SparseEntry> ass_pr;
   for (size_t a = 0; a < kNumAlphas; ++a) {
+    ass_a.clear();
+    ass_re.clear();
+    ass_pr.clear();
+    for (const PairTpCounts* pair : ordered) {
+      const auto matches = static_cast<double>(pair->tp[a]);
+      if (matches == 0.0) continue;
+      const double gt_count = matching.gt_id_count[static_cast<size_t>(pair->gt_id)];
+      const double tracker_count = matching.tracker_id_count[static_cast<size_t>(pair->tracker_id)];
+      const size_t index = static_cast<size_t>(pair->gt_id) * num_tracker_ids + static_cast<size_t>(pair->tracker_id);
+      ass_a.push_back({index, matches * (matches / std::max(1.0, gt_count + tracker_count - matches))});
+      ass_re.push_back({index, matches * (matches / std::max(1.0, gt_count))});
+      ass_pr.push_back({index, matches * (matches / std::max(1.0, tracker_count))});
+    }
     const double denominator = std::max(1.0, result.assoc_tp[a]);
-    result.ass_a[a] /= denominator;
-    result.ass_re[a] /= denominator;
-    result.ass_pr[a] /= denominator;
+    result.ass_a[a] = NumpyPairwiseSumSparse(ass_a, size) / denominator;
+    result.ass_re[a] = NumpyPairwiseSumSparse(ass_re, size) / denominator;
+    result.ass_pr[a] = NumpyPairwiseSumSparse(ass_pr, size) / denominator;
   }
 }
 
@@ -180,14 +193,22 @@ HotaResult ScoreHota(const HotaMatching& matching) {
   }
   HotaResult result;
   PairTable table(static_cast<int>(matching.gt_id_count.size()), static_cast<int>(matching.tracker_id_count.size()));
+  // TrackEval adds each frame's IoU sum (Python's sum) to LocA: the same order here
   AlphaArray loc_sum{};
+  AlphaArray frame_sum{};
+  int frame = -1;
   for (const MatchedPair& pair : matching.pairs) {
+    if (pair.frame_index != frame) {
+      for (size_t a = 0; a < kNumAlphas; ++a) loc_sum[a] += std::exchange(frame_sum[a], 0.0);
+      frame = pair.frame_index;
+    }
     table.AddUpTo(pair.gt_id, pair.tracker_id, pair.num_alphas);
     for (int a = 0; a < pair.num_alphas; ++a) {
       result.hota_tp[static_cast<size_t>(a)] += 1.0;
-      loc_sum[static_cast<size_t>(a)] += pair.similarity;
+      frame_sum[static_cast<size_t>(a)] += pair.similarity;
     }
   }
+  for (size_t a = 0; a < kNumAlphas; ++a) loc_sum[a] += frame_sum[a];
   for (size_t a = 0; a < kNumAlphas; ++a) {
     result.hota_fn[a] = matching.num_gt_dets - result.hota_tp[a];
     result.hota_fp[a] = matching.num_tracker_dets - result.hota_tp[a];

@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <numeric>
+
+#include "metrics/numpy_sum.h"
 
 namespace tgrsim::metrics {
 namespace {
 
+// numpy.mean over the alphas, summed in numpy's order.
 double Mean(const AlphaArray& values) {
-  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+  return NumpyPairwiseSum(values.data(), values.size()) / static_cast<double>(values.size());
 }
 
 std::vector<NamedValue> HotaFields(const HotaResult& r, const std::string& prefix) {

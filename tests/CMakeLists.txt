@@ -63,4 +63,5 @@ tgrsim_add_test(sim_render_test
   SOURCES sim/fisheye_renderer_test.cc
   LIBS tgrsim::sim opencv_imgcodecs opencv_imgproc
   LABEL render)
-target_compile_definitions(sim_render_test PRIVATE TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out")
+target_compile_definitions(sim_render_test PRIVATE
+  TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -42,7 +42,9 @@ void CheckFixture(const std::string& name, const std::string& benchmark, const s
         EXPECT_TRUE(actual.is_number_integer()) << field;
         EXPECT_EQ(actual.get<long long>(), static_cast<long long>(value.get<double>())) << sequence << " " << field;
       } else {
+        // the requirement is 1e-9; the sums follow numpy's order, so the figures agree to the last bits
         EXPECT_NEAR(actual.get<double>(), value.get<double>(), 1e-9) << sequence << " " << field;
+        EXPECT_DOUBLE_EQ(actual.get<double>(), value.get<double>()) << sequence << " " << field;
       }
       ++checked;
     }

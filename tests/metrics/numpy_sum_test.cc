@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,24 @@ TEST(NumpyPairwiseSumTest, EqualsNumpyBitForBit) {
     differs_from_loop += loop != expected;
   }
   EXPECT_GT(differs_from_loop, 0) << "the fixture should show where a plain loop differs";
+}
+
+TEST(NumpyPairwiseSumTest, SparseFormEqualsTheDenseSum) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const size_t n = 1 + static_cast<size_t>(unit(rng) * (trial < 150 ? 300 : 5000));
+    const double density = unit(rng);
+    std::vector<double> dense(n, 0.0);
+    std::vector<SparseEntry> sparse;
+    for (size_t i = 0; i < n; ++i) {
+      if (unit(rng) < density) {
+        dense[i] = unit(rng) * 100.0;
+        sparse.push_back({i, dense[i]});
+      }
+    }
+    EXPECT_EQ(NumpyPairwiseSumSparse(sparse, n), NumpyPairwiseSum(dense.data(), n)) << "n " << n;
+  }
 }
 
 TEST(NumpyPairwiseSumTest, HonoursStride) {

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 class FisheyeRendererTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    model_ = LoadModelFromXml(testing::kTestSceneXml, "render_test_room.xml").release();
+    model_ = LoadModelFromFile(testing::kTestRoomPath).release();
     data_ = MakeData(*model_).release();
     renderer_ = new FisheyeRenderer(*model_, camera_model::DefaultFisheye(1024, 1024, 180.0), RendererConfig{});
     images_ = new FisheyeImages(renderer_->Render(*data_, testing::TestCameraPose()));
