@@ -75,14 +75,15 @@ void RunEval(const EvalArguments& args) {
       throw InputError("eval: --seq-length must be at least 1, got " + std::to_string(*seq_length));
     }
     // MOTChallenge layout: <seq>/gt/gt.txt beside <seq>/seqinfo.ini
-    const std::filesystem::path seqinfo = std::filesystem::path(args.gt).parent_path().parent_path() / "seqinfo.ini";
+    const std::filesystem::path seqinfo =
+        std::filesystem::absolute(args.gt).parent_path().parent_path() / "seqinfo.ini";
     std::error_code error;
     if (!seq_length && std::filesystem::is_regular_file(seqinfo, error)) {
       seq_length = dataset::ReadSeqInfo(seqinfo).seq_length;
     }
     metrics::TrackerEvaluation evaluation;
     evaluation.tracker = std::filesystem::path(args.pred).stem().string();
-    evaluation.sequence_names = {std::filesystem::path(args.gt).parent_path().parent_path().filename().string()};
+    evaluation.sequence_names = {std::filesystem::absolute(args.gt).parent_path().parent_path().filename().string()};
     if (evaluation.sequence_names[0].empty()) evaluation.sequence_names[0] = "sequence";
     evaluation.sequences = {metrics::EvaluateFiles(args.gt, args.pred, seq_length, options)};
     evaluation.combined = metrics::CombineScores(evaluation.sequences, options.metrics);

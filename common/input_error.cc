@@ -1,5 +1,8 @@
 #include "common/input_error.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -41,7 +44,10 @@ std::string ReadTextFile(const std::filesystem::path& path) {
 }
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view text) {
-  const std::filesystem::path temporary = path.string() + ".tmp-tgrsim";
+  // a name of this process and call, so concurrent writers of one path never share a temporary
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path temporary =
+      path.string() + ".tmp-tgrsim-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
   {
     std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
     if (!stream) {

@@ -14,7 +14,7 @@ namespace {
 
 constexpr int kGroundTruthMinColumns = 8;  // TrackEval: GT rows need the class column
 constexpr int kTrackerMinColumns = 6;      // frame, id and the box
-constexpr int kMaxColumns = 16;            // MOTChallenge files have at most 10; the rest is ignored
+constexpr int kMaxColumns = 64;            // MOTChallenge rows have 9 or 10 columns
 constexpr double kIntLimit = 2147483647.0;
 
 // Splits one line into fields separated by commas and/or spaces ("1,2,3", "1, 2, 3" and "1 2 3"
@@ -89,12 +89,30 @@ int ScanFields(std::string_view line, std::string_view* fields, double* values, 
   return count;
 }
 
+// Quotes a field for a message: at most 40 characters, bytes that are not printable as \xNN.
 std::string Quoted(std::string_view field) {
+  constexpr size_t kMaxShown = 40;
+  static constexpr char kHex[] = "0123456789abcdef";
   std::string text = "'";
-  text += field.substr(0, 40);
-  if (field.size() > 40) text += "...";
+  for (size_t k = 0; k < std::min(field.size(), kMaxShown); ++k) {
+    const auto c = static_cast<unsigned char>(field[k]);
+    if (c >= 0x20 && c < 0x7f) {
+      text += static_cast<char>(c);
+    } else {
+      text += "\\x";
+      text += kHex[c >> 4];
+      text += kHex[c & 15];
+    }
+  }
+  if (field.size() > kMaxShown) text += "...";
   text += "'";
   return text;
+}
+
+// A field for a message without the quotes (escaped as Quoted escapes it).
+std::string Unquoted(std::string_view field) {
+  const std::string quoted = Quoted(field);
+  return quoted.substr(1, quoted.size() - 2);
 }
 
 const char* ColumnName(int column, MotFileKind kind) {
@@ -142,7 +160,10 @@ class LineParser {
   }
 
   int Integral(double value, std::string_view field, int column, int line) const {
-    if (value != std::floor(value) || std::fabs(value) > kIntLimit) {
+    if (std::fabs(value) > kIntLimit) {
+      Fail(line, ColumnLabel(column, kind_) + " value " + Quoted(field) + " is out of range");
+    }
+    if (value != std::floor(value)) {
       Fail(line, ColumnLabel(column, kind_) + " value " + Quoted(field) + " is not an integer");
     }
     return static_cast<int>(value);
@@ -161,32 +182,48 @@ class LineParser {
   MotFileKind kind_;
 };
 
-void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser, MotFileKind kind) {
-  auto counted = [&](const MotRow& row) { return kind != MotFileKind::kGroundTruth || row.zero_marked != 0; };
-  int max_frame = 0;
-  for (const MotRow& row : rows) max_frame = std::max(max_frame, row.frame_index);
-  // bucket row indices by frame (counting sort, stable), then look for an id twice in a bucket
-  std::vector<int> begin(static_cast<size_t>(max_frame) + 2, 0);
-  for (const MotRow& row : rows) {
-    if (counted(row)) ++begin[static_cast<size_t>(row.frame_index) + 1];
+// Rejects an id given twice in one frame, among all rows (TrackEval checks the raw rows, before
+// dropping gt rows whose consider flag is 0). Linear for files sorted by frame, as they usually are.
+void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser) {
+  std::vector<size_t> order(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) order[i] = i;
+  const bool sorted = std::is_sorted(rows.begin(), rows.end(), [](const MotRow& a, const MotRow& b) {
+    return a.frame_index < b.frame_index;
+  });
+  if (!sorted) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return rows[a].frame_index < rows[b].frame_index; });
   }
-  for (size_t f = 1; f < begin.size(); ++f) begin[f] += begin[f - 1];
-  std::vector<int> order(static_cast<size_t>(begin.back()));
-  std::vector<int> fill(begin.begin(), begin.end() - 1);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    if (counted(rows[i])) order[static_cast<size_t>(fill[static_cast<size_t>(rows[i].frame_index)]++)] = static_cast<int>(i);
-  }
-  auto row_at = [&](int k) -> const MotRow& { return rows[static_cast<size_t>(order[static_cast<size_t>(k)])]; };
-  for (size_t f = 1; f + 1 < begin.size(); ++f) {
-    for (int k = begin[f]; k < begin[f + 1]; ++k) {
-      for (int earlier = begin[f]; earlier < k; ++earlier) {
-        if (row_at(earlier).id == row_at(k).id) {
-          parser.Fail(row_at(k).line, "id " + std::to_string(row_at(k).id) + " appears twice in frame " +
-                                          std::to_string(row_at(k).frame_index) + " (also on line " +
-                                          std::to_string(row_at(earlier).line) + ")");
-        }
+  std::vector<size_t> frame_rows;
+  for (size_t begin = 0; begin < order.size();) {
+    size_t end = begin + 1;
+    while (end < order.size() && rows[order[end]].frame_index == rows[order[begin]].frame_index) ++end;
+    // one frame: sort its rows by id (then by line), so a repeated id sits next to its first use
+    frame_rows.assign(order.begin() + static_cast<std::ptrdiff_t>(begin), order.begin() + static_cast<std::ptrdiff_t>(end));
+    std::sort(frame_rows.begin(), frame_rows.end(), [&](size_t a, size_t b) {
+      return rows[a].id != rows[b].id ? rows[a].id < rows[b].id : a < b;
+    });
+    // report the repeat that comes first in the file, with the first row of its id
+    const MotRow* repeated = nullptr;
+    const MotRow* first = nullptr;
+    size_t run_start = 0;
+    for (size_t k = 1; k < frame_rows.size(); ++k) {
+      const MotRow& current = rows[frame_rows[k]];
+      if (current.id != rows[frame_rows[k - 1]].id) {
+        run_start = k;
+        continue;
+      }
+      if (repeated == nullptr || current.line < repeated->line) {
+        repeated = &current;
+        first = &rows[frame_rows[run_start]];
       }
     }
+    if (repeated != nullptr) {
+      parser.Fail(repeated->line, "id " + std::to_string(repeated->id) + " appears twice in frame " +
+                                      std::to_string(repeated->frame_index) + " (also on line " +
+                                      std::to_string(first->line) + ")");
+    }
+    begin = end;
   }
 }
 
@@ -197,7 +234,9 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
   const LineParser parser(file_label, kind);
   const int min_columns = kind == MotFileKind::kGroundTruth ? kGroundTruthMinColumns : kTrackerMinColumns;
   std::vector<MotRow> rows;
-  rows.reserve(static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  // a row has at least 12 characters ("1,1,1,1,1,1\n"): never reserve more than the text can hold
+  const auto newlines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+  rows.reserve(std::min(newlines, text.size() / 12) + 1);
 
   std::string_view fields[kMaxColumns];
   double values[kMaxColumns];
@@ -218,6 +257,10 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     if (count < 0) {
       parser.Fail(line_number, ColumnLabel(missing_field - 1, kind) + " is missing (empty field)");
     }
+    if (count > kMaxColumns) {
+      parser.Fail(line_number, "has " + std::to_string(count) + " columns; MOTChallenge rows have at most " +
+                                   std::to_string(kMaxColumns));
+    }
     if (count < min_columns) {
       parser.Fail(line_number, "has " + std::to_string(count) + " columns, expected at least " +
                                    std::to_string(min_columns) +
@@ -237,11 +280,13 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     row.y = values[3];
     row.width = values[4];
     row.height = values[5];
-    if (row.width < 0.0) {
-      parser.Fail(line_number, "width " + std::string(fields[4]) + " is negative");
-    }
-    if (row.height < 0.0) {
-      parser.Fail(line_number, "height " + std::string(fields[5]) + " is negative");
+    if (row.width < 0.0) parser.Fail(line_number, "width " + Unquoted(fields[4]) + " is negative");
+    if (row.height < 0.0) parser.Fail(line_number, "height " + Unquoted(fields[5]) + " is negative");
+    // the IoU needs x + w, y + h and w * h: all must stay finite
+    if (!std::isfinite(row.x + row.width) || !std::isfinite(row.y + row.height) ||
+        !std::isfinite(row.width * row.height)) {
+      parser.Fail(line_number, "box " + Unquoted(fields[2]) + "," + Unquoted(fields[3]) + "," + Unquoted(fields[4]) +
+                                   "," + Unquoted(fields[5]) + " is too large (its corners or area overflow)");
     }
     if (row.frame_index < 1 || row.frame_index > seq_length) {
       parser.Fail(line_number, "frame " + std::to_string(row.frame_index) + " is outside 1.." +
@@ -258,7 +303,7 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     }
     rows.push_back(row);
   }
-  CheckUniqueIds(rows, parser, kind);
+  CheckUniqueIds(rows, parser);
   return rows;
 }
 

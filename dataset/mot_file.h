@@ -30,8 +30,8 @@ struct MotRow {
 // Parses the text of a MOTChallenge file; rows keep file order. Comma- or space-separated.
 // Throws InputError naming file_label, line and value for a missing or non-numeric field, too few
 // columns, NaN or infinite values, a non-integral frame or id, negative width or height, a frame
-// outside 1..seq_length, or an id twice in one frame (for ground truth: among rows with a non-zero
-// consider flag, the rows TrackEval keeps).
+// outside 1..seq_length, a box whose corners or area overflow, more than 64 columns, or an id twice
+// in one frame (among all rows, ground truth with a consider flag of 0 included, as TrackEval checks).
 std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_label, MotFileKind kind,
                                  int seq_length);
 

@@ -69,7 +69,7 @@ ClearResult ComputeClear(const EvalSequence& sequence) {
 
   LinearAssignmentSolver solver;
   std::vector<double> score;
-  for (int t = 0; t < sequence.num_frames; ++t) {
+  for (int t = 0; t < sequence.NumStoredFrames(); ++t) {
     const FrameView frame = sequence.Frame(t);
     const size_t num_gt = frame.gt_ids.size();
     const size_t num_tracker = frame.tracker_ids.size();

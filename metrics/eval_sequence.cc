@@ -23,9 +23,10 @@ constexpr int kMaxValidClass = 13;
 constexpr int kDistractorClasses[] = {2, 7, 8, 12};  // person_on_vehicle, static_person, distractor, reflection
 constexpr double kPreprocIouThreshold = 0.5;       // TrackEval: tracker boxes matched at IoU >= 0.5
 
-// Rows grouped by frame, file order kept inside a frame: frame t holds rows[begin[t]..begin[t+1]).
+// Rows grouped by stored frame (the frames that hold a gt or tracker row), file order kept inside a
+// frame: stored frame t holds rows[begin[t]..begin[t+1]).
 struct FrameBuckets {
-  std::vector<size_t> begin;           // size seq_length + 1
+  std::vector<size_t> begin;  // size num stored frames + 1
   std::vector<const MotRow*> rows;
 
   std::span<const MotRow* const> Frame(int t) const {
@@ -34,14 +35,32 @@ struct FrameBuckets {
   }
 };
 
-FrameBuckets BucketByFrame(std::span<const MotRow> rows, int seq_length) {
+// Returns the sorted distinct frame numbers of both files.
+std::vector<int> StoredFrames(std::span<const MotRow> gt, std::span<const MotRow> tracker) {
+  std::vector<int> frames;
+  frames.reserve(gt.size() + tracker.size());
+  for (const MotRow& row : gt) frames.push_back(row.frame_index);
+  for (const MotRow& row : tracker) frames.push_back(row.frame_index);
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  return frames;
+}
+
+FrameBuckets BucketByFrame(std::span<const MotRow> rows, const std::vector<int>& frames) {
+  auto stored = [&](const MotRow& row) {
+    return static_cast<size_t>(std::lower_bound(frames.begin(), frames.end(), row.frame_index) - frames.begin());
+  };
   FrameBuckets buckets;
-  buckets.begin.assign(static_cast<size_t>(seq_length) + 1, 0);
-  for (const MotRow& row : rows) ++buckets.begin[static_cast<size_t>(row.frame_index)];
+  buckets.begin.assign(frames.size() + 1, 0);
+  std::vector<size_t> slot(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    slot[i] = stored(rows[i]);
+    ++buckets.begin[slot[i] + 1];
+  }
   for (size_t k = 1; k < buckets.begin.size(); ++k) buckets.begin[k] += buckets.begin[k - 1];
   buckets.rows.resize(rows.size());
   std::vector<size_t> fill(buckets.begin.begin(), buckets.begin.end() - 1);
-  for (const MotRow& row : rows) buckets.rows[fill[static_cast<size_t>(row.frame_index - 1)]++] = &row;
+  for (size_t i = 0; i < rows.size(); ++i) buckets.rows[fill[slot[i]]++] = &rows[i];
   return buckets;
 }
 
@@ -87,19 +106,12 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   }
   const bool class_preproc = preproc.enabled && preproc.benchmark != "MOT15";
   const bool mot20 = preproc.benchmark == "MOT20";
-  if (class_preproc) {
-    for (const MotRow& row : gt) {
-      if (row.class_id < kMinValidClass || row.class_id > kMaxValidClass) {
-        throw InputError(LocatedMessage(
-            gt_label, row.line,
-            "class " + std::to_string(row.class_id) +
-                " is not a MOTChallenge class (1..13); fix the gt or evaluate without --preproc"));
-      }
-    }
-  }
-
-  const FrameBuckets gt_frames = BucketByFrame(gt, seq_length);
-  const FrameBuckets tracker_frames = BucketByFrame(tracker, seq_length);
+  EvalSequence sequence;
+  sequence.num_frames = seq_length;
+  sequence.frame_numbers = StoredFrames(gt, tracker);
+  const int num_stored = sequence.NumStoredFrames();
+  const FrameBuckets gt_frames = BucketByFrame(gt, sequence.frame_numbers);
+  const FrameBuckets tracker_frames = BucketByFrame(tracker, sequence.frame_numbers);
   auto keep_gt = [&](const MotRow& row) {
     return row.zero_marked != 0 && (!class_preproc || row.class_id == kPedestrianClass);
   };
@@ -110,10 +122,19 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   if (class_preproc) {
     LinearAssignmentSolver solver;
     std::vector<double> scores;
-    for (int t = 0; t < seq_length; ++t) {
+    for (int t = 0; t < num_stored; ++t) {
       const auto frame_gt = gt_frames.Frame(t);
       const auto frame_tracker = tracker_frames.Frame(t);
       if (frame_gt.empty() || frame_tracker.empty()) continue;
+      // TrackEval checks gt classes only in frames it preprocesses: those with both kinds of box
+      for (const MotRow* row : frame_gt) {
+        if (row->class_id < kMinValidClass || row->class_id > kMaxValidClass) {
+          throw InputError(LocatedMessage(
+              gt_label, row->line,
+              "class " + std::to_string(row->class_id) +
+                  " is not a MOTChallenge class (1..13); fix the gt or evaluate without --preproc"));
+        }
+      }
       ComputeBoxIou(frame_gt, frame_tracker, scores);
       for (double& score : scores) {
         if (score < kPreprocIouThreshold - std::numeric_limits<double>::epsilon()) score = 0.0;
@@ -131,8 +152,6 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
     }
   }
 
-  EvalSequence sequence;
-  sequence.num_frames = seq_length;
   std::vector<int> gt_id_list;
   std::vector<int> tracker_id_list;
   for (const MotRow& row : gt) {
@@ -148,14 +167,14 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   sequence.num_gt_ids = static_cast<int>(sequence.gt_original_ids.size());
   sequence.num_tracker_ids = static_cast<int>(sequence.tracker_original_ids.size());
 
-  sequence.gt_begin.assign(static_cast<size_t>(seq_length) + 1, 0);
-  sequence.tracker_begin.assign(static_cast<size_t>(seq_length) + 1, 0);
-  sequence.similarity_begin.assign(static_cast<size_t>(seq_length) + 1, 0);
+  sequence.gt_begin.assign(static_cast<size_t>(num_stored) + 1, 0);
+  sequence.tracker_begin.assign(static_cast<size_t>(num_stored) + 1, 0);
+  sequence.similarity_begin.assign(static_cast<size_t>(num_stored) + 1, 0);
   sequence.gt_ids.reserve(num_gt_dets);
   sequence.tracker_ids.reserve(num_tracker_dets);
   std::vector<const MotRow*> kept_gt;
   std::vector<const MotRow*> kept_tracker;
-  for (int t = 0; t < seq_length; ++t) {
+  for (int t = 0; t < num_stored; ++t) {
     const auto frame = static_cast<size_t>(t);
     kept_gt.clear();
     kept_tracker.clear();
@@ -174,7 +193,7 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
     sequence.similarity_begin[frame + 1] = sequence.similarity_begin[frame] + kept_gt.size() * kept_tracker.size();
   }
   sequence.similarity.resize(sequence.similarity_begin.back());
-  for (int t = 0; t < seq_length; ++t) {
+  for (int t = 0; t < num_stored; ++t) {
     // recomputing the kept boxes is cheaper than storing them
     kept_gt.clear();
     kept_tracker.clear();

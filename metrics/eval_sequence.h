@@ -27,21 +27,26 @@ struct FrameView {
 };
 
 // A sequence as TrackEval's metrics see it: per frame the kept gt and tracker boxes with ids
-// relabelled contiguously (sorted by original id) and their IoU matrix.
+// relabelled contiguously (sorted by original id) and their IoU matrix. Only frames with a box
+// are stored ("stored frames", in frame order): a frame with neither changes no metric, and a
+// sequence's length then costs nothing.
 struct EvalSequence {
-  int num_frames{0};
+  int num_frames{0};  // seqLength (CLEAR's CLR_Frames)
   int num_gt_ids{0};
   int num_tracker_ids{0};
-  std::vector<int> gt_begin;       // size num_frames + 1; frame t holds gt boxes [gt_begin[t], gt_begin[t+1])
-  std::vector<int> tracker_begin;  // size num_frames + 1
+  std::vector<int> frame_numbers;  // per stored frame, its 1-based frame number
+  std::vector<int> gt_begin;       // size stored + 1; stored frame t holds gt boxes [gt_begin[t], gt_begin[t+1])
+  std::vector<int> tracker_begin;  // size stored + 1
   std::vector<int> gt_ids;         // per kept gt box, its contiguous id
   std::vector<int> tracker_ids;    // per kept tracker box, its contiguous id
-  std::vector<size_t> similarity_begin;  // size num_frames + 1
-  std::vector<double> similarity;  // per frame, row-major gt x tracker IoU
+  std::vector<size_t> similarity_begin;  // size stored + 1
+  std::vector<double> similarity;  // per stored frame, row-major gt x tracker IoU
   std::vector<int> gt_original_ids;       // contiguous gt id -> id in the file
   std::vector<int> tracker_original_ids;  // contiguous tracker id -> id in the file
 
-  // Returns the boxes and IoU of frame t (0-based).
+  // Returns the number of stored frames.
+  int NumStoredFrames() const { return static_cast<int>(frame_numbers.size()); }
+  // Returns the boxes and IoU of stored frame t (0-based, in frame order).
   FrameView Frame(int t) const;
   // Returns the number of kept gt boxes.
   int NumGtDets() const { return static_cast<int>(gt_ids.size()); }

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cctype>
 #include <exception>
+#include <limits>
+#include <system_error>
 #include <thread>
 
 #include "common/input_error.h"
@@ -13,8 +15,9 @@
 namespace tgrsim::metrics {
 namespace {
 
-// Longest sequence accepted when its length is inferred from the files (about 4 days at 30 fps).
-constexpr int kMaxInferredLength = 10'000'000;
+// Sequence length used to read files whose length is inferred: any frame an int can hold (only
+// frames with boxes are stored, so the length costs nothing).
+constexpr int kMaxInferredLength = std::numeric_limits<int>::max();
 
 std::string Upper(std::string_view text) {
   std::string upper(text);
@@ -143,10 +146,17 @@ std::vector<TrackerEvaluation> EvaluatePlan(const dataset::EvalPlan& plan, const
   size_t num_threads = options.num_threads > 0 ? static_cast<size_t>(options.num_threads)
                                                : std::max(1u, std::thread::hardware_concurrency());
   num_threads = std::min(num_threads, std::max<size_t>(1, num_tasks));
-  std::vector<std::thread> threads;
-  for (size_t k = 1; k < num_threads; ++k) threads.emplace_back(worker);
-  worker();
-  for (std::thread& thread : threads) thread.join();
+  {
+    std::vector<std::jthread> threads;  // joined when this block ends
+    for (size_t k = 1; k < num_threads; ++k) {
+      try {
+        threads.emplace_back(worker);
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: the ones running (and this one) share the work
+      }
+    }
+    worker();
+  }
   // report the first failure in a fixed order, whatever the threads' timing
   for (const std::exception_ptr& error : errors) {
     if (error) std::rethrow_exception(error);

@@ -81,7 +81,7 @@ HotaMatching ComputeHotaMatching(const EvalSequence& sequence) {
   std::vector<double> potential(static_cast<size_t>(sequence.num_gt_ids) * num_tracker_ids, 0.0);
   std::vector<double> row_sum;
   std::vector<double> col_sum;
-  for (int t = 0; t < sequence.num_frames; ++t) {
+  for (int t = 0; t < sequence.NumStoredFrames(); ++t) {
     const FrameView frame = sequence.Frame(t);
     const size_t num_gt = frame.gt_ids.size();
     const size_t num_tracker = frame.tracker_ids.size();
@@ -113,7 +113,7 @@ HotaMatching ComputeHotaMatching(const EvalSequence& sequence) {
 
   LinearAssignmentSolver solver;
   std::vector<double> cost;
-  for (int t = 0; t < sequence.num_frames; ++t) {
+  for (int t = 0; t < sequence.NumStoredFrames(); ++t) {
     const FrameView frame = sequence.Frame(t);
     const size_t num_gt = frame.gt_ids.size();
     const size_t num_tracker = frame.tracker_ids.size();

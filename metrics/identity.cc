@@ -35,7 +35,7 @@ IdentityResult ComputeIdentity(const EvalSequence& sequence) {
   }
   const auto num_tracker_ids = static_cast<size_t>(sequence.num_tracker_ids);
   std::vector<double> potential(static_cast<size_t>(sequence.num_gt_ids) * num_tracker_ids, 0.0);
-  for (int t = 0; t < sequence.num_frames; ++t) {
+  for (int t = 0; t < sequence.NumStoredFrames(); ++t) {
     const FrameView frame = sequence.Frame(t);
     for (size_t i = 0; i < frame.gt_ids.size(); ++i) {
       for (size_t j = 0; j < frame.tracker_ids.size(); ++j) {

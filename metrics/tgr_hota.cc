@@ -38,7 +38,7 @@ HotaResult ScoreTgrHota(const EvalSequence& sequence, const HotaMatching& matchi
   std::vector<int> tracker_bound(static_cast<size_t>(sequence.num_tracker_ids), kUnbound);
   PairTable table(sequence.num_gt_ids, sequence.num_tracker_ids);
   LinearAssignmentSolver solver;
-  for (int t = 0; t < sequence.num_frames; ++t) {
+  for (int t = 0; t < sequence.NumStoredFrames(); ++t) {
     const FrameView frame = sequence.Frame(t);
     if (frame.gt_ids.empty() || frame.tracker_ids.empty()) continue;
     const Assignment& assignment = solver.SolveMaximize(frame.similarity, static_cast<int>(frame.gt_ids.size()),

@@ -77,7 +77,9 @@ class EvalCommandTest : public ::testing::Test {
     EXPECT_EQ(result.exit_code, 2) << result.err;
     EXPECT_THAT(result.err, MatchesRegex("tgrsim: " + message_regex + "\n"));
     EXPECT_FALSE(fs::exists(Json())) << "a report was written despite bad input";
-    EXPECT_FALSE(fs::exists(Json().string() + ".tmp-tgrsim"));
+    for (const auto& entry : fs::directory_iterator(root_)) {
+      EXPECT_EQ(entry.path().string().find(".tmp-tgrsim"), std::string::npos) << entry.path();
+    }
   }
 
   fs::path root_;
@@ -183,6 +185,18 @@ TEST_F(EvalCommandTest, UnwritableJsonIsBadInput) {
                                (root_ / "no" / "such" / "dir.json").string());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, MatchesRegex("tgrsim: .*dir\\.json: cannot be written.*\n"));
+}
+
+TEST_F(EvalCommandTest, HugeSequenceLengthCostsNothing) {
+  // only frames with boxes are stored: a two-row sequence declared 2e9 frames long scores at once
+  std::ofstream(root_ / "gt.txt") << "1,1,0,0,10,10,1,1,1\n2000000000,1,0,0,10,10,1,1,1\n";
+  std::ofstream(root_ / "pred.txt") << "1,7,0,0,10,10,1,-1,-1,-1\n2000000000,7,0,0,10,10,1,-1,-1,-1\n";
+  const RunResult result = Run("eval --gt " + (root_ / "gt.txt").string() + " --pred " + (root_ / "pred.txt").string() +
+                               " --seq-length 2000000000 --json " + Json().string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(Slurp(Json()));
+  EXPECT_EQ(json.at("pred").at("COMBINED").at("CLR_Frames").get<long long>(), 2000000000LL);
+  EXPECT_DOUBLE_EQ(json.at("pred").at("COMBINED").at("HOTA").get<double>(), 1.0);
 }
 
 TEST_F(EvalCommandTest, UsageErrorsExitWithTwo) {

@@ -114,11 +114,44 @@ TEST(ParseMotTextTest, IdTwiceInOneFrameNamesBothLines) {
               MatchesRegex("seq/gt\\.txt:3: id 4 appears twice in frame 1 \\(also on line 1\\)"));
 }
 
-TEST(ParseMotTextTest, GroundTruthDuplicateAmongIgnoredRowsIsAllowed) {
-  // TrackEval checks unique ids after dropping rows whose consider flag is 0
-  EXPECT_EQ(ParseError("1,4,1,1,1,1,1,1\n1,4,1,1,1,1,0,1\n", MotFileKind::kGroundTruth), "");
-  EXPECT_THAT(ParseError("1,4,1,1,1,1,1,1\n1,4,1,1,1,1,1,1\n", MotFileKind::kGroundTruth),
+TEST(ParseMotTextTest, GroundTruthDuplicateAmongIgnoredRowsIsRejectedToo) {
+  // TrackEval checks unique ids on the raw rows, before dropping those whose consider flag is 0
+  EXPECT_THAT(ParseError("1,4,1,1,1,1,1,1\n1,4,1,1,1,1,0,1\n", MotFileKind::kGroundTruth),
               MatchesRegex("seq/gt\\.txt:2: id 4 appears twice in frame 1 \\(also on line 1\\)"));
+}
+
+TEST(ParseMotTextTest, DuplicateInAnUnsortedFileNamesTheFirstRepeat) {
+  EXPECT_THAT(ParseError("3,1,1,1,1,1\n1,2,1,1,1,1\n3,7,1,1,1,1\n1,2,5,5,1,1\n3,1,2,2,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:4: id 2 appears twice in frame 1 \\(also on line 2\\)"));
+}
+
+TEST(ParseMotTextTest, OverflowingBoxIsRejected) {
+  EXPECT_THAT(ParseError("1,1,1e308,10,1e308,20\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: box 1e308,10,1e308,20 is too large.*"));
+  EXPECT_THAT(ParseError("1,1,0,0,1e200,1e200\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: box 0,0,1e200,1e200 is too large.*"));
+}
+
+TEST(ParseMotTextTest, EveryColumnIsCheckedAndRowsAreBounded) {
+  std::string row = "1,1,1,1,1,1";
+  for (int k = 0; k < 11; ++k) row += ",0";
+  EXPECT_EQ(ParseError(row + "\n", MotFileKind::kTracker), "");
+  EXPECT_THAT(ParseError(row + ",x\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 18 value 'x' is not a number"));
+  std::string wide = "1,1,1,1,1,1";
+  for (int k = 0; k < 70; ++k) wide += ",0";
+  EXPECT_THAT(ParseError(wide + "\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: has 76 columns; MOTChallenge rows have at most 64"));
+}
+
+TEST(ParseMotTextTest, UnprintableBytesAreEscapedInMessages) {
+  const std::string text("1,1,1\0x,1,1,1\n", 14);
+  EXPECT_THAT(ParseError(text, MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:1: column 3 \\(x\\) value '1\\\\x00x' is not a number"));
+}
+
+TEST(ParseMotTextTest, OnlyNewlinesGiveNoRows) {
+  EXPECT_EQ(ParseError(std::string(100000, '\n'), MotFileKind::kTracker), "");
 }
 
 TEST(FormatMotTextTest, RoundTripsThroughTheParser) {

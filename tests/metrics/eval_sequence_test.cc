@@ -18,6 +18,7 @@ TEST(PrepareSequenceTest, RelabelsIdsBySortedValueAndKeepsFileOrderInFrames) {
   const std::vector<dataset::MotRow> tracker = {Box(2, 9, 20, 0, 10, 10), Box(2, 3, 0, 0, 10, 10)};
   const EvalSequence s = testing::Prepare(gt, tracker, 3);
   EXPECT_EQ(s.num_frames, 3);
+  EXPECT_THAT(s.frame_numbers, ElementsAre(1, 2));  // frame 3 holds no box: not stored
   EXPECT_EQ(s.num_gt_ids, 2);
   EXPECT_EQ(s.num_tracker_ids, 2);
   EXPECT_THAT(s.gt_original_ids, ElementsAre(7, 50));
@@ -28,7 +29,7 @@ TEST(PrepareSequenceTest, RelabelsIdsBySortedValueAndKeepsFileOrderInFrames) {
   EXPECT_THAT(std::vector<int>(frame2.tracker_ids.begin(), frame2.tracker_ids.end()), ElementsAre(1, 0));
   EXPECT_DOUBLE_EQ(frame2.Similarity(0, 1), 1.0);  // gt 50 at (0,0) vs tracker 3 at (0,0)
   EXPECT_DOUBLE_EQ(frame2.Similarity(1, 0), 1.0);  // gt 7 at (20,0) vs tracker 9 at (20,0)
-  EXPECT_TRUE(s.Frame(2).gt_ids.empty());
+  EXPECT_EQ(s.NumStoredFrames(), 2);
 }
 
 TEST(PrepareSequenceTest, DropsGroundTruthWithZeroConsiderFlag) {
@@ -68,11 +69,19 @@ TEST(PrepareSequenceTest, TrackerClassOtherThanPedestrianIsRejected) {
 }
 
 TEST(PrepareSequenceTest, UnknownGtClassWithPreprocessingIsRejected) {
-  std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10)};
+  std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(2, 1, 0, 0, 10, 10)};
   gt[0].class_id = -1;
   gt[0].line = 4;
-  EXPECT_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT17"}, "gt.txt", "t"), InputError);
-  EXPECT_NO_THROW(PrepareSequence(gt, {}, 1, PreprocConfig{true, "MOT15"}, "gt.txt", "t"));
+  const std::vector<dataset::MotRow> tracker = {Box(1, 5, 0, 0, 10, 10)};
+  try {
+    PrepareSequence(gt, tracker, 2, PreprocConfig{true, "MOT17"}, "gt.txt", "t");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), MatchesRegex("gt\\.txt:4: class -1 is not a MOTChallenge class.*"));
+  }
+  EXPECT_NO_THROW(PrepareSequence(gt, tracker, 2, PreprocConfig{true, "MOT15"}, "gt.txt", "t"));
+  // as TrackEval: a frame without tracker boxes is not preprocessed, so its classes are not checked
+  EXPECT_NO_THROW(PrepareSequence(gt, {}, 2, PreprocConfig{true, "MOT17"}, "gt.txt", "t"));
 }
 
 }  // namespace

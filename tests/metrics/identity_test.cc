@@ -65,7 +65,7 @@ std::pair<double, double> TrackEvalConstruction(const EvalSequence& s) {
   std::vector<double> gt_count(static_cast<size_t>(g), 0.0);
   std::vector<double> tracker_count(static_cast<size_t>(t), 0.0);
   std::vector<double> potential(static_cast<size_t>(g * t), 0.0);
-  for (int f = 0; f < s.num_frames; ++f) {
+  for (int f = 0; f < s.NumStoredFrames(); ++f) {
     const FrameView frame = s.Frame(f);
     for (const int id : frame.gt_ids) gt_count[static_cast<size_t>(id)] += 1;
     for (const int id : frame.tracker_ids) tracker_count[static_cast<size_t>(id)] += 1;
