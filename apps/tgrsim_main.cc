@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/eval_command.h"
+#include "apps/render_command.h"
 #include "common/input_error.h"
+#include "sim/mujoco_guard.h"
 
 namespace {
 constexpr int kExitBadInput = 2;     // bad input: a file, a flag
@@ -16,6 +18,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tgrsim: synthetic tour-guide-robot tracking scenarios, tracker and evaluator"};
   app.require_subcommand(1);
   tgrsim::apps::AddEvalCommand(app);
+  tgrsim::apps::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
@@ -26,6 +29,9 @@ int main(int argc, char** argv) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;
   } catch (const tgrsim::InputError& error) {
+    std::cerr << "tgrsim: " << error.what() << "\n";
+    return kExitBadInput;
+  } catch (const tgrsim::sim::MujocoError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& error) {

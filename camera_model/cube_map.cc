@@ -1,6 +1,7 @@
 #include "camera_model/cube_map.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "common/input_error.h"
@@ -8,7 +9,6 @@
 namespace tgrsim::camera_model {
 namespace {
 
-constexpr double kMaxCubeFovDeg = 270.0;     // beyond, the back face would be needed past its edges
 constexpr double kHalfFacesMaxFovDeg = 180.0;  // up to here the inner half side faces suffice
 
 int ViewportFor(const CubeAtlasLayout& layout, CubeFace face) {
@@ -47,8 +47,11 @@ Eigen::Matrix3d FaceRotation(CubeFace face) {
 }
 
 CubeAtlasLayout MakeCubeAtlasLayout(double fov_deg, int face_size_px) {
-  if (!(fov_deg > 0.0) || fov_deg > kMaxCubeFovDeg) {
-    throw InputError("camera: fov_deg " + std::to_string(fov_deg) + " is beyond what the cube-map renderer covers (270)");
+  if (!(fov_deg > 0.0) || fov_deg > kMaxCubeMapFovDeg) {
+    char value[32];
+    const auto end = std::to_chars(value, value + sizeof(value), fov_deg).ptr;
+    throw InputError("camera: fov_deg " + std::string(value, end) + " is beyond what the cube-map renderer covers (" +
+                     std::to_string(static_cast<int>(kMaxCubeMapFovDeg)) + ")");
   }
   if (face_size_px < 2 || face_size_px % 2 != 0) {
     throw InputError("renderer: face_size_px must be even and at least 2, got " + std::to_string(face_size_px));

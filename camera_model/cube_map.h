@@ -9,6 +9,10 @@
 
 namespace tgrsim::camera_model {
 
+// Widest field of view the cube map covers (deg): beyond it the back face would be needed past its
+// edges.
+inline constexpr double kMaxCubeMapFovDeg = 270.0;
+
 // The six faces of a cube map around the optical frame C.
 enum class CubeFace { kFront, kRight, kLeft, kDown, kUp, kBack };  // +Cz, +Cx, -Cx, +Cy, -Cy, -Cz
 

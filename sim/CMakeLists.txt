@@ -3,15 +3,16 @@
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(tgrsim_sim
   fisheye_renderer.cc
   frames.cc
   mujoco_guard.cc
   mujoco_model.cc
-  osmesa_context.cc)
+  osmesa_context.cc
+  render_images.cc)
 add_library(tgrsim::sim ALIAS tgrsim_sim)
 target_include_directories(tgrsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_sim
   PUBLIC tgrsim::camera_model tgrsim::common mujoco::mujoco opencv_core
-  PRIVATE opencv_imgproc PkgConfig::OSMESA tgrsim::options)
+  PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA tgrsim::options)

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/mujoco_model.h"
+#include "sim/render_images.h"
 #include "test_scene.h"
 
 namespace tgrsim::sim {
@@ -147,28 +148,14 @@ TEST_F(FisheyeRendererTest, PinholeSeesWhatTheFisheyeCentreSees) {
 TEST_F(FisheyeRendererTest, WritesImagesToLookAt) {
   const fs::path out = fs::path(TGRSIM_RENDER_OUTPUT_DIR);
   fs::create_directories(out);
-  cv::Mat bgr;
-  cv::cvtColor(images_->color_rgb, bgr, cv::COLOR_RGB2BGR);
-  ASSERT_TRUE(cv::imwrite((out / "fisheye_rgb.png").string(), bgr));
-  // range: 0..8 m as a colour map, black where nothing
-  cv::Mat range_8u;
-  images_->range_m.convertTo(range_8u, CV_8UC1, 255.0 / 8.0);
-  cv::Mat range_color;
-  cv::applyColorMap(range_8u, range_color, cv::COLORMAP_TURBO);
-  range_color.setTo(cv::Scalar::all(0), images_->range_m == 0.0f);
-  ASSERT_TRUE(cv::imwrite((out / "fisheye_range.png").string(), range_color));
-  // instances: one colour per geom
-  cv::Mat instance(images_->geom_id.size(), CV_8UC3, cv::Scalar::all(0));
-  for (int v = 0; v < instance.rows; ++v) {
-    for (int u = 0; u < instance.cols; ++u) {
-      const int id = images_->geom_id.at<int>(v, u);
-      if (id < 0) continue;
-      const unsigned h = static_cast<unsigned>(id + 1) * 2654435761u;
-      instance.at<cv::Vec3b>(v, u) = cv::Vec3b(h & 255, (h >> 8) & 255, (h >> 16) & 255);
-    }
+  WriteFisheyeImages(*images_, out);
+  for (const char* name : {"fisheye_rgb.png", "fisheye_range.png", "fisheye_range_mm.png", "fisheye_instance.png"}) {
+    const cv::Mat image = cv::imread((out / name).string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(image.cols, 1024) << name;
   }
-  ASSERT_TRUE(cv::imwrite((out / "fisheye_instance.png").string(), instance));
-  EXPECT_TRUE(fs::exists(out / "fisheye_rgb.png"));
+  // the 16-bit range image keeps millimetres: the centre pixel reads back as the rendered range
+  const cv::Mat millimetres = cv::imread((out / "fisheye_range_mm.png").string(), cv::IMREAD_UNCHANGED);
+  EXPECT_NEAR(millimetres.at<uint16_t>(512, 512), 1000.0 * images_->range_m.at<float>(512, 512), 0.5);
 }
 
 }  // namespace
