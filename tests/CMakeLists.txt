@@ -59,6 +59,13 @@ tgrsim_add_test(apps_test
 target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>")
 add_dependencies(apps_test tgrsim)
 
+tgrsim_add_test(sim_test
+  SOURCES
+    sim/frames_test.cc
+    sim/mujoco_guard_test.cc
+    sim/mujoco_model_test.cc
+  LIBS tgrsim::sim)
+
 tgrsim_add_test(sim_render_test
   SOURCES sim/fisheye_renderer_test.cc
   LIBS tgrsim::sim opencv_imgcodecs opencv_imgproc
