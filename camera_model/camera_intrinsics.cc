@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <charconv>
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,12 +14,7 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMonotonicSamples = 4096;  // samples of r'(theta) checked for Kannala-Brandt
 
-// Shortest text that reads back to the same double.
-std::string Number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
+std::string Number(double value) { return ShortestText(value); }
 
 bool Finite(double value) { return std::isfinite(value); }
 

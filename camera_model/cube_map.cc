@@ -1,7 +1,6 @@
 #include "camera_model/cube_map.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "common/input_error.h"
@@ -48,9 +47,7 @@ Eigen::Matrix3d FaceRotation(CubeFace face) {
 
 CubeAtlasLayout MakeCubeAtlasLayout(double fov_deg, int face_size_px) {
   if (!(fov_deg > 0.0) || fov_deg > kMaxCubeMapFovDeg) {
-    char value[32];
-    const auto end = std::to_chars(value, value + sizeof(value), fov_deg).ptr;
-    throw InputError("camera: fov_deg " + std::string(value, end) + " is beyond what the cube-map renderer covers (" +
+    throw InputError("camera: fov_deg " + ShortestText(fov_deg) + " is beyond what the cube-map renderer covers (" +
                      std::to_string(static_cast<int>(kMaxCubeMapFovDeg)) + ")");
   }
   if (face_size_px < 2 || face_size_px % 2 != 0) {

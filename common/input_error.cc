@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -18,6 +19,12 @@ std::string LocatedMessage(std::string_view file, int line, std::string_view mes
   text += ": ";
   text += message;
   return text;
+}
+
+std::string ShortestText(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
 }
 
 std::string ReadTextFile(const std::filesystem::path& path) {

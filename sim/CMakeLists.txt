@@ -10,7 +10,8 @@ add_library(tgrsim_sim
   mujoco_guard.cc
   mujoco_model.cc
   osmesa_context.cc
-  render_images.cc)
+  render_images.cc
+  social_force.cc)
 add_library(tgrsim::sim ALIAS tgrsim_sim)
 target_include_directories(tgrsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_sim

@@ -48,10 +48,10 @@ void RendererConfig::ValidateOrThrow() const {
     throw InputError("renderer: face_size_px must be even and at least 16, got " + std::to_string(face_size_px));
   }
   if (!(headlight_ambient >= 0.0f && headlight_ambient <= 1.0f)) {
-    throw InputError("renderer: headlight_ambient must lie in [0, 1], got " + std::to_string(headlight_ambient));
+    throw InputError("renderer: headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
   }
   if (!(znear_m > 0.0) || !std::isfinite(znear_m)) {
-    throw InputError("renderer: znear_m must be positive, got " + std::to_string(znear_m));
+    throw InputError("renderer: znear_m must be positive, got " + ShortestText(znear_m));
   }
 }
 
@@ -244,7 +244,7 @@ cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_
                      " does not fit the off-screen buffer");
   }
   if (!(fovy_deg > 0.0 && fovy_deg < 180.0)) {
-    throw InputError("renderer: pinhole fovy_deg must lie in (0, 180), got " + std::to_string(fovy_deg));
+    throw InputError("renderer: pinhole fovy_deg must lie in (0, 180), got " + ShortestText(fovy_deg));
   }
   GuardMujoco("mjv_updateScene", [&] {
     mjv_updateScene(s.model, &data, &s.option, nullptr, &s.free_camera, mjCAT_ALL, &s.scene);

@@ -64,6 +64,7 @@ tgrsim_add_test(sim_test
     sim/frames_test.cc
     sim/mujoco_guard_test.cc
     sim/mujoco_model_test.cc
+    sim/social_force_test.cc
   LIBS tgrsim::sim)
 
 tgrsim_add_test(sim_render_test
