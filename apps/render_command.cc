@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,6 +56,34 @@ Eigen::Isometry3d CameraPose(const RenderArguments& args) {
   return X_WC;
 }
 
+// Files a render folder holds; an existing --out folder is replaced only if it holds nothing else.
+constexpr const char* kOutputFiles[] = {"camera.yaml",          "fisheye_rgb.png",      "fisheye_range.png",
+                                        "fisheye_range_mm.png", "fisheye_instance.png", "pinhole_rgb.png"};
+
+// Returns the normalised output folder; refuses one that exists with other content, or that holds
+// the working directory.
+fs::path OutputFolder(const std::string& argument) {
+  fs::path out = fs::absolute(argument).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();  // "dir/" names dir
+  std::error_code error;
+  const fs::path cwd = fs::current_path(error).lexically_normal();
+  const auto [mismatch, unused] = std::mismatch(out.begin(), out.end(), cwd.begin(), cwd.end());
+  if (mismatch == out.end()) {
+    throw InputError("render: --out " + argument + " is the working directory or holds it; pick a new folder");
+  }
+  if (fs::exists(out, error)) {
+    if (!fs::is_directory(out, error)) throw InputError(out.string() + ": exists and is not a folder");
+    for (const auto& entry : fs::directory_iterator(out, error)) {
+      const std::string name = entry.path().filename().string();
+      if (std::find(std::begin(kOutputFiles), std::end(kOutputFiles), name) == std::end(kOutputFiles)) {
+        throw InputError(out.string() + ": exists and holds " + name +
+                         ", which is not a tgrsim render output; remove it or pick another --out");
+      }
+    }
+  }
+  return out;
+}
+
 void RunRender(const RenderArguments& args) {
   if (args.position_m.size() != 3) {
     throw InputError("render: --position needs 3 values x,y,z (m), got " + std::to_string(args.position_m.size()));
@@ -62,17 +91,23 @@ void RunRender(const RenderArguments& args) {
   for (const double value : args.position_m) {
     if (!std::isfinite(value)) throw InputError("render: --position values must be finite");
   }
+  if (!std::isfinite(args.yaw_deg)) throw InputError("render: --yaw-deg must be finite, got " + ShortestText(args.yaw_deg));
+  if (!std::isfinite(args.pitch_deg)) {
+    throw InputError("render: --pitch-deg must be finite, got " + ShortestText(args.pitch_deg));
+  }
+  sim::RendererConfig config;
+  config.face_size_px = args.face_size_px;
+  config.ValidateOrThrow();
+  const fs::path out = OutputFolder(args.out);
   const camera_model::CameraIntrinsics intrinsics =
       args.camera.empty() ? camera_model::DefaultFisheye() : camera_model::ReadCameraYaml(args.camera);
-  try {
-    camera_model::MakeCubeAtlasLayout(intrinsics.fov_deg, args.face_size_px);
-  } catch (const InputError& error) {
-    throw InputError((args.camera.empty() ? std::string("render") : args.camera) + ": " + error.what());
+  if (intrinsics.fov_deg > camera_model::kMaxCubeMapFovDeg) {
+    throw InputError((args.camera.empty() ? std::string("render") : args.camera) + ": camera: fov_deg " +
+                     ShortestText(intrinsics.fov_deg) + " is beyond what the cube-map renderer covers (" +
+                     ShortestText(camera_model::kMaxCubeMapFovDeg) + ")");
   }
   sim::ModelPtr model = sim::LoadModelFromFile(args.model);
   sim::DataPtr data = sim::MakeData(*model);
-  sim::RendererConfig config;
-  config.face_size_px = args.face_size_px;
   sim::FisheyeRenderer renderer(*model, intrinsics, config);
 
   const auto start = std::chrono::steady_clock::now();
@@ -81,7 +116,6 @@ void RunRender(const RenderArguments& args) {
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   // write everything into a fresh folder beside the target, then move it into place
-  const fs::path out = fs::absolute(args.out);
   const fs::path staging = out.string() + ".tmp-tgrsim-" + std::to_string(getpid());
   std::error_code error;
   fs::remove_all(staging, error);
@@ -97,9 +131,19 @@ void RunRender(const RenderArguments& args) {
       cv::cvtColor(pinhole, bgr, cv::COLOR_RGB2BGR);
       if (!cv::imwrite((staging / "pinhole_rgb.png").string(), bgr)) throw InputError("pinhole_rgb.png: cannot be written");
     }
-    fs::remove_all(out, error);
+    // an earlier render output is moved aside first and removed only once the new one is in place
+    const fs::path old = out.string() + ".old-tgrsim-" + std::to_string(getpid());
+    const bool replacing = fs::exists(out, error);
+    if (replacing) {
+      fs::rename(out, old, error);
+      if (error) throw InputError(out.string() + ": cannot be replaced (" + error.message() + ")");
+    }
     fs::rename(staging, out, error);
-    if (error) throw InputError(out.string() + ": cannot be written (" + error.message() + ")");
+    if (error) {
+      if (replacing) fs::rename(old, out, error);
+      throw InputError(out.string() + ": cannot be written (" + error.message() + ")");
+    }
+    if (replacing) fs::remove_all(old, error);
   } catch (...) {
     fs::remove_all(staging, error);
     throw;

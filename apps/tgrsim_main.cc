@@ -15,6 +15,8 @@ constexpr int kExitInternal = 3;     // a bug: an invariant broke
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MuJoCo's default error handler would wait for Enter on stdin: route errors from the start
+  tgrsim::sim::InstallMujocoHandlers();
   CLI::App app{"tgrsim: synthetic tour-guide-robot tracking scenarios, tracker and evaluator"};
   app.require_subcommand(1);
   tgrsim::apps::AddEvalCommand(app);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
 #include <numbers>
 
 #include <yaml-cpp/yaml.h>
@@ -13,6 +15,9 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMonotonicSamples = 4096;  // samples of r'(theta) checked for Kannala-Brandt
+constexpr int kMaxImageSidePx = 8192;    // the renderer's off-screen buffer limit on llvmpipe
+constexpr double kMinFocalPx = 1.0;
+constexpr double kMinFovDeg = 1.0;
 
 std::string Number(double value) { return ShortestText(value); }
 
@@ -24,6 +29,9 @@ double DoubleSphereMaxTheta(double xi, double alpha) {
   const double w2 = (w1 + xi) / std::sqrt(2.0 * w1 * xi + xi * xi + 1.0);
   return std::acos(std::clamp(-w2, -1.0, 1.0));
 }
+
+constexpr const char* kKnownKeys[] = {"model", "width_px", "height_px", "fx_px", "fy_px", "cx_px",
+                                      "cy_px", "fov_deg", "kb", "xi", "alpha"};
 
 ModelType ParseModel(const std::string& name, std::string_view label, int line) {
   for (ModelType type : {ModelType::kPinhole, ModelType::kEquidistant, ModelType::kKannalaBrandt,
@@ -56,15 +64,27 @@ double CameraIntrinsics::MaxTheta() const { return 0.5 * fov_deg * kDegToRad; }
 void CameraIntrinsics::ValidateOrThrow() const {
   if (width_px < 1) throw InputError("camera: width_px must be at least 1, got " + std::to_string(width_px));
   if (height_px < 1) throw InputError("camera: height_px must be at least 1, got " + std::to_string(height_px));
+  if (width_px > kMaxImageSidePx) {
+    throw InputError("camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
+                     std::to_string(width_px));
+  }
+  if (height_px > kMaxImageSidePx) {
+    throw InputError("camera: height_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
+                     std::to_string(height_px));
+  }
   if (!Finite(fx_px) || fx_px <= 0.0) throw InputError("camera: fx_px must be positive, got " + Number(fx_px));
   if (!Finite(fy_px) || fy_px <= 0.0) throw InputError("camera: fy_px must be positive, got " + Number(fy_px));
+  if (fx_px < kMinFocalPx) throw InputError("camera: fx_px must be at least 1 px, got " + Number(fx_px));
+  if (fy_px < kMinFocalPx) throw InputError("camera: fy_px must be at least 1 px, got " + Number(fy_px));
   if (!Finite(cx_px) || cx_px < -0.5 || cx_px > width_px - 0.5) {
     throw InputError("camera: cx_px must lie in the image (-0.5.." + Number(width_px - 0.5) + "), got " + Number(cx_px));
   }
   if (!Finite(cy_px) || cy_px < -0.5 || cy_px > height_px - 0.5) {
     throw InputError("camera: cy_px must lie in the image (-0.5.." + Number(height_px - 0.5) + "), got " + Number(cy_px));
   }
-  if (!Finite(fov_deg) || fov_deg <= 0.0) throw InputError("camera: fov_deg must be positive, got " + Number(fov_deg));
+  if (!Finite(fov_deg) || fov_deg < kMinFovDeg) {
+    throw InputError("camera: fov_deg must be at least 1, got " + Number(fov_deg));
+  }
   switch (model) {
     case ModelType::kPinhole:
       if (fov_deg >= 180.0) {
@@ -80,8 +100,8 @@ void CameraIntrinsics::ValidateOrThrow() const {
       for (size_t k = 0; k < kb.size(); ++k) {
         if (!Finite(kb[k])) throw InputError("camera: kb[" + std::to_string(k) + "] is not finite");
       }
-      if (fov_deg > 360.0) {
-        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be <= 360)");
+      if (fov_deg >= 360.0) {
+        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be < 360)");
       }
       // the radius must grow with theta over the whole field of view, or unprojection is ambiguous
       const double max_theta = MaxTheta();
@@ -128,12 +148,31 @@ CameraIntrinsics DefaultFisheye(int width_px, int height_px, double fov_deg) {
 CameraIntrinsics ParseCameraYaml(std::string_view text, std::string_view file_label) {
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
+    if (documents.size() != 1) {
+      throw InputError(std::string(file_label) + ": expected one YAML document, found " + std::to_string(documents.size()));
+    }
+    root = documents.front();
   } catch (const YAML::Exception& error) {
     throw InputError(LocatedMessage(file_label, error.mark.line + 1, "YAML syntax: " + error.msg));
   }
   if (!root.IsMap()) throw InputError(std::string(file_label) + ": expected a YAML map of camera intrinsics");
   const int root_line = root.Mark().line + 1;
+  // every key once, and only keys this reader knows
+  {
+    std::vector<std::string> seen;
+    for (const auto& entry : root) {
+      const std::string key = entry.first.Scalar();
+      const int line = entry.first.Mark().line + 1;
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        throw InputError(LocatedMessage(file_label, line, "key '" + key + "' is given twice"));
+      }
+      seen.push_back(key);
+      if (std::find(std::begin(kKnownKeys), std::end(kKnownKeys), key) == std::end(kKnownKeys)) {
+        throw InputError(LocatedMessage(file_label, line, "unknown key '" + key + "'"));
+      }
+    }
+  }
   auto require = [&](const char* key) {
     const YAML::Node node = root[key];
     if (!node) throw InputError(LocatedMessage(file_label, root_line, std::string("missing key '") + key + "'"));

@@ -34,10 +34,10 @@ struct CameraIntrinsics {
   double xi{0.0};     // double sphere xi
   double alpha{0.0};  // double sphere alpha in [0, 1]
 
-  // Throws InputError naming the first bad value: sizes below 1, focal lengths not positive and
-  // finite, a principal point outside the image, a field of view above what the model supports
-  // (pinhole < 180, equidistant < 360, Kannala-Brandt <= 360 with r(theta) increasing over it,
-  // double sphere within its projection's valid cone), NaN anywhere.
+  // Throws InputError naming the first bad value: sizes outside 1..8192, focal lengths below 1 px
+  // or not finite, a principal point outside the image, a field of view below 1 degree or above
+  // what the model supports (pinhole < 180, equidistant < 360, Kannala-Brandt < 360 with r(theta)
+  // increasing over it, double sphere within its projection's valid cone), NaN anywhere.
   void ValidateOrThrow() const;
 
   // Returns the largest valid angle off the optical axis (rad): fov_deg / 2.
@@ -48,8 +48,9 @@ struct CameraIntrinsics {
 // inscribed (f = min(width, height) / 2 / (pi / 2)), principal point at the image centre.
 CameraIntrinsics DefaultFisheye(int width_px = 1024, int height_px = 1024, double fov_deg = 180.0);
 
-// Reads intrinsics from YAML (keys as WriteCameraYaml writes them); throws InputError naming the file,
-// line and value for a missing key, a wrong type, an unknown model, or invalid intrinsics.
+// Reads intrinsics from YAML (keys as FormatCameraYaml writes them); throws InputError naming the
+// file, line and value for a missing, unknown or repeated key, a wrong type, an unknown model, more
+// than one document, or invalid intrinsics.
 CameraIntrinsics ReadCameraYaml(const std::filesystem::path& path);
 
 // Parses YAML text (see ReadCameraYaml); file_label names it in messages.

@@ -6,7 +6,8 @@ namespace tgrsim::camera_model {
 namespace {
 constexpr int kMaxNewtonIterations = 100;
 constexpr double kNewtonTolerance = 1e-15;  // on theta (rad)
-constexpr double kFovTolerance = 1e-12;     // rays this close to the fov edge count as inside (rad)
+constexpr double kFovTolerance = 1e-12;     // rays this close to the fov edge count as inside (rad);
+                                            // fov_deg >= 1 keeps it negligible
 }  // namespace
 
 double AngleFromAxis(const Eigen::Vector3d& ray_C) {
@@ -41,7 +42,7 @@ Projection CameraModel::Project(const Eigen::Vector3d& p_CQ) const {
   const double z = p_CQ.z();
   const double r_xy = std::hypot(x, y);
   const double theta = std::atan2(r_xy, z);
-  const bool in_fov = theta <= max_theta_;
+  const bool in_fov = theta <= max_theta_ + kFovTolerance;  // the same edge as Unproject
   double mx = 0.0;  // normalised image coordinates before the focal length
   double my = 0.0;
   switch (in.model) {

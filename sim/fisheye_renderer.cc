@@ -18,7 +18,9 @@ namespace {
 
 using camera_model::FaceViewport;
 
-constexpr int kMaxSceneGeoms = 4000;     // mjvScene capacity
+constexpr int kMinFaceSizePx = 16;
+constexpr int kMaxFaceSizePx = 2048;     // the 3W x 2W atlas stays within llvmpipe's 8192 buffer limit
+constexpr int kMinSceneGeoms = 1000;     // mjvScene capacity at least, and room for decor beyond the model's geoms
 constexpr float kOutsideMap = -10.0f;    // remap coordinate that samples only the black border
 constexpr double kFarDepth = 1.0;        // depth-buffer value where nothing was drawn
 
@@ -44,8 +46,9 @@ void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matr
 }  // namespace
 
 void RendererConfig::ValidateOrThrow() const {
-  if (face_size_px < 16 || face_size_px % 2 != 0) {
-    throw InputError("renderer: face_size_px must be even and at least 16, got " + std::to_string(face_size_px));
+  if (face_size_px < kMinFaceSizePx || face_size_px > kMaxFaceSizePx || face_size_px % 2 != 0) {
+    throw InputError("renderer: face_size_px must be even and within " + std::to_string(kMinFaceSizePx) + ".." +
+                     std::to_string(kMaxFaceSizePx) + ", got " + std::to_string(face_size_px));
   }
   if (!(headlight_ambient >= 0.0f && headlight_ambient <= 1.0f)) {
     throw InputError("renderer: headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
@@ -72,20 +75,35 @@ struct FisheyeRenderer::Impl {
       m.vis.headlight.diffuse[k] = 0.0f;
       m.vis.headlight.specular[k] = 0.0f;
     }
+    if (!(m.stat.extent > 0.0) || !std::isfinite(m.stat.extent)) {
+      throw InputError("model: <statistic extent> must be positive, got " + ShortestText(m.stat.extent));
+    }
     near_m = config.znear_m;
     m.vis.map.znear = static_cast<float>(config.znear_m / m.stat.extent);
     far_m = static_cast<double>(m.vis.map.zfar) * m.stat.extent;
+    if (!(far_m > near_m) || !std::isfinite(far_m)) {
+      throw InputError("model: far clip <map zfar> x extent = " + ShortestText(far_m) +
+                       " m must exceed the near clip " + ShortestText(near_m) + " m");
+    }
 
     mjv_defaultOption(&option);
     mjv_defaultCamera(&free_camera);
     mjv_defaultScene(&scene);
     mjr_defaultContext(&context);
-    GuardMujoco("mjv_makeScene", [&] { mjv_makeScene(model, &scene, kMaxSceneGeoms); });
-    GuardMujoco("mjr_makeContext", [&] {
-      mjr_makeContext(model, &context, mjFONTSCALE_100);
-      mjr_setBuffer(mjFB_OFFSCREEN, &context);
-    });
-    if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
+    const int max_geoms = std::max(kMinSceneGeoms, 2 * m.ngeom + kMinSceneGeoms);
+    try {
+      GuardMujoco("mjv_makeScene", [&] { mjv_makeScene(model, &scene, max_geoms); });
+      GuardMujoco("mjr_makeContext", [&] {
+        mjr_makeContext(model, &context, mjFONTSCALE_100);
+        mjr_setBuffer(mjFB_OFFSCREEN, &context);
+      });
+      if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
+    } catch (...) {
+      // the destructor does not run for a constructor that throws
+      mjr_freeContext(&context);
+      mjv_freeScene(&scene);
+      throw;
+    }
 
     // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip
     map_x = cv::Mat(lut.height_px, lut.width_px, CV_32FC1);
@@ -98,7 +116,7 @@ struct FisheyeRenderer::Impl {
       if (valid) {
         const int x = lut.nearest[p] % atlas_width;
         const int y = lut.nearest[p] / atlas_width;
-        nearest[p] = (atlas_height - 1 - y) * atlas_width + x;
+        nearest[p] = (atlas_height - 1 - y) * atlas_width + x;  // < 2^31: the atlas is at most 6144 x 4096
       } else {
         nearest[p] = -1;
       }
@@ -123,6 +141,15 @@ struct FisheyeRenderer::Impl {
                   -vp.b_max * near_m, -vp.b_min * near_m);
       const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
       GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
+    }
+  }
+
+  // One scene update; a full geom buffer would silently drop geoms, so it is an error.
+  void UpdateScene(mjData& data) {
+    GuardMujoco("mjv_updateScene",
+                [&] { mjv_updateScene(model, &data, &option, nullptr, &free_camera, mjCAT_ALL, &scene); });
+    if (scene.ngeom >= scene.maxgeom) {
+      throw MujocoError("renderer: the scene needs more than " + std::to_string(scene.maxgeom) + " visual geoms");
     }
   }
 
@@ -165,9 +192,7 @@ const camera_model::CubeMapLut& FisheyeRenderer::lut() const { return impl_->lut
 FisheyeImages FisheyeRenderer::Render(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs) {
   Impl& s = *impl_;
   const mjrRect atlas{0, 0, s.atlas_width, s.atlas_height};
-  GuardMujoco("mjv_updateScene", [&] {
-    mjv_updateScene(s.model, &data, &s.option, nullptr, &s.free_camera, mjCAT_ALL, &s.scene);
-  });
+  s.UpdateScene(data);
   if (outputs.color || outputs.range) {
     s.SetSegmentation(false);
     s.RenderFaces(X_WC);
@@ -246,9 +271,7 @@ cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_
   if (!(fovy_deg > 0.0 && fovy_deg < 180.0)) {
     throw InputError("renderer: pinhole fovy_deg must lie in (0, 180), got " + ShortestText(fovy_deg));
   }
-  GuardMujoco("mjv_updateScene", [&] {
-    mjv_updateScene(s.model, &data, &s.option, nullptr, &s.free_camera, mjCAT_ALL, &s.scene);
-  });
+  s.UpdateScene(data);
   s.SetSegmentation(false);
   const double top = s.near_m * std::tan(0.5 * fovy_deg * std::numbers::pi / 180.0);
   SetGlCamera(s.scene, X_WC.translation(), X_WC.rotation(), s.near_m, s.far_m, 0.0, -top, top);

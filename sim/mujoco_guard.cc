@@ -7,7 +7,6 @@
 #include <mujoco/mujoco.h>
 
 namespace tgrsim::sim::internal {
-namespace {
 
 void OnError(const char* message) {
   GuardState& state = ThreadGuardState();
@@ -24,19 +23,21 @@ void OnWarning(const char* message) {
   if (state.jump == nullptr) std::fprintf(stderr, "tgrsim: MuJoCo warning: %s\n", message);
 }
 
-}  // namespace
-
 GuardState& ThreadGuardState() {
   thread_local GuardState state;
   return state;
 }
 
-void InstallHandlersOnce() {
+}  // namespace tgrsim::sim::internal
+
+namespace tgrsim::sim {
+
+void InstallMujocoHandlers() {
   static std::once_flag once;
   std::call_once(once, [] {
-    mju_user_error = OnError;
-    mju_user_warning = OnWarning;
+    mju_user_error = internal::OnError;
+    mju_user_warning = internal::OnWarning;
   });
 }
 
-}  // namespace tgrsim::sim::internal
+}  // namespace tgrsim::sim

@@ -20,7 +20,14 @@ struct GuardState {
   std::string warning;          // first warning text of the call
 };
 GuardState& ThreadGuardState();
-void InstallHandlersOnce();
+}  // namespace internal
+
+// Routes MuJoCo's error and warning handlers here (idempotent; GuardMujoco calls it too). An error
+// outside any guarded call prints and aborts instead of waiting on stdin.
+void InstallMujocoHandlers();
+
+namespace internal {
+inline void InstallHandlersOnce() { InstallMujocoHandlers(); }
 }  // namespace internal
 
 // Calls fn (a lambda calling MuJoCo C functions only: no C++ objects with destructors may live in

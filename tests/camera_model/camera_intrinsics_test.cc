@@ -51,6 +51,22 @@ TEST(CameraIntrinsicsTest, BadValuesAreNamed) {
   EXPECT_THAT(ValidationError(in), MatchesRegex("camera: fy_px must be positive, got nan"));
 }
 
+TEST(CameraIntrinsicsTest, SizesAndTinyValuesAreBounded) {
+  CameraIntrinsics in = DefaultFisheye();
+  in.width_px = 100000;
+  EXPECT_THAT(ValidationError(in), MatchesRegex("camera: width_px must be at most 8192, got 100000"));
+  in = DefaultFisheye();
+  in.fov_deg = 1e-300;
+  EXPECT_THAT(ValidationError(in), MatchesRegex("camera: fov_deg must be at least 1, got 1e-300"));
+  in = DefaultFisheye();
+  in.fx_px = 1e-300;
+  EXPECT_THAT(ValidationError(in), MatchesRegex("camera: fx_px must be at least 1 px, got 1e-300"));
+  in = DefaultFisheye();
+  in.model = ModelType::kKannalaBrandt;
+  in.fov_deg = 360;
+  EXPECT_THAT(ValidationError(in), MatchesRegex("camera: fov_deg 360 is too wide for the kannala_brandt model.*"));
+}
+
 TEST(CameraIntrinsicsTest, KannalaBrandtMustGrowOverTheFieldOfView) {
   CameraIntrinsics in = DefaultFisheye();
   in.model = ModelType::kKannalaBrandt;
@@ -109,6 +125,9 @@ TEST(CameraYamlTest, BadFilesNameFileLineAndValue) {
   EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml: camera: height_px must be at least 1, got 0"));
   EXPECT_THAT(YamlError("model: equidistant\n"), MatchesRegex("seq/camera\\.yaml:1: missing key 'width_px'"));
   EXPECT_THAT(YamlError("model: [unclosed\n"), MatchesRegex("seq/camera\\.yaml:[0-9]+: YAML syntax: .*"));
+  EXPECT_THAT(YamlError(good + "fx_px: 1e9\n"), MatchesRegex("seq/camera\\.yaml:9: key 'fx_px' is given twice"));
+  EXPECT_THAT(YamlError(good + "focal: 3\n"), MatchesRegex("seq/camera\\.yaml:9: unknown key 'focal'"));
+  EXPECT_THAT(YamlError(good + "---\n" + good), MatchesRegex("seq/camera\\.yaml: expected one YAML document, found 2"));
 }
 
 }  // namespace

@@ -176,6 +176,42 @@ TEST(CameraModelTest, DoubleSphereWithZeroAlphaIsOpenCvsOmnidirModel) {
   EXPECT_LT(worst, 1e-6);
 }
 
+TEST(CameraModelTest, DoubleSphereWithHalfAlphaIsStereographic) {
+  // xi = 0, alpha = 0.5: the denominator is (|p| + z) / 2, so r = 2 tan(theta / 2) (derived by hand)
+  CameraIntrinsics in = DoubleSphere(180.0);
+  in.xi = 0.0;
+  in.alpha = 0.5;
+  in.cx_px = 500.25;  // off-centre, anisotropic: the formula must apply fx, fy, cx, cy as given
+  in.cy_px = 480.0;
+  in.fx_px = 300.0;
+  in.fy_px = 280.0;
+  const CameraModel camera(in);
+  for (const double theta_deg : {0.0, 10.0, 45.0, 80.0, 90.0}) {
+    const double theta = theta_deg * kPi / 180.0;
+    const double phi = 0.7;
+    const Eigen::Vector3d ray(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    const Projection p = camera.Project(ray);
+    const double r = 2.0 * std::tan(theta / 2.0);
+    EXPECT_NEAR(p.uv_px.x(), in.cx_px + in.fx_px * r * std::cos(phi), 1e-9) << theta_deg;
+    EXPECT_NEAR(p.uv_px.y(), in.cy_px + in.fy_px * r * std::sin(phi), 1e-9) << theta_deg;
+  }
+}
+
+TEST(CameraModelTest, EquidistantByHandOffCentre) {
+  // r = f theta with fx != fy and an off-centre principal point (derived by hand)
+  CameraIntrinsics in = Equidistant(200.0);
+  in.fx_px = 250.0;
+  in.fy_px = 260.0;
+  in.cx_px = 530.0;
+  in.cy_px = 490.0;
+  const CameraModel camera(in);
+  const double theta = 95.0 * kPi / 180.0;
+  const Projection p = camera.Project(Eigen::Vector3d(0.0, -std::sin(theta), std::cos(theta)));
+  EXPECT_TRUE(p.valid);
+  EXPECT_NEAR(p.uv_px.x(), 530.0, 1e-9);
+  EXPECT_NEAR(p.uv_px.y(), 490.0 - 260.0 * theta, 1e-9);
+}
+
 TEST(CameraModelTest, KannalaBrandtBeyondNinetyDegreesStaysInvertible) {
   // where cv::fisheye loses rays with z <= 0, the model here keeps them
   const CameraModel camera(KannalaBrandt(220.0));

@@ -134,6 +134,21 @@ TEST_F(FisheyeRendererTest, OutsideTheFieldOfViewIsEmpty) {
 TEST_F(FisheyeRendererTest, PinholeSeesWhatTheFisheyeCentreSees) {
   const cv::Mat pinhole = renderer_->RenderPinhole(*data_, testing::TestCameraPose(), 90.0, 1024, 1024);
   ASSERT_EQ(pinhole.rows, 1024);
+  // off the axis: the red ball (centre (1.5, -0.6, 1.1)) projects through a 90-degree pinhole
+  // (f = 512 px, centre 511.5) and through the fisheye model onto red pixels in both images
+  const Eigen::Vector3d p_CB = testing::TestCameraPose().inverse() * Eigen::Vector3d(1.5, -0.6, 1.1);
+  const Eigen::Vector2d uv_pinhole(511.5 + 512.0 * p_CB.x() / p_CB.z(), 511.5 + 512.0 * p_CB.y() / p_CB.z());
+  const cv::Vec3b red_pinhole = pinhole.at<cv::Vec3b>(static_cast<int>(std::lround(uv_pinhole.y())),
+                                                      static_cast<int>(std::lround(uv_pinhole.x())));
+  EXPECT_GT(red_pinhole[0], 2 * red_pinhole[1]) << uv_pinhole.transpose();
+  EXPECT_GT(red_pinhole[0], 2 * red_pinhole[2]);
+  const Eigen::Vector2d uv_fisheye = renderer_->camera().Project(p_CB).uv_px;
+  const cv::Vec3b red_fisheye = images_->color_rgb.at<cv::Vec3b>(static_cast<int>(std::lround(uv_fisheye.y())),
+                                                                  static_cast<int>(std::lround(uv_fisheye.x())));
+  EXPECT_GT(red_fisheye[0], 2 * red_fisheye[1]) << uv_fisheye.transpose();
+  EXPECT_EQ(images_->geom_id.at<int>(static_cast<int>(std::lround(uv_fisheye.y())),
+                                     static_cast<int>(std::lround(uv_fisheye.x()))),
+            mj_name2id(model_, mjOBJ_GEOM, "ball"));
   // both look along +Cz: the centre pixels show the same wall colour
   const cv::Vec3b a = pinhole.at<cv::Vec3b>(512, 512);
   const cv::Vec3b b = images_->color_rgb.at<cv::Vec3b>(512, 512);
@@ -157,6 +172,89 @@ TEST_F(FisheyeRendererTest, WritesImagesToLookAt) {
   const cv::Mat millimetres = cv::imread((out / "fisheye_range_mm.png").string(), cv::IMREAD_UNCHANGED);
   EXPECT_NEAR(millimetres.at<uint16_t>(512, 512), 1000.0 * images_->range_m.at<float>(512, 512), 0.5);
 }
+
+// Renders the room through another camera and checks ids and range against mj_ray.
+struct OtherCamera {
+  const char* name;
+  camera_model::CameraIntrinsics intrinsics;
+};
+
+class OtherCamerasTest : public ::testing::TestWithParam<OtherCamera> {};
+
+TEST_P(OtherCamerasTest, InstanceAndRangeAgreeWithRayCasts) {
+  const camera_model::CameraIntrinsics& in = GetParam().intrinsics;
+  ModelPtr model = LoadModelFromFile(testing::kTestRoomPath);
+  DataPtr data = MakeData(*model);
+  FisheyeRenderer renderer(*model, in, RendererConfig{});
+  const Eigen::Isometry3d X_WC = testing::TestCameraPose();
+  const FisheyeImages images = renderer.Render(*data, X_WC, RenderOutputs{false, true, true});
+  int checked = 0;
+  int same = 0;
+  std::vector<double> errors;
+  for (int v = 3; v < in.height_px; v += 9) {
+    for (int u = 3; u < in.width_px; u += 9) {
+      const auto ray_C = renderer.camera().Unproject(Eigen::Vector2d(u, v));
+      if (!ray_C) continue;
+      const Eigen::Vector3d ray_W = X_WC.rotation() * *ray_C;
+      int hit = -1;
+      const mjtNum distance = mj_ray(model.get(), data.get(), X_WC.translation().data(), ray_W.data(), nullptr, 1, -1, &hit);
+      ++checked;
+      if (images.geom_id.at<int>(v, u) != hit) continue;
+      ++same;
+      if (hit >= 0) errors.push_back(std::fabs(images.range_m.at<float>(v, u) - distance));
+    }
+  }
+  ASSERT_GT(checked, 1000);
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  const double agreement = static_cast<double>(same) / checked;
+  std::printf("%s: pixels %d, ids equal %.4f, median range error %.2f mm\n", GetParam().name, checked, agreement,
+              1e3 * errors[errors.size() / 2]);
+  // smaller images than the 1024 x 1024 target: a larger share of pixels sits on an edge
+  EXPECT_GE(agreement, 0.99);
+  EXPECT_LT(errors[errors.size() / 2], 0.005);
+}
+
+camera_model::CameraIntrinsics WideEquidistant() { return camera_model::DefaultFisheye(640, 640, 250.0); }
+
+camera_model::CameraIntrinsics OffCentreKannalaBrandt() {
+  camera_model::CameraIntrinsics in = camera_model::DefaultFisheye(720, 540, 200.0);
+  in.model = camera_model::ModelType::kKannalaBrandt;
+  in.kb = {-0.01, 0.001, 0.0, 0.0};
+  in.fx_px = 150.0;
+  in.fy_px = 160.0;
+  in.cx_px = 380.0;
+  in.cy_px = 250.0;
+  return in;
+}
+
+camera_model::CameraIntrinsics DoubleSphereCamera() {
+  camera_model::CameraIntrinsics in = camera_model::DefaultFisheye(600, 600, 190.0);
+  in.model = camera_model::ModelType::kDoubleSphere;
+  in.xi = -0.2;
+  in.alpha = 0.6;
+  in.fx_px = 180.0;
+  in.fy_px = 180.0;
+  return in;
+}
+
+camera_model::CameraIntrinsics WidePinhole() {
+  camera_model::CameraIntrinsics in;
+  in.model = camera_model::ModelType::kPinhole;
+  in.width_px = 800;
+  in.height_px = 600;
+  in.fx_px = 300.0;
+  in.fy_px = 300.0;
+  in.cx_px = 420.0;
+  in.cy_px = 280.0;
+  in.fov_deg = 150.0;
+  return in;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cameras, OtherCamerasTest,
+                         ::testing::Values(OtherCamera{"equidistant 250 deg (six faces)", WideEquidistant()},
+                                           OtherCamera{"kannala-brandt 200 deg, off-centre", OffCentreKannalaBrandt()},
+                                           OtherCamera{"double sphere 190 deg", DoubleSphereCamera()},
+                                           OtherCamera{"pinhole 150 deg, off-centre", WidePinhole()}));
 
 }  // namespace
 }  // namespace tgrsim::sim
