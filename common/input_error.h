@@ -16,6 +16,9 @@ class InputError : public std::runtime_error {
 // Returns "file:line: message", the form every input error located in a file takes.
 std::string LocatedMessage(std::string_view file, int line, std::string_view message);
 
+// Returns text without leading and trailing spaces, tabs and carriage returns.
+std::string_view TrimSpaces(std::string_view text);
+
 // Returns the shortest text that reads back as the same double ("0.1", "-325.9", "1e+308"), for
 // messages that name a value.
 std::string ShortestText(double value);

@@ -10,13 +10,6 @@
 namespace tgrsim::dataset {
 namespace {
 
-std::string_view Trim(std::string_view text) {
-  const size_t first = text.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const size_t last = text.find_last_not_of(" \t\r");
-  return text.substr(first, last - first + 1);
-}
-
 std::string Lower(std::string_view text) {
   std::string lower(text);
   std::transform(lower.begin(), lower.end(), lower.begin(),
@@ -46,7 +39,7 @@ SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label) {
   while (pos <= text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = Trim(text.substr(pos, end - pos));
+    const std::string_view line = TrimSpaces(text.substr(pos, end - pos));
     pos = end + 1;
     ++line_number;
     if (line.empty() || line.front() == '#' || line.front() == ';') continue;
@@ -54,7 +47,7 @@ SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label) {
       if (line.back() != ']') {
         throw InputError(LocatedMessage(file_label, line_number, "malformed section header '" + std::string(line) + "'"));
       }
-      in_sequence = Lower(Trim(line.substr(1, line.size() - 2))) == "sequence";
+      in_sequence = Lower(TrimSpaces(line.substr(1, line.size() - 2))) == "sequence";
       saw_sequence = saw_sequence || in_sequence;
       continue;
     }
@@ -63,8 +56,8 @@ SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label) {
       throw InputError(LocatedMessage(file_label, line_number, "expected key=value, got '" + std::string(line) + "'"));
     }
     if (!in_sequence) continue;
-    const std::string key = Lower(Trim(line.substr(0, equals)));
-    const std::string_view value = Trim(line.substr(equals + 1));
+    const std::string key = Lower(TrimSpaces(line.substr(0, equals)));
+    const std::string_view value = TrimSpaces(line.substr(equals + 1));
     if (key == "name") {
       info.name = std::string(value);
     } else if (key == "seqlength") {

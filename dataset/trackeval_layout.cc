@@ -10,13 +10,6 @@
 namespace tgrsim::dataset {
 namespace {
 
-std::string_view Trim(std::string_view text) {
-  const size_t first = text.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const size_t last = text.find_last_not_of(" \t\r");
-  return text.substr(first, last - first + 1);
-}
-
 bool IsPlainName(std::string_view name) {
   return !name.empty() && name != "." && name != ".." && name.find('/') == std::string_view::npos;
 }
@@ -50,7 +43,7 @@ std::vector<std::string> ReadSeqmap(const std::filesystem::path& path) {
     pos = end + 1;
     ++line_number;
     if (line_number == 1) continue;  // header ("name")
-    std::string_view name = Trim(line.substr(0, line.find(',')));
+    std::string_view name = TrimSpaces(line.substr(0, line.find(',')));
     if (name.empty()) continue;
     if (!IsPlainName(name)) {
       throw InputError(LocatedMessage(path.string(), line_number,

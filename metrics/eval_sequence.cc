@@ -188,25 +188,12 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
     for (const MotRow* row : kept_tracker) {
       sequence.tracker_ids.push_back(Rank(sequence.tracker_original_ids, row->id));
     }
+    for (const MotRow* g : kept_gt) {
+      for (const MotRow* p : kept_tracker) sequence.similarity.push_back(BoxIou(*g, *p));
+    }
     sequence.gt_begin[frame + 1] = static_cast<int>(sequence.gt_ids.size());
     sequence.tracker_begin[frame + 1] = static_cast<int>(sequence.tracker_ids.size());
-    sequence.similarity_begin[frame + 1] = sequence.similarity_begin[frame] + kept_gt.size() * kept_tracker.size();
-  }
-  sequence.similarity.resize(sequence.similarity_begin.back());
-  for (int t = 0; t < num_stored; ++t) {
-    // recomputing the kept boxes is cheaper than storing them
-    kept_gt.clear();
-    kept_tracker.clear();
-    for (const MotRow* row : gt_frames.Frame(t)) {
-      if (keep_gt(*row)) kept_gt.push_back(row);
-    }
-    for (const MotRow* row : tracker_frames.Frame(t)) {
-      if (keep_tracker(*row)) kept_tracker.push_back(row);
-    }
-    double* out = sequence.similarity.data() + sequence.similarity_begin[static_cast<size_t>(t)];
-    for (const MotRow* g : kept_gt) {
-      for (const MotRow* p : kept_tracker) *out++ = BoxIou(*g, *p);
-    }
+    sequence.similarity_begin[frame + 1] = sequence.similarity.size();
   }
   return sequence;
 }
