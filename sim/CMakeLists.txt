@@ -7,10 +7,12 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(tgrsim_sim
   fisheye_renderer.cc
   frames.cc
+  hall.cc
   mujoco_guard.cc
   mujoco_model.cc
   osmesa_context.cc
   render_images.cc
+  robot.cc
   social_force.cc)
 add_library(tgrsim::sim ALIAS tgrsim_sim)
 target_include_directories(tgrsim_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -63,7 +63,7 @@ TEST(SocialForceTest, CrowdThroughAPillarAndWallsNeverInterpenetrates) {
   // twelve walkers cross a corridor with a pillar in the middle, toward opposite ends
   std::vector<Obstacle> obstacles = {{Obstacle::Kind::kSegment, {-1, -1.5}, {11, -1.5}, 0.0},
                                      {Obstacle::Kind::kSegment, {-1, 1.5}, {11, 1.5}, 0.0},
-                                     {Obstacle::Kind::kCircle, {5.0, 0.0}, {}, 0.3}};
+                                     {Obstacle::Kind::kCircle, {5.0, 0.0}, {0.0, 0.0}, 0.3}};
   std::vector<Walker> walkers;
   for (int k = 0; k < 12; ++k) {
     Walker w;
