@@ -26,10 +26,6 @@ GuardState& ThreadGuardState();
 // outside any guarded call prints and aborts instead of waiting on stdin.
 void InstallMujocoHandlers();
 
-namespace internal {
-inline void InstallHandlersOnce() { InstallMujocoHandlers(); }
-}  // namespace internal
-
 // Calls fn (a lambda calling MuJoCo C functions only: no C++ objects with destructors may live in
 // it, since an error longjmps out of it) with MuJoCo's error and warning handlers routed here, and
 // throws MujocoError after the call when MuJoCo reported an error or a warning. MuJoCo's default
@@ -37,7 +33,7 @@ inline void InstallHandlersOnce() { InstallMujocoHandlers(); }
 // MuJoCo's C frames, so errors come back by longjmp and are thrown from here.
 template <typename Fn>
 void GuardMujoco(const char* what, Fn&& fn) {
-  internal::InstallHandlersOnce();
+  InstallMujocoHandlers();
   internal::GuardState& state = internal::ThreadGuardState();
   std::jmp_buf jump;
   std::jmp_buf* const outer = state.jump;
