@@ -11,6 +11,7 @@ add_library(tgrsim_sim
   mujoco_guard.cc
   mujoco_model.cc
   osmesa_context.cc
+  person.cc
   render_images.cc
   robot.cc
   social_force.cc)

@@ -65,6 +65,7 @@ tgrsim_add_test(sim_test
     sim/hall_test.cc
     sim/mujoco_guard_test.cc
     sim/mujoco_model_test.cc
+    sim/person_test.cc
     sim/robot_test.cc
     sim/social_force_test.cc
   LIBS tgrsim::sim)
