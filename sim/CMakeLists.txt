@@ -14,7 +14,8 @@ add_library(tgrsim_sim
   person.cc
   render_images.cc
   robot.cc
-  social_force.cc)
+  social_force.cc
+  tour.cc)
 add_library(tgrsim::sim ALIAS tgrsim_sim)
 target_include_directories(tgrsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_sim

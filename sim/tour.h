@@ -1,0 +1,94 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/hall.h"
+
+namespace tgrsim::sim {
+
+// Timing and motion of the robot's tour (paper, section III: ~22 s at each exhibit).
+struct TourConfig {
+  double greeting_s{7.0};         // the group gathers in front of the robot at the start
+  double dwell_s{22.0};           // stop at each exhibit
+  double dwell_jitter_s{3.0};     // uniform +- jitter of each stop
+  double speed_mps{0.8};          // driving speed (walking pace of a guided group)
+  double turn_rate_dps{60.0};     // turning in place
+  double stop_distance_m{1.3};    // the robot stops this far from the stand, toward the hall centre
+  double robot_radius_m{0.35};    // footprint kept clear of walls and obstacles when planning
+  double head_rate_dps{40.0};     // pan speed of the head
+  double head_hold_min_s{2.0};    // a head pose (forward or random) is held this long at least
+  double head_hold_max_s{6.0};    // and at most
+  double head_random_share{0.5};  // share of head poses during a stop that turn at random
+  double pan_limit_deg{120.0};    // random pans stay within +-this
+  double max_tilt_deg{10.0};      // random tilts stay within +-this
+
+  // Throws InputError naming a bad value.
+  void ValidateOrThrow() const;
+};
+
+// What the tour is doing.
+enum class TourPhase { kGreeting, kTransit, kDwell, kFinished };
+
+// The robot's state at one instant.
+struct TourState {
+  double time_s{0.0};
+  TourPhase phase{TourPhase::kGreeting};
+  int stop{0};                    // 0 = start, 1..4 = exhibits; during transit: the stop driven to
+  Eigen::Vector2d p_W{0.0, 0.0};  // base position on the floor
+  double heading_rad{0.0};        // base heading about +z from world +x
+  double pan_rad{0.0};
+  double tilt_rad{0.0};
+};
+
+// Returns "greeting", "transit_E2", "dwell_E2", "transit_start" or "finished" for a state.
+std::string PhaseLabel(const TourState& state, const HallConfig& hall);
+
+// Returns a collision-free polyline from a to b around the hall's pillars, stands and cases (each
+// inflated by clearance_m), through points on circles around them (a visibility graph searched
+// with Dijkstra); empty when there is none.
+std::vector<Eigen::Vector2d> PlanPath(const HallConfig& hall, const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W,
+                                      double clearance_m);
+
+// The tour script: start -> E1 -> E2 -> E3 -> E4 -> start. Greets at the start, then for each leg
+// turns in place toward the next waypoint and drives; at an exhibit it turns toward the group and
+// stops, its head alternating between looking forward and turning at random. All draws come from
+// the generator seeded here.
+class TourScript {
+ public:
+  // Plans the route; throws InputError when a stop point is unreachable or inside an obstacle.
+  TourScript(const HallConfig& hall, const TourConfig& config, uint64_t seed);
+
+  // Advances by dt; group_centre_W is where the visitors are (the robot turns to them at a stop).
+  void Step(double dt_s, const Eigen::Vector2d& group_centre_W);
+
+  // Returns the current state.
+  const TourState& state() const { return state_; }
+
+  // Returns the floor point where the robot stops for stop k (0 = start, 1..4 = exhibits).
+  const Eigen::Vector2d& StopPoint(int stop) const { return stops_[static_cast<size_t>(stop)]; }
+
+ private:
+  void StartLeg();
+  void StartDwell(const Eigen::Vector2d& group_centre_W);
+  void StepHead(double dt_s);
+
+  HallConfig hall_;
+  TourConfig config_;
+  std::mt19937_64 rng_;
+  std::vector<Eigen::Vector2d> stops_;      // start, E1..E4 stop points
+  std::vector<Eigen::Vector2d> waypoints_;  // current leg
+  size_t next_waypoint_{0};
+  double phase_end_s_{0.0};                 // end of greeting or dwell
+  double face_heading_rad_{0.0};            // heading to turn to while dwelling
+  double head_target_pan_{0.0};
+  double head_target_tilt_{0.0};
+  double head_hold_until_s_{0.0};
+  TourState state_;
+};
+
+}  // namespace tgrsim::sim

@@ -1,0 +1,122 @@
+#include "sim/tour.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+
+namespace tgrsim::sim {
+namespace {
+
+constexpr double kDt = 1.0 / 25.0;  // one video frame
+
+// Runs a whole tour with visitors 2 m behind the robot; returns the states of every frame.
+std::vector<TourState> RunTour(const HallConfig& hall, const TourConfig& config, uint64_t seed) {
+  TourScript tour(hall, config, seed);
+  std::vector<TourState> states;
+  for (int frame = 0; frame < 25 * 600 && tour.state().phase != TourPhase::kFinished; ++frame) {
+    const TourState& s = tour.state();
+    const Eigen::Vector2d behind = s.p_W - 2.0 * Eigen::Vector2d(std::cos(s.heading_rad), std::sin(s.heading_rad));
+    tour.Step(kDt, behind);
+    states.push_back(tour.state());
+  }
+  return states;
+}
+
+TEST(TourTest, VisitsTheFourExhibitsInOrderAndStopsAbout22Seconds) {
+  const HallConfig hall;
+  const TourConfig config;
+  const std::vector<TourState> states = RunTour(hall, config, 11);
+  ASSERT_EQ(states.back().phase, TourPhase::kFinished);
+  std::vector<int> dwell_order;
+  std::vector<double> dwell_s;
+  for (size_t k = 0; k < states.size(); ++k) {
+    const bool dwell = states[k].phase == TourPhase::kDwell;
+    const bool was_dwell = k > 0 && states[k - 1].phase == TourPhase::kDwell;
+    if (dwell && !was_dwell) {
+      dwell_order.push_back(states[k].stop);
+      dwell_s.push_back(0.0);
+    }
+    if (dwell) dwell_s.back() += kDt;
+  }
+  EXPECT_EQ(dwell_order, (std::vector<int>{1, 2, 3, 4}));
+  for (const double seconds : dwell_s) {
+    EXPECT_GE(seconds, config.dwell_s - config.dwell_jitter_s - 2 * kDt);
+    EXPECT_LE(seconds, config.dwell_s + config.dwell_jitter_s + 2 * kDt);
+  }
+  // greeting, four legs and stops, the way back: a few minutes of video
+  EXPECT_GT(states.back().time_s, 100.0);
+  EXPECT_LT(states.back().time_s, 300.0);
+  EXPECT_NEAR((states.back().p_W - hall.start_W).norm(), 0.0, 1e-9);
+}
+
+TEST(TourTest, RobotKeepsClearOfWallsAndObstacles) {
+  const HallConfig hall;
+  const TourConfig config;
+  for (const TourState& s : RunTour(hall, config, 5)) {
+    for (const Obstacle& obstacle : HallObstacles(hall)) {
+      EXPECT_GE((ClosestPoint(obstacle, s.p_W) - s.p_W).norm(), config.robot_radius_m - 1e-6) << s.time_s;
+    }
+  }
+}
+
+TEST(TourTest, HeadLooksForwardWhileDrivingAndTurnsAtRandomDuringStops) {
+  const TourConfig config;
+  double max_pan_dwell = 0.0;
+  int forward_dwell_frames = 0;
+  int dwell_frames = 0;
+  for (const TourState& s : RunTour(HallConfig{}, config, 3)) {
+    EXPECT_LE(std::fabs(s.pan_rad), config.pan_limit_deg * std::numbers::pi / 180.0 + 1e-9);
+    if (s.phase == TourPhase::kDwell) {
+      ++dwell_frames;
+      max_pan_dwell = std::max(max_pan_dwell, std::fabs(s.pan_rad));
+      forward_dwell_frames += std::fabs(s.pan_rad) < 1e-9;
+    }
+  }
+  EXPECT_GT(max_pan_dwell, 0.5);            // it does turn
+  EXPECT_GT(forward_dwell_frames, dwell_frames / 10);  // and it also looks forward
+}
+
+TEST(TourTest, SeedsGiveRepeatableButDifferentTours) {
+  const std::vector<TourState> a = RunTour(HallConfig{}, TourConfig{}, 1);
+  const std::vector<TourState> b = RunTour(HallConfig{}, TourConfig{}, 1);
+  const std::vector<TourState> c = RunTour(HallConfig{}, TourConfig{}, 2);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].pan_rad, b[k].pan_rad);
+  EXPECT_NE(a.size(), c.size());  // other dwell jitters
+}
+
+TEST(TourTest, PathsGoAroundObstacles) {
+  const HallConfig hall;
+  // straight through pillar 3 at (5, 7.5)
+  const auto path = PlanPath(hall, {3.0, 7.5}, {7.0, 7.5}, 0.35);
+  ASSERT_GE(path.size(), 3u);
+  for (size_t k = 1; k < path.size(); ++k) {
+    // every segment keeps 0.35 m from the pillar's surface
+    const Eigen::Vector2d a = path[k - 1];
+    const Eigen::Vector2d b = path[k];
+    for (int i = 0; i <= 100; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (i / 100.0);
+      EXPECT_GE((p - Eigen::Vector2d(5.0, 7.5)).norm(), 0.25 + 0.35 - 1e-6);
+    }
+  }
+}
+
+TEST(TourTest, BadConfigsAreNamed) {
+  TourConfig config;
+  config.dwell_s = -1;
+  EXPECT_THROW(TourScript(HallConfig{}, config, 1), InputError);
+  config = TourConfig{};
+  config.stop_distance_m = 30;
+  try {
+    TourScript(HallConfig{}, config, 1);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("tour: the stop at E1"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace tgrsim::sim
