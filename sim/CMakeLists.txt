@@ -7,6 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(tgrsim_sim
   fisheye_renderer.cc
   frames.cc
+  gait.cc
   hall.cc
   mujoco_guard.cc
   mujoco_model.cc

@@ -62,6 +62,7 @@ add_dependencies(apps_test tgrsim)
 tgrsim_add_test(sim_test
   SOURCES
     sim/frames_test.cc
+    sim/gait_test.cc
     sim/hall_test.cc
     sim/mujoco_guard_test.cc
     sim/mujoco_model_test.cc
