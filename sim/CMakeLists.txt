@@ -16,7 +16,9 @@ add_library(tgrsim_sim
   render_images.cc
   robot.cc
   social_force.cc
-  tour.cc)
+  tour.cc
+  visitors.cc
+  world.cc)
 add_library(tgrsim::sim ALIAS tgrsim_sim)
 target_include_directories(tgrsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_sim

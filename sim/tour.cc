@@ -63,7 +63,7 @@ void TourConfig::ValidateOrThrow() const {
       {"tour.turn_rate_dps", turn_rate_dps}, {"tour.stop_distance_m", stop_distance_m},
       {"tour.robot_radius_m", robot_radius_m}, {"tour.head_rate_dps", head_rate_dps},
       {"tour.head_hold_min_s", head_hold_min_s}, {"tour.head_hold_max_s", head_hold_max_s},
-      {"tour.pan_limit_deg", pan_limit_deg}};
+      {"tour.pan_limit_deg", pan_limit_deg}, {"tour.leave_timeout_s", leave_timeout_s}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0) || !std::isfinite(value)) {
       throw InputError(std::string(name) + " must be positive, got " + ShortestText(value));
@@ -177,7 +177,16 @@ void TourScript::StartLeg() {
   const size_t to = (from + 1) % stops_.size();
   waypoints_ = PlanPath(hall_, state_.p_W, stops_[to], config_.robot_radius_m);
   next_waypoint_ = 1;
-  state_.stop = static_cast<int>(to);
+  next_stop_ = static_cast<int>(to);
+  departing_ = true;
+  state_.leaving = true;
+  leave_deadline_s_ = state_.time_s + config_.leave_timeout_s;
+}
+
+void TourScript::StartDriving() {
+  departing_ = false;
+  state_.leaving = false;
+  state_.stop = next_stop_;
   state_.phase = TourPhase::kTransit;
 }
 
@@ -213,10 +222,19 @@ void TourScript::StepHead(double dt_s) {
   state_.tilt_rad = Approach(state_.tilt_rad, head_target_tilt_, step);
 }
 
-void TourScript::Step(double dt_s, const Eigen::Vector2d& group_centre_W) {
+void TourScript::Step(double dt_s, const Eigen::Vector2d& group_centre_W, bool group_behind) {
   if (state_.phase == TourPhase::kFinished) return;
   state_.time_s += dt_s;
   const double turn_step = config_.turn_rate_dps * kDeg * dt_s;
+  if (departing_) {
+    // turn in place toward the first waypoint; the drive starts once aligned
+    const Eigen::Vector2d to = waypoints_[next_waypoint_] - state_.p_W;
+    const double error = WrapAngle(std::atan2(to.y(), to.x()) - state_.heading_rad);
+    state_.heading_rad = WrapAngle(state_.heading_rad + std::clamp(error, -turn_step, turn_step));
+    if (std::fabs(error) <= turn_step && (group_behind || state_.time_s >= leave_deadline_s_)) StartDriving();
+    StepHead(dt_s);
+    return;
+  }
   switch (state_.phase) {
     case TourPhase::kGreeting:
       if (state_.time_s >= phase_end_s_) StartLeg();

@@ -26,6 +26,7 @@ struct TourConfig {
   double head_random_share{0.5};  // share of head poses during a stop that turn at random
   double pan_limit_deg{120.0};    // random pans stay within +-this
   double max_tilt_deg{10.0};      // random tilts stay within +-this
+  double leave_timeout_s{12.0};   // leaving waits for the group to gather behind at most this long
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
@@ -43,6 +44,7 @@ struct TourState {
   double heading_rad{0.0};        // base heading about +z from world +x
   double pan_rad{0.0};
   double tilt_rad{0.0};
+  bool leaving{false};            // at the end of a greeting or stop: turning away, waiting for the group
 };
 
 // Returns "greeting", "transit_E2", "dwell_E2", "transit_start" or "finished" for a state.
@@ -55,7 +57,8 @@ std::vector<Eigen::Vector2d> PlanPath(const HallConfig& hall, const Eigen::Vecto
                                       double clearance_m);
 
 // The tour script: start -> E1 -> E2 -> E3 -> E4 -> start. Greets at the start, then for each leg
-// turns in place toward the next waypoint and drives; at an exhibit it turns toward the group and
+// turns in place toward the next waypoint (still part of the greeting or stop: the group is in
+// view) and drives (transit: the group follows behind, out of view); at an exhibit it turns toward the group and
 // stops, its head alternating between looking forward and turning at random. All draws come from
 // the generator seeded here.
 class TourScript {
@@ -63,8 +66,10 @@ class TourScript {
   // Plans the route; throws InputError when a stop point is unreachable or inside an obstacle.
   TourScript(const HallConfig& hall, const TourConfig& config, uint64_t seed);
 
-  // Advances by dt; group_centre_W is where the visitors are (the robot turns to them at a stop).
-  void Step(double dt_s, const Eigen::Vector2d& group_centre_W);
+  // Advances by dt; group_centre_W is where the visitors are (the robot turns to them at a stop);
+  // group_behind tells whether they have all gathered behind it (then it sets off, or after
+  // leave_timeout_s).
+  void Step(double dt_s, const Eigen::Vector2d& group_centre_W, bool group_behind);
 
   // Returns the current state.
   const TourState& state() const { return state_; }
@@ -74,6 +79,7 @@ class TourScript {
 
  private:
   void StartLeg();
+  void StartDriving();
   void StartDwell(const Eigen::Vector2d& group_centre_W);
   void StepHead(double dt_s);
 
@@ -83,6 +89,9 @@ class TourScript {
   std::vector<Eigen::Vector2d> stops_;      // start, E1..E4 stop points
   std::vector<Eigen::Vector2d> waypoints_;  // current leg
   size_t next_waypoint_{0};
+  bool departing_{false};                   // turning toward the next leg at the end of a stop
+  double leave_deadline_s_{0.0};
+  int next_stop_{0};
   double phase_end_s_{0.0};                 // end of greeting or dwell
   double face_heading_rad_{0.0};            // heading to turn to while dwelling
   double head_target_pan_{0.0};

@@ -70,6 +70,7 @@ tgrsim_add_test(sim_test
     sim/robot_test.cc
     sim/social_force_test.cc
     sim/tour_test.cc
+    sim/world_test.cc
   LIBS tgrsim::sim)
 
 tgrsim_add_test(sim_render_test

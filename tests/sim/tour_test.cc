@@ -19,7 +19,7 @@ std::vector<TourState> RunTour(const HallConfig& hall, const TourConfig& config,
   for (int frame = 0; frame < 25 * 600 && tour.state().phase != TourPhase::kFinished; ++frame) {
     const TourState& s = tour.state();
     const Eigen::Vector2d behind = s.p_W - 2.0 * Eigen::Vector2d(std::cos(s.heading_rad), std::sin(s.heading_rad));
-    tour.Step(kDt, behind);
+    tour.Step(kDt, behind, true);
     states.push_back(tour.state());
   }
   return states;
@@ -42,14 +42,34 @@ TEST(TourTest, VisitsTheFourExhibitsInOrderAndStopsAbout22Seconds) {
     if (dwell) dwell_s.back() += kDt;
   }
   EXPECT_EQ(dwell_order, (std::vector<int>{1, 2, 3, 4}));
+  // a stop ends with the turn toward the next leg (the visitors in this test are already behind)
+  const double max_turn_s = 180.0 / config.turn_rate_dps;
   for (const double seconds : dwell_s) {
     EXPECT_GE(seconds, config.dwell_s - config.dwell_jitter_s - 2 * kDt);
-    EXPECT_LE(seconds, config.dwell_s + config.dwell_jitter_s + 2 * kDt);
+    EXPECT_LE(seconds, config.dwell_s + config.dwell_jitter_s + max_turn_s + 2 * kDt);
   }
   // greeting, four legs and stops, the way back: a few minutes of video
   EXPECT_GT(states.back().time_s, 100.0);
   EXPECT_LT(states.back().time_s, 300.0);
   EXPECT_NEAR((states.back().p_W - hall.start_W).norm(), 0.0, 1e-9);
+}
+
+TEST(TourTest, TransitMeansDriving) {
+  // the base moves in every transit frame but the turns at waypoints; it never moves otherwise
+  const std::vector<TourState> states = RunTour(HallConfig{}, TourConfig{}, 4);
+  int transit = 0;
+  int moving = 0;
+  for (size_t k = 1; k < states.size(); ++k) {
+    const bool moved = (states[k].p_W - states[k - 1].p_W).norm() > 1e-9;
+    if (states[k].phase != TourPhase::kTransit) {
+      // only the step that arrives (the previous frame was still transit) may have moved
+      EXPECT_TRUE(!moved || states[k - 1].phase == TourPhase::kTransit) << states[k].time_s;
+    } else {
+      ++transit;
+      moving += moved;
+    }
+  }
+  EXPECT_GT(moving, 0.8 * transit);
 }
 
 TEST(TourTest, RobotKeepsClearOfWallsAndObstacles) {

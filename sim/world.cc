@@ -1,0 +1,172 @@
+#include "sim/world.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "common/input_error.h"
+#include "sim/frames.h"
+#include "sim/mujoco_guard.h"
+
+namespace tgrsim::sim {
+namespace {
+
+constexpr double kShoulderRadiusPerHeight = 0.13;  // walker radius: half the shoulder width (0.259 H / 2)
+constexpr double kTurnRate_rps = 3.0;              // how fast a body turns to face where it goes
+constexpr double kMovingSpeed_mps = 0.15;          // faster than this, a person faces its velocity
+constexpr double kBehindMargin_m = 0.5;            // "behind the robot": this far behind its centre
+
+constexpr const char* kJointNames[9] = {"neck", "hip_left", "hip_right", "knee_left", "knee_right",
+                                        "shoulder_left", "shoulder_right", "elbow_left", "elbow_right"};
+
+uint64_t SubSeed(uint64_t seed, uint64_t stream) { return seed * 0x9E3779B97F4A7C15ull + stream; }
+
+}  // namespace
+
+void WorldConfig::ValidateOrThrow() const {
+  if (group_size < 5 || group_size > 6) {
+    throw InputError("group.size must be 5 or 6, got " + std::to_string(group_size));
+  }
+  if (shared_outfit < 0 || shared_outfit >= static_cast<int>(SharedOutfits().size())) {
+    throw InputError("group.shared_outfit must lie in 0.." + std::to_string(SharedOutfits().size() - 1) + ", got " +
+                     std::to_string(shared_outfit));
+  }
+  if (!(frame_rate_hz >= 1.0 && frame_rate_hz <= 120.0)) {
+    throw InputError("frame_rate_hz must lie in 1..120, got " + ShortestText(frame_rate_hz));
+  }
+  if (crowd_substeps < 1 || crowd_substeps > 50) {
+    throw InputError("crowd_substeps must lie in 1..50, got " + std::to_string(crowd_substeps));
+  }
+  hall.ValidateOrThrow();
+  robot.ValidateOrThrow();
+  tour.ValidateOrThrow();
+  visitors.ValidateOrThrow();
+  crowd.ValidateOrThrow();
+  gait.ValidateOrThrow();
+}
+
+World::World(const WorldConfig& config)
+    : config_(config), rng_(SubSeed(config.seed, 1)), tour_(config.hall, config.tour, SubSeed(config.seed, 2)) {
+  config_.ValidateOrThrow();
+  // looks and clothes come from the group's streams, so that a group keeps its people across rounds
+  std::mt19937_64 looks(SubSeed(config_.group_seed, 3));
+  std::mt19937_64 clothes(SubSeed(config_.group_seed, 4));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const TourState& start = tour_.state();
+  const Eigen::Vector2d forward(std::cos(start.heading_rad), std::sin(start.heading_rad));
+  for (int k = 0; k < config_.group_size; ++k) {
+    Person person;
+    person.id = k + 1;
+    person.look = SampleLook(looks);
+    person.outfit = config_.same_cloth ? SharedOutfits()[static_cast<size_t>(config_.shared_outfit)]
+                                       : SampleCasualOutfit(clothes);
+    person.walker.radius_m = kShoulderRadiusPerHeight * person.look.height_m * person.look.build;
+    person.walker.group = 0;
+    // arriving from in front of the robot, spread out
+    const Eigen::Vector2d left(-forward.y(), forward.x());
+    person.walker.p_W = start.p_W + (3.0 + 0.8 * (k / 3)) * forward + (static_cast<double>(k % 3) - 1.0) * 0.8 * left;
+    person.walker.goal_W = person.walker.p_W;
+    person.heading_rad = std::atan2(-forward.y(), -forward.x());
+    person.gait_phase_rad = 2.0 * std::numbers::pi * unit(rng_);
+    people_.push_back(person);
+  }
+
+  // compose and compile
+  mjcf_ = "<mujoco model=\"tgrsim_tour\">\n<visual><map znear=\"0.01\" zfar=\"60\"/></visual>\n<asset>\n" +
+          HallAssetXml() + "</asset>\n<worldbody>\n" + HallWorldXml(config_.hall) + RobotBodyXml(config_.robot);
+  for (const Person& person : people_) mjcf_ += PersonBodyXml(person.id, person.look, person.outfit);
+  mjcf_ += "</worldbody>\n</mujoco>\n";
+  model_ = LoadModelFromXml(mjcf_, "tour.xml");
+  data_ = MakeData(*model_);
+
+  const mjModel& m = *model_;
+  robot_mocap_ = m.body_mocapid[mj_name2id(&m, mjOBJ_BODY, kRobotBaseBody)];
+  pan_qpos_ = m.jnt_qposadr[mj_name2id(&m, mjOBJ_JOINT, kRobotPanJoint)];
+  tilt_qpos_ = m.jnt_qposadr[mj_name2id(&m, mjOBJ_JOINT, kRobotTiltJoint)];
+  for (Person& person : people_) {
+    person.body_id = mj_name2id(&m, mjOBJ_BODY, ("person" + std::to_string(person.id)).c_str());
+    std::array<int, 9> adr{};
+    for (size_t j = 0; j < adr.size(); ++j) {
+      adr[j] = m.jnt_qposadr[mj_name2id(&m, mjOBJ_JOINT, PersonJointName(person.id, kJointNames[j]).c_str())];
+    }
+    joint_qpos_.push_back(adr);
+  }
+  obstacles_ = HallObstacles(config_.hall);
+  WriteState();
+}
+
+Eigen::Isometry3d World::CameraPose() const {
+  const TourState& s = tour_.state();
+  return FisheyeCameraPose(config_.robot, BasePose(s.p_W, s.heading_rad), s.pan_rad, s.tilt_rad);
+}
+
+void World::StepFrame() {
+  const double dt = 1.0 / config_.frame_rate_hz;
+  // the robot sets off once every visitor stands behind it (out of the camera's half space)
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  const TourState& before_step = tour_.state();
+  const Eigen::Vector2d forward(std::cos(before_step.heading_rad), std::sin(before_step.heading_rad));
+  bool all_behind = true;
+  for (const Person& p : people_) {
+    centre += p.walker.p_W / static_cast<double>(people_.size());
+    all_behind = all_behind && (p.walker.p_W - before_step.p_W).dot(forward) < -kBehindMargin_m;
+  }
+  tour_.Step(dt, centre, all_behind);
+
+  std::vector<Walker> walkers;
+  for (const Person& p : people_) walkers.push_back(p.walker);
+  UpdateVisitorGoals(config_.visitors, config_.hall, tour_.state(), config_.tour, rng_, intents_, walkers);
+  // the robot is an obstacle too
+  std::vector<Obstacle> obstacles = obstacles_;
+  obstacles.push_back({Obstacle::Kind::kCircle, tour_.state().p_W, Eigen::Vector2d::Zero(), config_.robot.base_radius_m});
+  const double sub_dt = dt / config_.crowd_substeps;
+  std::vector<Eigen::Vector2d> before;
+  for (const Walker& w : walkers) before.push_back(w.p_W);
+  for (int k = 0; k < config_.crowd_substeps; ++k) StepSocialForce(config_.crowd, obstacles, sub_dt, walkers);
+
+  for (size_t k = 0; k < people_.size(); ++k) {
+    Person& person = people_[k];
+    person.walker = walkers[k];
+    const double distance = (walkers[k].p_W - before[k]).norm();
+    const double speed = distance / dt;
+    person.gait_phase_rad += PhaseAdvance(config_.gait, person.look.height_m, speed, distance);
+    // face where one walks; standing, face the robot
+    const Eigen::Vector2d facing = speed > kMovingSpeed_mps ? Eigen::Vector2d(walkers[k].v_W)
+                                                            : Eigen::Vector2d(tour_.state().p_W - walkers[k].p_W);
+    if (facing.norm() > 1e-6) {
+      const double target = std::atan2(facing.y(), facing.x());
+      const double error = std::remainder(target - person.heading_rad, 2.0 * std::numbers::pi);
+      person.heading_rad += std::clamp(error, -kTurnRate_rps * dt, kTurnRate_rps * dt);
+    }
+  }
+  WriteState();
+}
+
+void World::WriteState() {
+  mjData& d = *data_;
+  const TourState& s = tour_.state();
+  d.mocap_pos[3 * robot_mocap_] = s.p_W.x();
+  d.mocap_pos[3 * robot_mocap_ + 1] = s.p_W.y();
+  d.mocap_pos[3 * robot_mocap_ + 2] = 0.0;
+  QuaternionToMujoco(Eigen::Quaterniond(Eigen::AngleAxisd(s.heading_rad, Eigen::Vector3d::UnitZ())),
+                     &d.mocap_quat[4 * robot_mocap_]);
+  d.qpos[pan_qpos_] = s.pan_rad;
+  d.qpos[tilt_qpos_] = s.tilt_rad;
+  for (size_t k = 0; k < people_.size(); ++k) {
+    const Person& person = people_[k];
+    const int mocap = model_->body_mocapid[person.body_id];
+    d.mocap_pos[3 * mocap] = person.walker.p_W.x();
+    d.mocap_pos[3 * mocap + 1] = person.walker.p_W.y();
+    d.mocap_pos[3 * mocap + 2] = 0.0;
+    QuaternionToMujoco(Eigen::Quaterniond(Eigen::AngleAxisd(person.heading_rad, Eigen::Vector3d::UnitZ())),
+                       &d.mocap_quat[4 * mocap]);
+    const GaitPose pose = GaitAngles(config_.gait, person.gait_phase_rad, person.walker.v_W.norm());
+    const double angles[9] = {0.0, pose.hip_left, pose.hip_right, pose.knee_left, pose.knee_right,
+                              pose.shoulder_left, pose.shoulder_right, pose.elbow_left, pose.elbow_right};
+    for (size_t j = 0; j < 9; ++j) d.qpos[joint_qpos_[k][j]] = angles[j];
+  }
+  mjModel* m = model_.get();
+  mjData* raw = data_.get();
+  GuardMujoco("mj_kinematics", [&] { mj_kinematics(m, raw); });
+}
+
+}  // namespace tgrsim::sim
