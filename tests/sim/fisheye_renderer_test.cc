@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -177,7 +178,11 @@ TEST_F(FisheyeRendererTest, WritesImagesToLookAt) {
 struct OtherCamera {
   const char* name;
   camera_model::CameraIntrinsics intrinsics;
+  const char* test_name;  // ctest's name for the case
 };
+
+// Names a case in test listings (instead of its bytes).
+void PrintTo(const OtherCamera& camera, std::ostream* out) { *out << camera.name; }
 
 class OtherCamerasTest : public ::testing::TestWithParam<OtherCamera> {};
 
@@ -251,10 +256,12 @@ camera_model::CameraIntrinsics WidePinhole() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cameras, OtherCamerasTest,
-                         ::testing::Values(OtherCamera{"equidistant 250 deg (six faces)", WideEquidistant()},
-                                           OtherCamera{"kannala-brandt 200 deg, off-centre", OffCentreKannalaBrandt()},
-                                           OtherCamera{"double sphere 190 deg", DoubleSphereCamera()},
-                                           OtherCamera{"pinhole 150 deg, off-centre", WidePinhole()}));
+                         ::testing::Values(OtherCamera{"equidistant 250 deg (six faces)", WideEquidistant(), "Equidistant250"},
+                                           OtherCamera{"kannala-brandt 200 deg, off-centre", OffCentreKannalaBrandt(),
+                                                       "KannalaBrandt200"},
+                                           OtherCamera{"double sphere 190 deg", DoubleSphereCamera(), "DoubleSphere190"},
+                                           OtherCamera{"pinhole 150 deg, off-centre", WidePinhole(), "Pinhole150"}),
+                         [](const ::testing::TestParamInfo<OtherCamera>& case_info) { return std::string(case_info.param.test_name); });
 
 }  // namespace
 }  // namespace tgrsim::sim
