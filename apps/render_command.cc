@@ -20,6 +20,7 @@
 #include "camera_model/cube_map.h"
 #include "common/input_error.h"
 #include "sim/fisheye_renderer.h"
+#include "sim/frames.h"
 #include "sim/mujoco_model.h"
 #include "sim/render_images.h"
 
@@ -42,10 +43,7 @@ struct RenderArguments {
 
 // Optical camera pose: at position, looking along world +x turned by yaw (about +z) and pitched up.
 Eigen::Isometry3d CameraPose(const RenderArguments& args) {
-  Eigen::Matrix3d R_WC0;  // looking along +Wx: +Cz = +Wx, +Cx = -Wy, +Cy = -Wz
-  R_WC0.col(0) = Eigen::Vector3d(0, -1, 0);
-  R_WC0.col(1) = Eigen::Vector3d(0, 0, -1);
-  R_WC0.col(2) = Eigen::Vector3d(1, 0, 0);
+  const Eigen::Matrix3d R_WC0 = sim::ForwardLookingOpticalRotation();  // looking along +Wx
   constexpr double kDeg = std::numbers::pi / 180.0;
   const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(args.yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // pitch up about the camera's own +Cx axis (turning +Cz toward -Cy, which is up)

@@ -9,6 +9,10 @@ namespace tgrsim::sim {
 // MuJoCo/OpenGL camera frame G (looks along -Gz, +Gy up, +Gx right): the one place the two meet.
 Eigen::Matrix3d OpticalToGlRotation();
 
+// Rotation R_XC from a body frame X with +Xx forward and +Xz up (robot head, world) to an optical
+// frame C looking along +Xx: +Cz = +Xx, +Cx = -Xy (right), +Cy = -Xz (down).
+Eigen::Matrix3d ForwardLookingOpticalRotation();
+
 // Converts MuJoCo's (w, x, y, z) quaternion to Eigen's.
 Eigen::Quaterniond QuaternionFromMujoco(const mjtNum wxyz[4]);
 

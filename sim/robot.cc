@@ -5,21 +5,12 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "sim/frames.h"
 
 namespace tgrsim::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// Rotation from the head frame H (+Hx forward, +Hz up) to the optical frame's axes:
-// +Cz = +Hx (forward), +Cx = -Hy (right), +Cy = -Hz (down).
-Eigen::Matrix3d HeadToOptical() {
-  Eigen::Matrix3d R_HC;
-  R_HC.col(0) = Eigen::Vector3d(0, -1, 0);
-  R_HC.col(1) = Eigen::Vector3d(0, 0, -1);
-  R_HC.col(2) = Eigen::Vector3d(1, 0, 0);
-  return R_HC;
-}
 
 std::string Num(double value) { return ShortestText(value); }
 
@@ -63,7 +54,7 @@ Eigen::Isometry3d FisheyeCameraPose(const RobotConfig& c, const Eigen::Isometry3
   X_PH.linear() = Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
   Eigen::Isometry3d X_HC = Eigen::Isometry3d::Identity();
   X_HC.translation() = Eigen::Vector3d(c.camera_forward_m, 0.0, c.camera_up_m);
-  X_HC.linear() = HeadToOptical();
+  X_HC.linear() = ForwardLookingOpticalRotation();
   return X_WR * X_RP * X_PH * X_HC;
 }
 

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sim/fisheye_renderer.h"
+#include "sim/frames.h"
 #include "sim/mujoco_model.h"
 
 namespace {
@@ -15,10 +16,7 @@ using tgrsim::sim::FisheyeRenderer;
 using tgrsim::sim::RenderOutputs;
 
 Eigen::Isometry3d CameraPose() {
-  Eigen::Matrix3d R_WC;
-  R_WC.col(0) = Eigen::Vector3d(0, -1, 0);
-  R_WC.col(1) = Eigen::Vector3d(0, 0, -1);
-  R_WC.col(2) = Eigen::Vector3d(1, 0, 0);
+  const Eigen::Matrix3d R_WC = tgrsim::sim::ForwardLookingOpticalRotation();
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   X_WC.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WC;
   X_WC.translation() = Eigen::Vector3d(-0.4, 0.3, 1.3);

@@ -14,6 +14,14 @@ TEST(FramesTest, OpticalAxesMapToOpenGlAxes) {
   EXPECT_DOUBLE_EQ(R_GC.determinant(), 1.0);
 }
 
+TEST(FramesTest, ForwardLookingCameraSeesAlongX) {
+  const Eigen::Matrix3d R_XC = ForwardLookingOpticalRotation();
+  EXPECT_EQ(R_XC * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());   // optical axis: forward
+  EXPECT_EQ(R_XC * Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ());  // image down: world down
+  EXPECT_EQ(R_XC * Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY());  // image right: the body's right
+  EXPECT_DOUBLE_EQ(R_XC.determinant(), 1.0);
+}
+
 TEST(FramesTest, QuaternionsKeepMujocosOrder) {
   const mjtNum wxyz[4] = {0.5, 0.5, -0.5, 0.5};
   const Eigen::Quaterniond q = QuaternionFromMujoco(wxyz);
