@@ -10,26 +10,6 @@ namespace {
 
 std::string Num(double value) { return ShortestText(value); }
 
-// An object's footprint as a circle (centre, radius) for the overlap and wall checks.
-struct Footprint {
-  std::string what;
-  Eigen::Vector2d p_W;
-  double radius_m;
-};
-
-std::vector<Footprint> Footprints(const HallConfig& c) {
-  std::vector<Footprint> all;
-  for (const Exhibit& e : c.exhibits) {
-    all.push_back({"exhibit " + e.name, e.p_W, 0.5 * std::hypot(e.stand_size_m.x(), e.stand_size_m.y())});
-  }
-  for (size_t k = 0; k < c.pillars.size(); ++k) all.push_back({"pillar " + std::to_string(k + 1), c.pillars[k].p_W, c.pillars[k].radius_m});
-  for (size_t k = 0; k < c.cases.size(); ++k) {
-    all.push_back({"display case " + std::to_string(k + 1), c.cases[k].p_W,
-                   0.5 * std::hypot(c.cases[k].size_m.x(), c.cases[k].size_m.y())});
-  }
-  return all;
-}
-
 std::string Box(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const char* rgba) {
   std::ostringstream xml;
   xml << "<geom name=\"" << name << "\" type=\"box\" pos=\"" << Num(centre.x()) << " " << Num(centre.y()) << " "
@@ -39,6 +19,21 @@ std::string Box(const std::string& name, const Eigen::Vector3d& centre, const Ei
 }
 
 }  // namespace
+
+std::vector<Footprint> HallFootprints(const HallConfig& c) {
+  std::vector<Footprint> all;
+  for (const Exhibit& e : c.exhibits) {
+    all.push_back({"exhibit " + e.name, e.p_W, 0.5 * std::hypot(e.stand_size_m.x(), e.stand_size_m.y())});
+  }
+  for (size_t k = 0; k < c.pillars.size(); ++k) {
+    all.push_back({"pillar " + std::to_string(k + 1), c.pillars[k].p_W, c.pillars[k].radius_m});
+  }
+  for (size_t k = 0; k < c.cases.size(); ++k) {
+    all.push_back({"display case " + std::to_string(k + 1), c.cases[k].p_W,
+                   0.5 * std::hypot(c.cases[k].size_m.x(), c.cases[k].size_m.y())});
+  }
+  return all;
+}
 
 void HallConfig::ValidateOrThrow() const {
   const std::pair<const char*, double> positive[] = {{"hall.length_m", length_m}, {"hall.width_m", width_m},
@@ -62,7 +57,7 @@ void HallConfig::ValidateOrThrow() const {
     }
   };
   inside(start_W, 0.5, "hall.start_W");
-  const std::vector<Footprint> all = Footprints(*this);
+  const std::vector<Footprint> all = HallFootprints(*this);
   for (const Footprint& f : all) {
     if (!(f.radius_m > 0.0)) throw InputError(f.what + ": size must be positive");
     inside(f.p_W, f.radius_m, f.what);

@@ -48,6 +48,16 @@ struct HallConfig {
   void ValidateOrThrow() const;
 };
 
+// An object's footprint on the floor as a circle (a box by its half diagonal).
+struct Footprint {
+  std::string what;            // "exhibit E1", "pillar 2", "display case 1"
+  Eigen::Vector2d p_W{0.0, 0.0};
+  double radius_m{0.0};
+};
+
+// Returns the footprints of the stands, pillars and display cases.
+std::vector<Footprint> HallFootprints(const HallConfig& config);
+
 // Returns the hall's MJCF <asset> content (the floor's checker material).
 std::string HallAssetXml();
 

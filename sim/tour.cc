@@ -16,19 +16,6 @@ constexpr int kPointsAroundObstacle = 12;   // visibility-graph nodes per obstac
 constexpr double kNodeMargin = 1.08;        // nodes sit just outside the inflated circle
 constexpr double kArrived_m = 1e-9;
 
-struct Circle {
-  Eigen::Vector2d c;
-  double r;
-};
-
-std::vector<Circle> ObstacleCircles(const HallConfig& hall) {
-  std::vector<Circle> circles;
-  for (const Exhibit& e : hall.exhibits) circles.push_back({e.p_W, 0.5 * std::hypot(e.stand_size_m.x(), e.stand_size_m.y())});
-  for (const Pillar& p : hall.pillars) circles.push_back({p.p_W, p.radius_m});
-  for (const DisplayCase& d : hall.cases) circles.push_back({d.p_W, 0.5 * std::hypot(d.size_m.x(), d.size_m.y())});
-  return circles;
-}
-
 double SegmentPointDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
   const Eigen::Vector2d ab = b - a;
   const double length2 = ab.squaredNorm();
@@ -41,9 +28,10 @@ bool InsideHall(const HallConfig& hall, const Eigen::Vector2d& p, double clearan
   return p.x() >= margin && p.x() <= hall.length_m - margin && p.y() >= margin && p.y() <= hall.width_m - margin;
 }
 
-bool SegmentClear(const std::vector<Circle>& circles, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) {
-  for (const Circle& circle : circles) {
-    if (SegmentPointDistance(a, b, circle.c) < circle.r + clearance - 1e-9) return false;
+bool SegmentClear(const std::vector<Footprint>& circles, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                  double clearance) {
+  for (const Footprint& circle : circles) {
+    if (SegmentPointDistance(a, b, circle.p_W) < circle.radius_m + clearance - 1e-9) return false;
   }
   return true;
 }
@@ -94,13 +82,14 @@ std::string PhaseLabel(const TourState& state, const HallConfig& hall) {
 
 std::vector<Eigen::Vector2d> PlanPath(const HallConfig& hall, const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W,
                                       double clearance_m) {
-  const std::vector<Circle> circles = ObstacleCircles(hall);
+  const std::vector<Footprint> circles = HallFootprints(hall);
   if (SegmentClear(circles, a_W, b_W, clearance_m)) return {a_W, b_W};
   std::vector<Eigen::Vector2d> nodes = {a_W, b_W};
-  for (const Circle& circle : circles) {
+  for (const Footprint& circle : circles) {
     for (int k = 0; k < kPointsAroundObstacle; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / kPointsAroundObstacle;
-      const Eigen::Vector2d p = circle.c + kNodeMargin * (circle.r + clearance_m) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      const Eigen::Vector2d p =
+          circle.p_W + kNodeMargin * (circle.radius_m + clearance_m) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       if (InsideHall(hall, p, clearance_m) && SegmentClear(circles, p, p, clearance_m)) nodes.push_back(p);
     }
   }
@@ -141,7 +130,7 @@ TourScript::TourScript(const HallConfig& hall, const TourConfig& config, uint64_
   hall_.ValidateOrThrow();
   config_.ValidateOrThrow();
   const Eigen::Vector2d centre(0.5 * hall_.length_m, 0.5 * hall_.width_m);
-  const std::vector<Circle> circles = ObstacleCircles(hall_);
+  const std::vector<Footprint> circles = HallFootprints(hall_);
   stops_.push_back(hall_.start_W);
   for (const Exhibit& e : hall_.exhibits) {
     const Eigen::Vector2d toward_centre = (centre - e.p_W).normalized();

@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kArrived_m = 0.3;  // a goal this close counts as reached
 constexpr double kWallMargin_m = 0.6;
+constexpr double kStandOff_m = 0.45;  // goals keep this far from a stand, pillar or case
 
 Eigen::Vector2d ClampInHall(const HallConfig& hall, const Eigen::Vector2d& p) {
   return {std::clamp(p.x(), kWallMargin_m, hall.length_m - kWallMargin_m),
@@ -19,15 +20,12 @@ Eigen::Vector2d ClampInHall(const HallConfig& hall, const Eigen::Vector2d& p) {
 }
 
 // Moves a goal out of any stand, pillar or case footprint (people cannot stand inside them).
-Eigen::Vector2d OutsideObstacles(const HallConfig& hall, Eigen::Vector2d p) {
-  auto push = [&](const Eigen::Vector2d& c, double r) {
-    const Eigen::Vector2d d = p - c;
-    const double need = r + 0.45;
-    if (d.norm() < need) p = c + (d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0)) * need;
-  };
-  for (const Exhibit& e : hall.exhibits) push(e.p_W, 0.5 * std::hypot(e.stand_size_m.x(), e.stand_size_m.y()));
-  for (const Pillar& pillar : hall.pillars) push(pillar.p_W, pillar.radius_m);
-  for (const DisplayCase& d : hall.cases) push(d.p_W, 0.5 * std::hypot(d.size_m.x(), d.size_m.y()));
+Eigen::Vector2d OutsideObstacles(const std::vector<Footprint>& footprints, const HallConfig& hall, Eigen::Vector2d p) {
+  for (const Footprint& f : footprints) {
+    const Eigen::Vector2d d = p - f.p_W;
+    const double need = f.radius_m + kStandOff_m;
+    if (d.norm() < need) p = f.p_W + (d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0)) * need;
+  }
   return ClampInHall(hall, p);
 }
 
@@ -52,9 +50,9 @@ void VisitorConfig::ValidateOrThrow() const {
   }
 }
 
-void UpdateVisitorGoals(const VisitorConfig& c, const HallConfig& hall, const TourState& tour,
-                        const TourConfig& tour_config, std::mt19937_64& rng, std::vector<VisitorIntent>& intents,
-                        std::vector<Walker>& walkers) {
+void UpdateVisitorGoals(const VisitorConfig& c, const HallConfig& hall, const std::vector<Footprint>& footprints,
+                        const TourState& tour, const TourConfig& tour_config, std::mt19937_64& rng,
+                        std::vector<VisitorIntent>& intents, std::vector<Walker>& walkers) {
   const size_t n = walkers.size();
   intents.resize(n);
   const Eigen::Vector2d forward(std::cos(tour.heading_rad), std::sin(tour.heading_rad));
@@ -68,7 +66,7 @@ void UpdateVisitorGoals(const VisitorConfig& c, const HallConfig& hall, const To
         const double spread = n > 1 ? (static_cast<double>(k) / static_cast<double>(n - 1) - 0.5) : 0.0;
         const double angle = spread * 1.6;  // about +-46 degrees
         const Eigen::Vector2d goal = tour.p_W + c.greet_distance_m * (std::cos(angle) * forward + std::sin(angle) * left);
-        walkers[k].goal_W = OutsideObstacles(hall, goal);
+        walkers[k].goal_W = OutsideObstacles(footprints, hall, goal);
         walkers[k].desired_speed_mps = c.walk_speed_mps;
         intents[k].has_goal = false;
       }
@@ -86,7 +84,7 @@ void UpdateVisitorGoals(const VisitorConfig& c, const HallConfig& hall, const To
           const double lateral = offset.dot(left) >= 0.0 ? 1.0 : -1.0;
           goal = tour.p_W + lateral * (tour_config.robot_radius_m + 0.9) * left - 0.8 * forward;
         }
-        walkers[k].goal_W = OutsideObstacles(hall, goal);
+        walkers[k].goal_W = OutsideObstacles(footprints, hall, goal);
         walkers[k].desired_speed_mps = 1.25 * tour_config.speed_mps + 0.3;
         intents[k].has_goal = false;
       }
@@ -111,7 +109,7 @@ void UpdateVisitorGoals(const VisitorConfig& c, const HallConfig& hall, const To
           const Eigen::Vector2d to_robot = (tour.p_W - exhibit).normalized();
           const double base = std::atan2(to_robot.y(), to_robot.x());
           const double angle = base + (unit(rng) - 0.5) * (stray ? 2.0 * std::numbers::pi : 2.2);
-          intent.goal_W = OutsideObstacles(hall, exhibit + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+          intent.goal_W = OutsideObstacles(footprints, hall, exhibit + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
           intent.has_goal = true;
           intent.pause_until_s = 0.0;
         }

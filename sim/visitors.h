@@ -37,9 +37,10 @@ struct VisitorIntent {
 
 // Sets each walker's goal and desired speed from the tour's state: a greeting arc in front of the
 // robot, a loose column behind it in transit, wandering around the exhibit with pauses (sometimes
-// straying far) during a stop. Draws from rng only.
-void UpdateVisitorGoals(const VisitorConfig& config, const HallConfig& hall, const TourState& tour,
-                        const TourConfig& tour_config, std::mt19937_64& rng, std::vector<VisitorIntent>& intents,
-                        std::vector<Walker>& walkers);
+// straying far) during a stop. Goals stay clear of the hall's footprints (HallFootprints(hall),
+// computed once by the caller). Draws from rng only.
+void UpdateVisitorGoals(const VisitorConfig& config, const HallConfig& hall, const std::vector<Footprint>& footprints,
+                        const TourState& tour, const TourConfig& tour_config, std::mt19937_64& rng,
+                        std::vector<VisitorIntent>& intents, std::vector<Walker>& walkers);
 
 }  // namespace tgrsim::sim

@@ -91,6 +91,8 @@ World::World(const WorldConfig& config)
     joint_qpos_.push_back(adr);
   }
   obstacles_ = HallObstacles(config_.hall);
+  obstacles_.push_back({Obstacle::Kind::kCircle, tour_.state().p_W, Eigen::Vector2d::Zero(), config_.robot.base_radius_m});
+  footprints_ = HallFootprints(config_.hall);
   WriteState();
 }
 
@@ -114,14 +116,12 @@ void World::StepFrame() {
 
   std::vector<Walker> walkers;
   for (const Person& p : people_) walkers.push_back(p.walker);
-  UpdateVisitorGoals(config_.visitors, config_.hall, tour_.state(), config_.tour, rng_, intents_, walkers);
-  // the robot is an obstacle too
-  std::vector<Obstacle> obstacles = obstacles_;
-  obstacles.push_back({Obstacle::Kind::kCircle, tour_.state().p_W, Eigen::Vector2d::Zero(), config_.robot.base_radius_m});
+  UpdateVisitorGoals(config_.visitors, config_.hall, footprints_, tour_.state(), config_.tour, rng_, intents_, walkers);
+  obstacles_.back().a_W = tour_.state().p_W;  // the robot is an obstacle too
   const double sub_dt = dt / config_.crowd_substeps;
   std::vector<Eigen::Vector2d> before;
   for (const Walker& w : walkers) before.push_back(w.p_W);
-  for (int k = 0; k < config_.crowd_substeps; ++k) StepSocialForce(config_.crowd, obstacles, sub_dt, walkers);
+  for (int k = 0; k < config_.crowd_substeps; ++k) StepSocialForce(config_.crowd, obstacles_, sub_dt, walkers);
 
   for (size_t k = 0; k < people_.size(); ++k) {
     Person& person = people_[k];

@@ -83,7 +83,8 @@ class World {
   TourScript tour_;
   std::vector<Person> people_;
   std::vector<VisitorIntent> intents_;
-  std::vector<Obstacle> obstacles_;
+  std::vector<Obstacle> obstacles_;    // the hall's, then the robot's footprint (moved every frame)
+  std::vector<Footprint> footprints_;   // stands, pillars, cases: where visitors' goals may not be
   std::string mjcf_;
   ModelPtr model_;
   DataPtr data_;
