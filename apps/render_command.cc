@@ -1,6 +1,5 @@
 #include "apps/render_command.h"
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +18,7 @@
 #include "camera_model/camera_intrinsics.h"
 #include "camera_model/cube_map.h"
 #include "common/input_error.h"
+#include "common/staged_folder.h"
 #include "sim/fisheye_renderer.h"
 #include "sim/frames.h"
 #include "sim/mujoco_model.h"
@@ -113,39 +113,17 @@ void RunRender(const RenderArguments& args) {
   const sim::FisheyeImages images = renderer.Render(*data, X_WC);
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  // write everything into a fresh folder beside the target, then move it into place
-  const fs::path staging = out.string() + ".tmp-tgrsim-" + std::to_string(getpid());
-  std::error_code error;
-  fs::remove_all(staging, error);
-  if (!fs::create_directories(staging, error) || error) {
-    throw InputError(out.string() + ": cannot create the output folder (" + error.message() + ")");
+  // write everything into a staging folder beside the target, then move it into place
+  StagedFolder folder(out);
+  sim::WriteFisheyeImages(images, folder.path());
+  WriteFileAtomically(folder.path() / "camera.yaml", camera_model::FormatCameraYaml(intrinsics));
+  if (args.pinhole) {
+    const cv::Mat pinhole = renderer.RenderPinhole(*data, X_WC, 90.0, intrinsics.width_px, intrinsics.height_px);
+    cv::Mat bgr;
+    cv::cvtColor(pinhole, bgr, cv::COLOR_RGB2BGR);
+    if (!cv::imwrite((folder.path() / "pinhole_rgb.png").string(), bgr)) throw InputError("pinhole_rgb.png: cannot be written");
   }
-  try {
-    sim::WriteFisheyeImages(images, staging);
-    WriteFileAtomically(staging / "camera.yaml", camera_model::FormatCameraYaml(intrinsics));
-    if (args.pinhole) {
-      const cv::Mat pinhole = renderer.RenderPinhole(*data, X_WC, 90.0, intrinsics.width_px, intrinsics.height_px);
-      cv::Mat bgr;
-      cv::cvtColor(pinhole, bgr, cv::COLOR_RGB2BGR);
-      if (!cv::imwrite((staging / "pinhole_rgb.png").string(), bgr)) throw InputError("pinhole_rgb.png: cannot be written");
-    }
-    // an earlier render output is moved aside first and removed only once the new one is in place
-    const fs::path old = out.string() + ".old-tgrsim-" + std::to_string(getpid());
-    const bool replacing = fs::exists(out, error);
-    if (replacing) {
-      fs::rename(out, old, error);
-      if (error) throw InputError(out.string() + ": cannot be replaced (" + error.message() + ")");
-    }
-    fs::rename(staging, out, error);
-    if (error) {
-      if (replacing) fs::rename(old, out, error);
-      throw InputError(out.string() + ": cannot be written (" + error.message() + ")");
-    }
-    if (replacing) fs::remove_all(old, error);
-  } catch (...) {
-    fs::remove_all(staging, error);
-    throw;
-  }
+  folder.Commit();
   char line[160];
   std::snprintf(line, sizeof(line), "Rendered %d x %d fisheye (%s, %.0f deg) in %.1f ms; wrote %s\n",
                 intrinsics.width_px, intrinsics.height_px, std::string(camera_model::ModelName(intrinsics.model)).c_str(),

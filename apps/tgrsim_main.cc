@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/draw_command.h"
 #include "apps/eval_command.h"
+#include "apps/generate_command.h"
 #include "apps/render_command.h"
 #include "common/input_error.h"
 #include "sim/mujoco_guard.h"
@@ -21,6 +23,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tgrsim::apps::AddEvalCommand(app);
   tgrsim::apps::AddRenderCommand(app);
+  tgrsim::apps::AddGenerateCommand(app);
+  tgrsim::apps::AddDatasetCommand(app);
+  tgrsim::apps::AddDrawCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -8,6 +8,7 @@ add_library(tgrsim_sim
   fisheye_renderer.cc
   frames.cc
   gait.cc
+  ground_truth.cc
   hall.cc
   mujoco_guard.cc
   mujoco_model.cc

@@ -47,14 +47,14 @@ void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matr
 
 void RendererConfig::ValidateOrThrow() const {
   if (face_size_px < kMinFaceSizePx || face_size_px > kMaxFaceSizePx || face_size_px % 2 != 0) {
-    throw InputError("renderer: face_size_px must be even and within " + std::to_string(kMinFaceSizePx) + ".." +
+    throw InputError("renderer.face_size_px must be even and within " + std::to_string(kMinFaceSizePx) + ".." +
                      std::to_string(kMaxFaceSizePx) + ", got " + std::to_string(face_size_px));
   }
   if (!(headlight_ambient >= 0.0f && headlight_ambient <= 1.0f)) {
-    throw InputError("renderer: headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
+    throw InputError("renderer.headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
   }
   if (!(znear_m > 0.0) || !std::isfinite(znear_m)) {
-    throw InputError("renderer: znear_m must be positive, got " + ShortestText(znear_m));
+    throw InputError("renderer.znear_m must be positive, got " + ShortestText(znear_m));
   }
 }
 
@@ -190,39 +190,65 @@ const camera_model::CameraModel& FisheyeRenderer::camera() const { return impl_-
 const camera_model::CubeMapLut& FisheyeRenderer::lut() const { return impl_->lut; }
 
 FisheyeImages FisheyeRenderer::Render(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs) {
+  FisheyeImages images;
+  RenderInto(data, X_WC, outputs, images);
+  return images;
+}
+
+void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs,
+                                 FisheyeImages& images) {
   Impl& s = *impl_;
   const mjrRect atlas{0, 0, s.atlas_width, s.atlas_height};
   s.UpdateScene(data);
-  if (outputs.color || outputs.range) {
+  // the segmentation pass draws the same depth as the colour pass: range comes from whichever runs
+  const bool range_from_segmentation = outputs.instance;
+  if (outputs.color || (outputs.range && !range_from_segmentation)) {
     s.SetSegmentation(false);
     s.RenderFaces(X_WC);
+    const bool depth = outputs.range && !range_from_segmentation;
     GuardMujoco("mjr_readPixels", [&] {
-      mjr_readPixels(outputs.color ? s.atlas_rgb.data() : nullptr, outputs.range ? s.atlas_depth.data() : nullptr,
-                     atlas, &s.context);
+      mjr_readPixels(outputs.color ? s.atlas_rgb.data() : nullptr, depth ? s.atlas_depth.data() : nullptr, atlas,
+                     &s.context);
     });
   }
   if (outputs.instance) {
     s.SetSegmentation(true);
     s.RenderFaces(X_WC);
-    GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(s.atlas_ids.data(), nullptr, atlas, &s.context); });
+    GuardMujoco("mjr_readPixels", [&] {
+      mjr_readPixels(s.atlas_ids.data(), outputs.range ? s.atlas_depth.data() : nullptr, atlas, &s.context);
+    });
     s.SetSegmentation(false);
   }
 
-  FisheyeImages images;
   const int width = s.lut.width_px;
   const int height = s.lut.height_px;
   if (outputs.color) {
     const cv::Mat atlas_rgb(s.atlas_height, s.atlas_width, CV_8UC3, s.atlas_rgb.data());
     cv::remap(atlas_rgb, images.color_rgb, s.map_x, s.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
   }
-  if (outputs.range) images.range_m = cv::Mat(height, width, CV_32FC1);
+  // create() keeps buffers of the right size and type: no page faults on every frame
+  if (!outputs.color) images.color_rgb.release();
+  if (outputs.range) {
+    images.range_m.create(height, width, CV_32FC1);
+  } else {
+    images.range_m.release();
+  }
   if (outputs.instance) {
-    images.geom_id = cv::Mat(height, width, CV_32SC1);
-    images.body_id = cv::Mat(height, width, CV_32SC1);
+    images.geom_id.create(height, width, CV_32SC1);
+    if (outputs.body_ids) {
+      images.body_id.create(height, width, CV_32SC1);
+    } else {
+      images.body_id.release();
+    }
+  } else {
+    images.geom_id.release();
+    images.body_id.release();
   }
   if (outputs.range || outputs.instance) {
-    const double n = s.near_m;
-    const double f = s.far_m;
+    // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
+    const float nf = static_cast<float>(s.near_m * s.far_m);
+    const float f = static_cast<float>(s.far_m);
+    const float f_minus_n = static_cast<float>(s.far_m - s.near_m);
     const int num_scene_geoms = s.scene.ngeom;
     // nearest sampling: never blend depths or ids across a surface or a face border
     cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
@@ -233,11 +259,8 @@ FisheyeImages FisheyeRenderer::Render(mjData& data, const Eigen::Isometry3d& X_W
           if (outputs.range) {
             float range = 0.0f;
             if (texel >= 0) {
-              const double d = static_cast<double>(s.atlas_depth[static_cast<size_t>(texel)]);
-              // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
-              if (d < kFarDepth) {
-                range = static_cast<float>(n * f / (f - d * (f - n)) * static_cast<double>(s.lut.inv_cos[p]));
-              }
+              const float d = s.atlas_depth[static_cast<size_t>(texel)];
+              if (d < kFarDepth) range = nf / (f - d * f_minus_n) * s.lut.inv_cos[p];
             }
             images.range_m.ptr<float>()[p] = range;
           }
@@ -251,13 +274,12 @@ FisheyeImages FisheyeRenderer::Render(mjData& data, const Eigen::Isometry3d& X_W
               }
             }
             images.geom_id.ptr<int>()[p] = geom;
-            images.body_id.ptr<int>()[p] = geom >= 0 ? s.model->geom_bodyid[geom] : -1;
+            if (outputs.body_ids) images.body_id.ptr<int>()[p] = geom >= 0 ? s.model->geom_bodyid[geom] : -1;
           }
         }
       }
     });
   }
-  return images;
 }
 
 cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px,

@@ -27,6 +27,7 @@ struct RenderOutputs {
   bool color{true};
   bool range{true};
   bool instance{true};
+  bool body_ids{true};  // with instance: also the body-id image
 };
 
 // One rendered fisheye view. Pixels outside the field of view: black, range 0, ids -1.
@@ -52,6 +53,10 @@ class FisheyeRenderer {
 
   // Renders the state `data` seen from the optical camera pose X_WC.
   FisheyeImages Render(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs = {});
+
+  // The same into `images`, reusing its buffers when they have the right size and type (so a frame
+  // loop does not allocate); images not asked for are released. The buffers must not be shared.
+  void RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, FisheyeImages& images);
 
   // Renders one pinhole RGB image (CV_8UC3, R, G, B) of width x height pixels with the given
   // vertical field of view, for comparison and debugging; sizes must fit the off-screen buffer.

@@ -38,7 +38,7 @@ void SocialForceConfig::ValidateOrThrow() const {
       {"max_speed_mps", max_speed_mps}, {"contact_margin_m", contact_margin_m}};
   for (const auto& [name, value] : values) {
     if (!(value > 0.0) || !std::isfinite(value)) {
-      throw InputError(std::string("crowd: ") + name + " must be positive, got " + ShortestText(value));
+      throw InputError(std::string("crowd.") + name + " must be positive, got " + ShortestText(value));
     }
   }
 }

@@ -71,7 +71,7 @@ World::World(const WorldConfig& config)
   }
 
   // compose and compile
-  mjcf_ = "<mujoco model=\"tgrsim_tour\">\n<visual><map znear=\"0.01\" zfar=\"60\"/></visual>\n<asset>\n" +
+  mjcf_ = "<mujoco model=\"tgrsim_tour\">\n<visual><map znear=\"0.01\" zfar=\"60\"/><quality numslices=\"16\" numstacks=\"8\"/></visual>\n<asset>\n" +
           HallAssetXml() + "</asset>\n<worldbody>\n" + HallWorldXml(config_.hall) + RobotBodyXml(config_.robot);
   for (const Person& person : people_) mjcf_ += PersonBodyXml(person.id, person.look, person.outfit);
   mjcf_ += "</worldbody>\n</mujoco>\n";

@@ -73,8 +73,15 @@ tgrsim_add_test(sim_test
     sim/world_test.cc
   LIBS tgrsim::sim)
 
+tgrsim_add_test(scenarios_test
+  SOURCES
+    scenarios/dataset_plan_test.cc
+    scenarios/scenario_test.cc
+    scenarios/sequence_files_test.cc
+  LIBS tgrsim::scenarios)
+
 tgrsim_add_test(sim_render_test
-  SOURCES sim/fisheye_renderer_test.cc
+  SOURCES sim/fisheye_renderer_test.cc sim/ground_truth_test.cc
   LIBS tgrsim::sim opencv_imgcodecs opencv_imgproc
   LABEL render)
 target_compile_definitions(sim_render_test PRIVATE

@@ -67,7 +67,7 @@ TEST(RobotTest, BadConfigIsNamed) {
     config.ValidateOrThrow();
     FAIL() << "no error";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "robot: tilt_limit_deg must be positive, got -5");
+    EXPECT_STREQ(error.what(), "robot.tilt_limit_deg must be positive, got -5");
   }
 }
 

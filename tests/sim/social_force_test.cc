@@ -126,7 +126,7 @@ TEST(SocialForceTest, BadConfigIsNamed) {
     config.ValidateOrThrow();
     FAIL() << "no error";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "crowd: relaxation_time_s must be positive, got 0");
+    EXPECT_STREQ(error.what(), "crowd.relaxation_time_s must be positive, got 0");
   }
 }
 

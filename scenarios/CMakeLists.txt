@@ -1,0 +1,14 @@
+# Wires a run together: scenario files (YAML), sequence generation (world -> renderer -> ground
+# truth -> MOTChallenge sequence folder), datasets of many groups and rounds.
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(tgrsim_scenarios
+  dataset_plan.cc
+  generate.cc
+  scenario.cc
+  sequence_files.cc)
+add_library(tgrsim::scenarios ALIAS tgrsim_scenarios)
+target_include_directories(tgrsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tgrsim_scenarios
+  PUBLIC tgrsim::sim tgrsim::dataset tgrsim::camera_model tgrsim::common
+  PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)

@@ -1,0 +1,311 @@
+#include "scenarios/generate.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/input_error.h"
+#include "common/staged_folder.h"
+#include "dataset/seqinfo.h"
+
+namespace tgrsim::scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+constexpr double kMaxTourSeconds = 3600.0;
+
+const Scenario& Validated(const Scenario& scenario) {
+  scenario.ValidateOrThrow();
+  return scenario;
+}
+
+// Encodes and writes frames (and videos) on a thread of its own, in order, so that JPEG encoding
+// overlaps the next frame's simulation and rendering. At most kCapacity frames wait.
+class FrameWriter {
+ public:
+  struct Job {
+    int frame{0};
+    cv::Mat rgb;
+    cv::Mat overlay_bgr;  // empty unless an overlay video is written
+  };
+
+  FrameWriter(const fs::path& folder, const Scenario& scenario, const WriteOptions& options)
+      : folder_(folder), scenario_(scenario), options_(options), thread_([this] { Run(); }) {}
+
+  ~FrameWriter() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    changed_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  // Queues a frame; waits while the queue is full. Rethrows a writer error.
+  void Push(Job job) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return jobs_.size() < kCapacity || error_; });
+    if (error_) std::rethrow_exception(error_);
+    jobs_.push_back(std::move(job));
+    changed_.notify_all();
+  }
+
+  // Waits for every queued frame, closes the videos; rethrows a writer error.
+  void Finish() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  static constexpr size_t kCapacity = 4;
+
+  void Run() {
+    try {
+      for (;;) {
+        Job job;
+        {
+          std::unique_lock lock(mutex_);
+          changed_.wait(lock, [&] { return !jobs_.empty() || done_; });
+          if (jobs_.empty()) break;
+          job = std::move(jobs_.front());
+          jobs_.pop_front();
+        }
+        changed_.notify_all();
+        Write(job);
+      }
+      video_.release();
+      overlay_.release();
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      error_ = std::current_exception();
+      jobs_.clear();
+      changed_.notify_all();
+    }
+  }
+
+  void Write(const Job& job) {
+    cv::Mat bgr;
+    cv::cvtColor(job.rgb, bgr, cv::COLOR_RGB2BGR);
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.%s", job.frame, std::string(ImageExtension(scenario_.output.image_format)).c_str());
+    const fs::path path = folder_ / "img1" / name;
+    std::vector<int> params;
+    if (scenario_.output.image_format == ImageFormat::kJpeg) {
+      params = {cv::IMWRITE_JPEG_QUALITY, scenario_.output.jpeg_quality};
+    } else {
+      params = {cv::IMWRITE_PNG_COMPRESSION, 1};
+    }
+    if (!cv::imwrite(path.string(), bgr, params)) throw InputError(path.string() + ": cannot be written");
+    if (options_.video) Append(video_, "video.mp4", bgr);
+    if (!job.overlay_bgr.empty()) Append(overlay_, "overlay.mp4", job.overlay_bgr);
+  }
+
+  void Append(cv::VideoWriter& writer, const char* file, const cv::Mat& bgr) {
+    if (!writer.isOpened()) {
+      const fs::path path = folder_ / file;
+      writer.open(path.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), scenario_.world.frame_rate_hz, bgr.size());
+      if (!writer.isOpened()) throw InputError(path.string() + ": OpenCV cannot open an MPEG-4 video writer");
+    }
+    writer.write(bgr);
+  }
+
+  fs::path folder_;
+  const Scenario& scenario_;
+  WriteOptions options_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> jobs_;
+  bool done_{false};
+  std::exception_ptr error_;
+  cv::VideoWriter video_;
+  cv::VideoWriter overlay_;
+  std::thread thread_;  // last: starts once everything it uses exists
+};
+
+// Refuses a target that exists and is neither empty nor a tgrsim sequence, or that holds the
+// working directory.
+void CheckTarget(const fs::path& out) {
+  std::error_code error;
+  const fs::path target = fs::absolute(out).lexically_normal();
+  const fs::path cwd = fs::current_path(error).lexically_normal();
+  const auto [mismatch, unused] = std::mismatch(target.begin(), target.end(), cwd.begin(), cwd.end());
+  if (mismatch == target.end() || (target.filename().empty() && std::next(mismatch) == target.end())) {
+    throw InputError(out.string() + ": is the working directory or holds it; pick a new folder");
+  }
+  if (!fs::exists(target, error)) return;
+  if (!fs::is_directory(target, error)) throw InputError(out.string() + ": exists and is not a folder");
+  if (fs::is_empty(target, error)) return;
+  if (!fs::exists(target / "seqinfo.ini", error) || !fs::exists(target / "scenario.yaml", error)) {
+    throw InputError(out.string() + ": exists and is not a tgrsim sequence (no seqinfo.ini and scenario.yaml); "
+                     "remove it or pick another --out");
+  }
+}
+
+cv::Scalar IdColour(int id) {
+  static const cv::Scalar colours[] = {{80, 80, 255},  {80, 200, 80},  {255, 140, 60}, {60, 200, 255},
+                                       {220, 90, 220}, {255, 230, 90}, {150, 150, 255}, {90, 255, 200}};
+  return colours[static_cast<size_t>(id) % std::size(colours)];
+}
+
+cv::Rect ToRect(const sim::PixelBox& box) {
+  return cv::Rect(cv::Point(static_cast<int>(std::floor(box.left_px)), static_cast<int>(std::floor(box.top_px))),
+                  cv::Point(static_cast<int>(std::ceil(box.right_px)) - 1, static_cast<int>(std::ceil(box.bottom_px)) - 1));
+}
+
+}  // namespace
+
+SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
+    : scenario_(Validated(scenario)),
+      colour_(colour),
+      world_(scenario_.world),
+      camera_(scenario_.camera),
+      renderer_(world_.model(), scenario_.camera, scenario_.renderer),
+      extractor_(world_.model(), camera_, scenario_.ground_truth) {}
+
+bool SequenceGenerator::Next() {
+  if (frames_done_ > 0) {
+    if (world_.Finished()) return false;
+    const Clock::time_point start = Clock::now();
+    world_.StepFrame();
+    simulate_s_ += SecondsSince(start);
+    if (world_.Finished()) return false;
+  }
+  const sim::TourState& tour = world_.tour();
+  if (scenario_.duration_s > 0.0 && tour.time_s >= scenario_.duration_s - 1e-9) return false;
+  if (tour.time_s > kMaxTourSeconds) {
+    throw InputError("scenario '" + scenario_.name + "': the tour did not finish within " +
+                     ShortestText(kMaxTourSeconds) + " s (is the group able to follow the robot?)");
+  }
+  const Eigen::Isometry3d X_WC = world_.CameraPose();
+  Clock::time_point start = Clock::now();
+  renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false}, images_);
+  render_s_ += SecondsSince(start);
+  start = Clock::now();
+  frame_.frame = ++frames_done_;
+  frame_.time_s = tour.time_s;
+  frame_.phase = sim::PhaseLabel(tour, scenario_.world.hall);
+  frame_.X_WC = X_WC;
+  frame_.base_p_W = tour.p_W;
+  frame_.base_heading_rad = tour.heading_rad;
+  frame_.pan_rad = tour.pan_rad;
+  frame_.tilt_rad = tour.tilt_rad;
+  frame_.people = extractor_.Extract(world_.data(), X_WC, images_.geom_id, images_.range_m);
+  ground_truth_s_ += SecondsSince(start);
+  return true;
+}
+
+void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility) {
+  const double scale = bgr.cols / 1024.0;
+  const int thickness = std::max(1, static_cast<int>(std::lround(2.0 * scale)));
+  for (const sim::PersonTruth& person : frame.people) {
+    if (!person.in_view) continue;
+    const bool considered = person.visibility >= min_visibility;
+    const cv::Scalar colour = considered ? IdColour(person.id) : cv::Scalar(150, 150, 150);
+    cv::rectangle(bgr, ToRect(person.wb_amodal), colour, thickness);
+    if (!person.hs_amodal.Empty()) cv::rectangle(bgr, ToRect(person.hs_amodal), cv::Scalar(0, 230, 255), thickness);
+    char label[48];
+    std::snprintf(label, sizeof(label), "%d  %.0f%%", person.id, 100.0 * person.visibility);
+    const cv::Point anchor(static_cast<int>(person.wb_amodal.left_px) + 2,
+                           std::max(14, static_cast<int>(person.wb_amodal.top_px) - 5));
+    cv::putText(bgr, label, anchor, cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, cv::Scalar(0, 0, 0), thickness + 2);
+    cv::putText(bgr, label, anchor, cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, colour, thickness);
+  }
+  char text[96];
+  std::snprintf(text, sizeof(text), "frame %d  t %.1f s  %s", frame.frame, frame.time_s, frame.phase.c_str());
+  const cv::Point corner(static_cast<int>(10 * scale), static_cast<int>(30 * scale));
+  cv::putText(bgr, text, corner, cv::FONT_HERSHEY_SIMPLEX, 0.7 * scale, cv::Scalar(0, 0, 0), thickness + 2);
+  cv::putText(bgr, text, corner, cv::FONT_HERSHEY_SIMPLEX, 0.7 * scale, cv::Scalar(255, 255, 255), thickness);
+}
+
+WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const WriteOptions& options) {
+  const Clock::time_point start = Clock::now();
+  scenario.ValidateOrThrow();
+  if ((options.overlay || options.video) && !options.images) {
+    throw InputError("generate: videos need the images (drop --no-images)");
+  }
+  CheckTarget(out);
+  StagedFolder folder(out);
+  std::error_code error;
+  fs::create_directories(folder.path() / "gt", error);
+  if (options.images) fs::create_directories(folder.path() / "img1", error);
+  if (error) throw InputError(out.string() + ": cannot create folders (" + error.message() + ")");
+
+  SequenceGenerator generator(scenario, options.images);
+  std::vector<FrameRecord> frames;
+  WriteReport report;
+  {
+    std::unique_ptr<FrameWriter> writer;
+    if (options.images) writer = std::make_unique<FrameWriter>(folder.path(), generator.scenario(), options);
+    while (generator.Next()) {
+      frames.push_back(generator.frame());
+      if (writer) {
+        FrameWriter::Job job;
+        job.frame = generator.frame().frame;
+        job.rgb = generator.images().color_rgb.clone();
+        if (options.overlay) {
+          cv::cvtColor(job.rgb, job.overlay_bgr, cv::COLOR_RGB2BGR);
+          DrawGroundTruth(job.overlay_bgr, generator.frame(), scenario.output.min_visibility);
+        }
+        const Clock::time_point wait = Clock::now();
+        writer->Push(std::move(job));
+        report.write_wait_s += SecondsSince(wait);
+      }
+      if (options.progress) options.progress(static_cast<int>(frames.size()), generator.frame().time_s);
+    }
+    if (writer) {
+      const Clock::time_point wait = Clock::now();
+      writer->Finish();
+      report.write_wait_s += SecondsSince(wait);
+    }
+  }
+  if (frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
+
+  const fs::path& dir = folder.path();
+  const double min_visibility = scenario.output.min_visibility;
+  const std::string gt_body =
+      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kWholeBody, min_visibility), dataset::MotFileKind::kGroundTruth);
+  WriteFileAtomically(dir / "gt" / "gt.txt", gt_body);
+  WriteFileAtomically(dir / "gt" / "gt_body.txt", gt_body);
+  WriteFileAtomically(dir / "gt" / "gt_hs.txt",
+                      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility),
+                                             dataset::MotFileKind::kGroundTruth));
+  WriteFileAtomically(dir / "gt" / "ground_truth.csv", FormatTruthCsv(frames));
+  WriteFileAtomically(dir / "gt" / "frames.csv", FormatFramesCsv(frames));
+  dataset::SeqInfo info;
+  info.name = out.filename().empty() ? out.parent_path().filename().string() : out.filename().string();
+  info.seq_length = static_cast<int>(frames.size());
+  info.frame_rate = scenario.world.frame_rate_hz;
+  info.image_width_px = scenario.camera.width_px;
+  info.image_height_px = scenario.camera.height_px;
+  info.image_ext = "." + std::string(ImageExtension(scenario.output.image_format));
+  WriteFileAtomically(dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+  WriteFileAtomically(dir / "camera.yaml", camera_model::FormatCameraYaml(scenario.camera));
+  WriteFileAtomically(dir / "scenario.yaml", FormatScenarioYaml(scenario));
+  folder.Commit();
+
+  report.frames = static_cast<int>(frames.size());
+  report.simulate_s = generator.simulate_s();
+  report.render_s = generator.render_s();
+  report.ground_truth_s = generator.ground_truth_s();
+  report.total_s = SecondsSince(start);
+  return report;
+}
+
+}  // namespace tgrsim::scenarios

@@ -1,0 +1,515 @@
+#include "scenarios/scenario.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/input_error.h"
+#include "sim/person.h"
+
+namespace tgrsim::scenarios {
+namespace {
+
+const std::vector<std::string>& OutfitNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const sim::Outfit& outfit : sim::SharedOutfits()) out.push_back(outfit.name);
+    return out;
+  }();
+  return names;
+}
+
+const std::vector<std::string> kImageFormats = {"jpg", "png"};
+const std::vector<std::string> kCameraModels = {"pinhole", "equidistant", "kannala_brandt", "double_sphere"};
+
+// The scenario's fields, once, for both reading and writing: `v` is a Reader or a Writer.
+template <class V>
+void VisitScenario(V& v, Scenario& s) {
+  sim::WorldConfig& w = s.world;
+  v.Value("name", s.name);
+  v.Value("seed", w.seed);
+  v.Value("duration_s", s.duration_s);
+  v.Value("frame_rate_hz", w.frame_rate_hz);
+  v.Value("crowd_substeps", w.crowd_substeps);
+  v.Section("group", [&] {
+    v.Value("seed", w.group_seed);
+    v.Value("size", w.group_size);
+    v.Value("same_cloth", w.same_cloth);
+    v.Choice("outfit", w.shared_outfit, OutfitNames());
+  });
+  v.Section("camera", [&] {
+    camera_model::CameraIntrinsics& c = s.camera;
+    int model = static_cast<int>(c.model);
+    v.Choice("model", model, kCameraModels);
+    c.model = static_cast<camera_model::ModelType>(model);
+    v.Value("width_px", c.width_px);
+    v.Value("height_px", c.height_px);
+    v.Value("fov_deg", c.fov_deg);
+    v.CameraDefaults(c);  // reading: focal length and centre of the default fisheye for that size
+    v.Value("fx_px", c.fx_px);
+    v.Value("fy_px", c.fy_px);
+    v.Value("cx_px", c.cx_px);
+    v.Value("cy_px", c.cy_px);
+    v.Value("kb", c.kb);
+    v.Value("xi", c.xi);
+    v.Value("alpha", c.alpha);
+  });
+  v.Section("renderer", [&] {
+    v.Value("face_size_px", s.renderer.face_size_px);
+    v.Value("shadows", s.renderer.shadows);
+    v.Value("headlight_ambient", s.renderer.headlight_ambient);
+    v.Value("znear_m", s.renderer.znear_m);
+  });
+  v.Section("ground_truth", [&] {
+    v.Value("visibility_stride_px", s.ground_truth.visibility_stride_px);
+    v.Value("samples_per_circle", s.ground_truth.samples_per_circle);
+  });
+  v.Section("output", [&] {
+    int format = static_cast<int>(s.output.image_format);
+    v.Choice("image_format", format, kImageFormats);
+    s.output.image_format = static_cast<ImageFormat>(format);
+    v.Value("jpeg_quality", s.output.jpeg_quality);
+    v.Value("min_visibility", s.output.min_visibility);
+    v.Value("video", s.output.video);
+    v.Value("overlay", s.output.overlay);
+  });
+  v.Section("hall", [&] {
+    sim::HallConfig& h = w.hall;
+    v.Value("length_m", h.length_m);
+    v.Value("width_m", h.width_m);
+    v.Value("wall_height_m", h.wall_height_m);
+    v.Value("wall_thickness_m", h.wall_thickness_m);
+    v.Value("start", h.start_W, "hall.start_W");
+    v.List("exhibits", h.exhibits, [&](sim::Exhibit& e, size_t k) {
+      if (e.name.empty()) e.name = "E" + std::to_string(k + 1);
+      v.Value("name", e.name);
+      v.Value("position", e.p_W, "exhibit " + e.name);
+      v.Value("stand_size_m", e.stand_size_m);
+      v.Value("rgb", e.rgb);
+      return "exhibit " + e.name;
+    });
+    v.List("pillars", h.pillars, [&](sim::Pillar& p, size_t k) {
+      v.Value("position", p.p_W);
+      v.Value("radius_m", p.radius_m);
+      return "pillar " + std::to_string(k + 1);
+    });
+    v.List("cases", h.cases, [&](sim::DisplayCase& c, size_t k) {
+      v.Value("position", c.p_W);
+      v.Value("size_m", c.size_m);
+      return "display case " + std::to_string(k + 1);
+    });
+  });
+  v.Section("robot", [&] {
+    sim::RobotConfig& r = w.robot;
+    v.Value("base_radius_m", r.base_radius_m);
+    v.Value("base_height_m", r.base_height_m);
+    v.Value("column_radius_m", r.column_radius_m);
+    v.Value("pan_height_m", r.pan_height_m);
+    v.Value("tilt_offset_m", r.tilt_offset_m);
+    v.Value("camera_forward_m", r.camera_forward_m);
+    v.Value("camera_up_m", r.camera_up_m);
+    v.Value("pan_limit_deg", r.pan_limit_deg);
+    v.Value("tilt_limit_deg", r.tilt_limit_deg);
+  });
+  v.Section("tour", [&] {
+    sim::TourConfig& t = w.tour;
+    v.Value("greeting_s", t.greeting_s);
+    v.Value("dwell_s", t.dwell_s);
+    v.Value("dwell_jitter_s", t.dwell_jitter_s);
+    v.Value("speed_mps", t.speed_mps);
+    v.Value("turn_rate_dps", t.turn_rate_dps);
+    v.Value("stop_distance_m", t.stop_distance_m);
+    v.Value("robot_radius_m", t.robot_radius_m);
+    v.Value("head_rate_dps", t.head_rate_dps);
+    v.Value("head_hold_min_s", t.head_hold_min_s);
+    v.Value("head_hold_max_s", t.head_hold_max_s);
+    v.Value("head_random_share", t.head_random_share);
+    v.Value("pan_limit_deg", t.pan_limit_deg);
+    v.Value("max_tilt_deg", t.max_tilt_deg);
+    v.Value("leave_timeout_s", t.leave_timeout_s);
+  });
+  v.Section("crowd", [&] {
+    sim::VisitorConfig& c = w.visitors;
+    v.Value("walk_speed_mps", c.walk_speed_mps);
+    v.Value("follow_distance_m", c.follow_distance_m);
+    v.Value("follow_spacing_m", c.follow_spacing_m);
+    v.Value("greet_distance_m", c.greet_distance_m);
+    v.Value("wander_min_m", c.wander_min_m);
+    v.Value("wander_max_m", c.wander_max_m);
+    v.Value("pause_min_s", c.pause_min_s);
+    v.Value("pause_max_s", c.pause_max_s);
+    v.Value("stray_share", c.stray_share);
+    v.Value("stray_distance_m", c.stray_distance_m);
+    sim::SocialForceConfig& f = w.crowd;
+    v.Value("mass_kg", f.mass_kg);
+    v.Value("relaxation_time_s", f.relaxation_time_s);
+    v.Value("repulsion_n", f.repulsion_n);
+    v.Value("repulsion_range_m", f.repulsion_range_m);
+    v.Value("body_stiffness", f.body_stiffness);
+    v.Value("friction", f.friction);
+    v.Value("wall_repulsion_n", f.wall_repulsion_n);
+    v.Value("group_attraction", f.group_attraction);
+    v.Value("group_repulsion", f.group_repulsion);
+    v.Value("group_threshold_m", f.group_threshold_m);
+    v.Value("max_speed_mps", f.max_speed_mps);
+    v.Value("contact_margin_m", f.contact_margin_m);
+  });
+  v.Section("gait", [&] {
+    sim::GaitConfig& g = w.gait;
+    v.Value("step_length_ratio", g.step_length_ratio);
+    v.Value("normal_speed_mps", g.normal_speed_mps);
+    v.Value("hip_amplitude_rad", g.hip_amplitude_rad);
+    v.Value("knee_amplitude_rad", g.knee_amplitude_rad);
+    v.Value("arm_ratio", g.arm_ratio);
+    v.Value("standing_speed_mps", g.standing_speed_mps);
+  });
+}
+
+// Reads the fields VisitScenario names from a YAML tree, strictly.
+class Reader {
+ public:
+  Reader(const YAML::Node& root, std::string label) : label_(std::move(label)) {
+    if (!root.IsMap()) throw InputError(LocatedMessage(label_, root.Mark().line + 1, "expected a YAML map (a scenario)"));
+    Enter(root, "");
+  }
+
+  // Throws for keys of the top level that no field names.
+  void Finish() { Leave(); }
+
+  // Returns the line where a key path (or an alias, or "section: key") appears in the text.
+  std::optional<int> LineOf(const std::string& message) const {
+    size_t best_pos = std::string::npos;
+    size_t best_len = 0;
+    int best_line = 0;
+    for (const auto& [path, line] : lines_) {
+      const size_t pos = message.find(path);
+      if (pos == std::string::npos) continue;
+      if (pos < best_pos || (pos == best_pos && path.size() > best_len)) {
+        best_pos = pos;
+        best_len = path.size();
+        best_line = line;
+      }
+    }
+    if (best_pos == std::string::npos) return std::nullopt;
+    return best_line;
+  }
+
+  template <class T>
+  void Value(const char* key, T& value, const std::string& alias = {}) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    const int line = node.Mark().line + 1;
+    Record(Path(key), line);
+    if (!alias.empty()) Record(alias, line);
+    Convert(node, Path(key), value);
+  }
+
+  void Choice(const char* key, int& index, const std::vector<std::string>& names) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    std::string text;
+    Convert(node, Path(key), text);
+    for (size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == text) {
+        index = static_cast<int>(k);
+        return;
+      }
+    }
+    std::string allowed;
+    for (const std::string& name : names) allowed += (allowed.empty() ? "" : ", ") + name;
+    throw Error(node, Path(key) + " must be one of " + allowed + ", got '" + text + "'");
+  }
+
+  void Section(const char* key, const std::function<void()>& body) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    if (!node.IsMap()) throw Error(node, Path(key) + " must be a map of keys");
+    Enter(node, Path(key));
+    body();
+    Leave();
+  }
+
+  template <class T, class F>
+  void List(const char* key, std::vector<T>& items, F body) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    if (!node.IsSequence()) throw Error(node, Path(key) + " must be a list");
+    items.clear();
+    const std::string base = Path(key);
+    for (size_t k = 0; k < node.size(); ++k) {
+      const YAML::Node element = node[k];
+      const std::string path = base + "[" + std::to_string(k) + "]";
+      if (!element.IsMap()) throw Error(element, path + " must be a map of keys");
+      T item{};
+      Enter(element, path);
+      const std::string alias = body(item, k);
+      Record(alias, element.Mark().line + 1);
+      Record(path, element.Mark().line + 1);
+      Leave();
+      items.push_back(item);
+    }
+  }
+
+  // Camera defaults: unless given, focal length and principal point are the default fisheye's.
+  void CameraDefaults(camera_model::CameraIntrinsics& c) {
+    const camera_model::CameraIntrinsics d = camera_model::DefaultFisheye(c.width_px, c.height_px, c.fov_deg);
+    c.fx_px = d.fx_px;
+    c.fy_px = d.fy_px;
+    c.cx_px = d.cx_px;
+    c.cy_px = d.cy_px;
+  }
+
+  const std::string& label() const { return label_; }
+
+ private:
+  struct Frame {
+    YAML::Node node;
+    std::string path;
+    std::set<std::string> known;
+  };
+
+  InputError Error(const YAML::Node& node, const std::string& message) const {
+    return InputError(LocatedMessage(label_, node.Mark().line + 1, message));
+  }
+
+  std::string Path(const char* key) const {
+    return frames_.back().path.empty() ? std::string(key) : frames_.back().path + "." + key;
+  }
+
+  void Record(const std::string& path, int line) {
+    if (path.empty()) return;
+    lines_.emplace(path, line);
+    const size_t dot = path.rfind('.');
+    if (dot != std::string::npos) lines_.emplace(path.substr(0, dot) + ": " + path.substr(dot + 1), line);
+  }
+
+  YAML::Node Child(const char* key) {
+    Frame& frame = frames_.back();
+    frame.known.insert(key);
+    return frame.node[key];
+  }
+
+  void Enter(const YAML::Node& node, const std::string& path) {
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) throw Error(entry.first, "keys must be plain words");
+      const std::string key = entry.first.Scalar();
+      if (!seen.insert(key).second) {
+        throw Error(entry.first, "key '" + (path.empty() ? key : path + "." + key) + "' is given twice");
+      }
+    }
+    frames_.push_back({node, path, {}});
+  }
+
+  void Leave() {
+    const Frame frame = frames_.back();
+    frames_.pop_back();
+    for (const auto& entry : frame.node) {
+      const std::string key = entry.first.Scalar();
+      if (frame.known.count(key) == 0) {
+        throw Error(entry.first, "unknown key '" + (frame.path.empty() ? key : frame.path + "." + key) + "'");
+      }
+    }
+  }
+
+  void Convert(const YAML::Node& node, const std::string& path, double& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be a number");
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) throw Error(node, path + " must be finite, got '" + node.Scalar() + "'");
+  }
+  void Convert(const YAML::Node& node, const std::string& path, float& value) const {
+    double wide = 0.0;
+    Convert(node, path, wide);
+    value = static_cast<float>(wide);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, int& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be a whole number");
+    try {
+      value = node.as<int>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be a whole number, got '" + node.Scalar() + "'");
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, uint64_t& value) const {
+    if (!node.IsScalar() || node.Scalar().empty() || node.Scalar()[0] == '-') {
+      throw Error(node, path + " must be a whole number >= 0, got '" + (node.IsScalar() ? node.Scalar() : "") + "'");
+    }
+    try {
+      value = node.as<uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be a whole number >= 0, got '" + node.Scalar() + "'");
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, bool& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be true or false");
+    try {
+      value = node.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be true or false, got '" + node.Scalar() + "'");
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, std::string& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be text");
+    value = node.Scalar();
+  }
+  template <class Vector>
+  void ConvertVector(const YAML::Node& node, const std::string& path, Vector& value, int n) const {
+    if (!node.IsSequence() || static_cast<int>(node.size()) != n) {
+      throw Error(node, path + " must be a list of " + std::to_string(n) + " numbers");
+    }
+    for (int k = 0; k < n; ++k) {
+      double x = 0.0;
+      Convert(node[static_cast<size_t>(k)], path + "[" + std::to_string(k) + "]", x);
+      value[k] = static_cast<typename std::decay_t<decltype(value[0])>>(x);
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, Eigen::Vector2d& value) const {
+    ConvertVector(node, path, value, 2);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, Eigen::Vector3d& value) const {
+    ConvertVector(node, path, value, 3);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, Eigen::Vector3f& value) const {
+    ConvertVector(node, path, value, 3);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, std::array<double, 4>& value) const {
+    ConvertVector(node, path, value, 4);
+  }
+
+  std::string label_;
+  std::vector<Frame> frames_;
+  std::map<std::string, int> lines_;
+};
+
+// Writes the fields VisitScenario names as YAML.
+class Writer {
+ public:
+  Writer() { out_ << YAML::BeginMap; }
+  std::string Finish() {
+    out_ << YAML::EndMap;
+    return std::string(out_.c_str()) + "\n";
+  }
+
+  void Value(const char* key, double value, const std::string& = {}) { out_ << YAML::Key << key << YAML::Value << Number(value); }
+  void Value(const char* key, float value, const std::string& = {}) { Value(key, static_cast<double>(value)); }
+  void Value(const char* key, int value, const std::string& = {}) { out_ << YAML::Key << key << YAML::Value << value; }
+  void Value(const char* key, uint64_t value, const std::string& = {}) { out_ << YAML::Key << key << YAML::Value << value; }
+  void Value(const char* key, bool value, const std::string& = {}) {
+    out_ << YAML::Key << key << YAML::Value << (value ? "true" : "false");
+  }
+  void Value(const char* key, const std::string& value, const std::string& = {}) {
+    out_ << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
+  }
+  template <class Vector>
+  void Value(const char* key, const Vector& value, const std::string& = {}) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int k = 0; k < static_cast<int>(value.size()); ++k) out_ << Number(static_cast<double>(value[k]));
+    out_ << YAML::EndSeq;
+  }
+  void Choice(const char* key, int index, const std::vector<std::string>& names) {
+    out_ << YAML::Key << key << YAML::Value << names.at(static_cast<size_t>(index));
+  }
+  void Section(const char* key, const std::function<void()>& body) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    body();
+    out_ << YAML::EndMap;
+  }
+  template <class T, class F>
+  void List(const char* key, std::vector<T>& items, F body) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (size_t k = 0; k < items.size(); ++k) {
+      out_ << YAML::BeginMap;
+      body(items[k], k);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+  }
+  void CameraDefaults(const camera_model::CameraIntrinsics&) {}
+
+ private:
+  // Numbers as their shortest round-trip text, so that a written scenario reads back exactly.
+  std::string Number(double value) { return ShortestText(value); }
+
+  YAML::Emitter out_;
+};
+
+}  // namespace
+
+void OutputConfig::ValidateOrThrow() const {
+  if (jpeg_quality < 1 || jpeg_quality > 100) {
+    throw InputError("output.jpeg_quality must lie in 1..100, got " + std::to_string(jpeg_quality));
+  }
+  if (!(min_visibility >= 0.0 && min_visibility <= 1.0)) {
+    throw InputError("output.min_visibility must lie in [0, 1], got " + ShortestText(min_visibility));
+  }
+}
+
+void Scenario::ValidateOrThrow() const {
+  if (name.empty() || name.find_first_of("/\\\n") != std::string::npos) {
+    throw InputError("name must be a non-empty word without slashes, got '" + name + "'");
+  }
+  if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) {
+    throw InputError("duration_s must be >= 0 (0: the whole tour), got " + ShortestText(duration_s));
+  }
+  world.ValidateOrThrow();
+  camera.ValidateOrThrow();
+  if (camera.fov_deg > camera_model::kMaxCubeMapFovDeg) {
+    throw InputError("camera.fov_deg must be at most " + ShortestText(camera_model::kMaxCubeMapFovDeg) +
+                     " for the renderer, got " + ShortestText(camera.fov_deg));
+  }
+  renderer.ValidateOrThrow();
+  ground_truth.ValidateOrThrow();
+  output.ValidateOrThrow();
+}
+
+Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {
+  const std::string label(file_label);
+  YAML::Node root;
+  try {
+    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
+    if (documents.size() != 1) {
+      throw InputError(label + ": expected one YAML document, found " + std::to_string(documents.size()));
+    }
+    root = documents[0];
+  } catch (const YAML::Exception& error) {
+    throw InputError(LocatedMessage(label, error.mark.line + 1, "YAML syntax: " + error.msg));
+  }
+  Scenario scenario;
+  Reader reader(root, label);
+  VisitScenario(reader, scenario);
+  reader.Finish();
+  try {
+    scenario.ValidateOrThrow();
+  } catch (const InputError& error) {
+    const std::optional<int> line = reader.LineOf(error.what());
+    if (line) throw InputError(LocatedMessage(label, *line, error.what()));
+    throw InputError(label + ": " + error.what());
+  }
+  return scenario;
+}
+
+Scenario ReadScenarioFile(const std::filesystem::path& path) {
+  return ParseScenarioYaml(ReadTextFile(path), path.string());
+}
+
+std::string FormatScenarioYaml(const Scenario& scenario) {
+  Scenario copy = scenario;
+  Writer writer;
+  VisitScenario(writer, copy);
+  return writer.Finish();
+}
+
+std::string_view ImageExtension(ImageFormat format) { return format == ImageFormat::kJpeg ? "jpg" : "png"; }
+
+}  // namespace tgrsim::scenarios

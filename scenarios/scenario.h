@@ -1,0 +1,58 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "camera_model/camera_intrinsics.h"
+#include "sim/fisheye_renderer.h"
+#include "sim/ground_truth.h"
+#include "sim/world.h"
+
+namespace tgrsim::scenarios {
+
+// Image formats a sequence's img1/ can hold.
+enum class ImageFormat { kJpeg, kPng };
+
+// What a generated sequence folder contains.
+struct OutputConfig {
+  ImageFormat image_format{ImageFormat::kJpeg};
+  int jpeg_quality{95};
+  double min_visibility{0.1};  // gt.txt's consider flag is set when visibility >= this
+  bool video{false};           // video.mp4 of the frames
+  bool overlay{false};         // overlay.mp4 with ground-truth boxes and ids drawn
+
+  // Throws InputError naming a bad value.
+  void ValidateOrThrow() const;
+};
+
+// One scenario: the world of one tour round, the camera and renderer, and what is written.
+struct Scenario {
+  std::string name{"tour"};
+  double duration_s{0.0};  // 0: the whole tour; otherwise the sequence stops after this long
+  sim::WorldConfig world;
+  camera_model::CameraIntrinsics camera{camera_model::DefaultFisheye()};
+  sim::RendererConfig renderer;
+  sim::GroundTruthConfig ground_truth;
+  OutputConfig output;
+
+  // Throws InputError naming the first bad value (dotted key names, as in the YAML file).
+  void ValidateOrThrow() const;
+};
+
+// Reads a scenario YAML file (schema: docs/scenarios.md). Every key is optional and defaults to the
+// values above; unknown or repeated keys, wrong types and invalid values throw InputError naming the
+// file, the line and the key.
+Scenario ReadScenarioFile(const std::filesystem::path& path);
+
+// Parses scenario YAML text; file_label names it in messages.
+Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label);
+
+// Returns the scenario as YAML with every value spelled out (the "scenario as run" beside each
+// generated sequence); ParseScenarioYaml reads it back to the same scenario.
+std::string FormatScenarioYaml(const Scenario& scenario);
+
+// Returns "jpg" or "png".
+std::string_view ImageExtension(ImageFormat format);
+
+}  // namespace tgrsim::scenarios

@@ -1,0 +1,18 @@
+# A same-cloth round of the default tour's group: the same 6 people (group seed 5) all wear TGRDB's
+# blue_black outfit, so only head, hair and body shape tell them apart.
+name: tour_same_cloth
+seed: 18
+group:
+  seed: 5
+  size: 6
+  same_cloth: true
+  outfit: blue_black
+camera:
+  model: equidistant
+  width_px: 1024
+  height_px: 1024
+  fov_deg: 180
+output:
+  image_format: jpg
+  jpeg_quality: 95
+  min_visibility: 0.1

@@ -1,0 +1,358 @@
+#include "sim/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "common/input_error.h"
+#include "sim/person.h"
+
+namespace tgrsim::sim {
+namespace {
+
+// A box grown point by point.
+struct BoxAccumulator {
+  double left{std::numeric_limits<double>::infinity()};
+  double top{std::numeric_limits<double>::infinity()};
+  double right{-std::numeric_limits<double>::infinity()};
+  double bottom{-std::numeric_limits<double>::infinity()};
+
+  void AddPoint(double x, double y) {
+    left = std::min(left, x);
+    right = std::max(right, x);
+    top = std::min(top, y);
+    bottom = std::max(bottom, y);
+  }
+  void AddPixel(int i, int j) {
+    left = std::min(left, static_cast<double>(i));
+    right = std::max(right, static_cast<double>(i + 1));
+    top = std::min(top, static_cast<double>(j));
+    bottom = std::max(bottom, static_cast<double>(j + 1));
+  }
+  void AddBox(const PixelBox& box) {
+    if (box.Empty()) return;
+    AddPoint(box.left_px, box.top_px);
+    AddPoint(box.right_px, box.bottom_px);
+  }
+  bool Empty() const { return !(right >= left && bottom >= top); }
+  PixelBox Clipped(double width, double height) const {
+    if (Empty()) return {};
+    PixelBox box{std::clamp(left, 0.0, width), std::clamp(top, 0.0, height), std::clamp(right, 0.0, width),
+                 std::clamp(bottom, 0.0, height)};
+    if (box.Empty()) return {};
+    return box;
+  }
+};
+
+// Points on a unit circle in the xy plane.
+std::vector<Eigen::Vector2d> Circle(int n) {
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / n;
+    points.emplace_back(std::cos(a), std::sin(a));
+  }
+  return points;
+}
+
+// Samples on a sphere of radii (rx, ry, rz) centred at z0: latitude rings and the poles; with
+// `half` = +1 or -1 only that hemisphere (capsule ends).
+void SampleEllipsoid(const Eigen::Vector3d& radii, double z0, int half, int n, std::vector<Eigen::Vector3d>& out) {
+  const std::vector<Eigen::Vector2d> ring = Circle(n);
+  const int n_lat = std::max(4, n / 2);
+  for (int i = 0; i <= n_lat; ++i) {
+    const double lat = -0.5 * std::numbers::pi + std::numbers::pi * i / n_lat;  // -90..90 degrees
+    const double z = std::sin(lat);
+    if (half > 0 && z < 0.0) continue;
+    if (half < 0 && z > 0.0) continue;
+    const double c = std::cos(lat);
+    if (i == 0 || i == n_lat) {
+      out.emplace_back(0.0, 0.0, z0 + radii.z() * z);
+      continue;
+    }
+    for (const Eigen::Vector2d& xy : ring) {
+      out.emplace_back(radii.x() * c * xy.x(), radii.y() * c * xy.y(), z0 + radii.z() * z);
+    }
+  }
+}
+
+// Surface samples of a geom in its own frame (MuJoCo's conventions: capsules and cylinders along z,
+// size = radius and half length; boxes by half sizes).
+std::vector<Eigen::Vector3d> GeomSamples(int type, const mjtNum* size, int n) {
+  std::vector<Eigen::Vector3d> out;
+  const std::vector<Eigen::Vector2d> ring = Circle(n);
+  switch (type) {
+    case mjGEOM_SPHERE:
+      SampleEllipsoid(Eigen::Vector3d::Constant(size[0]), 0.0, 0, n, out);
+      break;
+    case mjGEOM_ELLIPSOID:
+      SampleEllipsoid(Eigen::Vector3d(size[0], size[1], size[2]), 0.0, 0, n, out);
+      break;
+    case mjGEOM_CAPSULE: {
+      const double r = size[0];
+      const double h = size[1];
+      const int n_rings = 6;
+      for (int i = 0; i < n_rings; ++i) {
+        const double z = -h + 2.0 * h * i / (n_rings - 1);
+        for (const Eigen::Vector2d& xy : ring) out.emplace_back(r * xy.x(), r * xy.y(), z);
+      }
+      SampleEllipsoid(Eigen::Vector3d::Constant(r), h, +1, n, out);
+      SampleEllipsoid(Eigen::Vector3d::Constant(r), -h, -1, n, out);
+      break;
+    }
+    case mjGEOM_CYLINDER: {
+      const double r = size[0];
+      const double h = size[1];
+      const int n_rings = 4;
+      for (int i = 0; i < n_rings; ++i) {
+        const double z = -h + 2.0 * h * i / (n_rings - 1);
+        for (const Eigen::Vector2d& xy : ring) out.emplace_back(r * xy.x(), r * xy.y(), z);
+      }
+      out.emplace_back(0.0, 0.0, h);
+      out.emplace_back(0.0, 0.0, -h);
+      break;
+    }
+    case mjGEOM_BOX: {
+      // a grid on every face (edges included): a box's image under a fisheye is curved
+      const int m = 6;
+      for (int axis = 0; axis < 3; ++axis) {
+        for (const double sign : {-1.0, 1.0}) {
+          const int a = (axis + 1) % 3;
+          const int b = (axis + 2) % 3;
+          for (int i = 0; i <= m; ++i) {
+            for (int j = 0; j <= m; ++j) {
+              Eigen::Vector3d p;
+              p[axis] = sign * size[axis];
+              p[a] = size[a] * (-1.0 + 2.0 * i / m);
+              p[b] = size[b] * (-1.0 + 2.0 * j / m);
+              out.push_back(p);
+            }
+          }
+        }
+      }
+      break;
+    }
+    default:
+      throw InputError("ground truth: person geom of unsupported type " + std::to_string(type));
+  }
+  return out;
+}
+
+Eigen::Vector3d Vec3(const mjtNum* v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Matrix3d Mat3(const mjtNum* m) {
+  Eigen::Matrix3d r;
+  r << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
+  return r;
+}
+
+}  // namespace
+
+void GroundTruthConfig::ValidateOrThrow() const {
+  if (visibility_stride_px < 1 || visibility_stride_px > 16) {
+    throw InputError("ground_truth.visibility_stride_px must lie in 1..16, got " + std::to_string(visibility_stride_px));
+  }
+  if (samples_per_circle < 8 || samples_per_circle > 256) {
+    throw InputError("ground_truth.samples_per_circle must lie in 8..256, got " + std::to_string(samples_per_circle));
+  }
+}
+
+bool PixelBox::Contains(const PixelBox& inner, double tolerance_px) const {
+  if (inner.Empty()) return true;
+  if (Empty()) return false;
+  return inner.left_px >= left_px - tolerance_px && inner.top_px >= top_px - tolerance_px &&
+         inner.right_px <= right_px + tolerance_px && inner.bottom_px <= bottom_px + tolerance_px;
+}
+
+bool PixelBox::Contains(const Eigen::Vector2d& point_px) const {
+  return !Empty() && point_px.x() >= left_px && point_px.x() <= right_px && point_px.y() >= top_px &&
+         point_px.y() <= bottom_px;
+}
+
+GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_model::CameraModel& camera,
+                                           const GroundTruthConfig& config)
+    : model_(model), camera_(camera), config_(config) {
+  config_.ValidateOrThrow();
+  person_of_geom_.assign(static_cast<size_t>(model.ngeom), -1);
+  hs_of_geom_.assign(static_cast<size_t>(model.ngeom), 0);
+  for (int g = 0; g < model.ngeom; ++g) {
+    const char* name = mj_id2name(&model, mjOBJ_GEOM, g);
+    if (name == nullptr) continue;
+    const auto parsed = ParsePersonGeomName(name);
+    if (!parsed) continue;
+    const auto [person_id, part] = *parsed;
+    auto it = std::find_if(people_.begin(), people_.end(), [&](const PersonGeoms& p) { return p.id == person_id; });
+    if (it == people_.end()) {
+      PersonGeoms person;
+      person.id = person_id;
+      person.root_body = mj_name2id(&model, mjOBJ_BODY, ("person" + std::to_string(person_id)).c_str());
+      people_.push_back(person);
+      it = people_.end() - 1;
+    }
+    BodyGeom geom;
+    geom.geom = g;
+    geom.head_shoulder = IsHeadShoulderPart(part);
+    geom.samples_G = GeomSamples(model.geom_type[g], model.geom_size + 3 * g, config_.samples_per_circle);
+    if (part == BodyPart::kHead) it->head_geom = g;
+    it->geoms.push_back(std::move(geom));
+  }
+  std::sort(people_.begin(), people_.end(), [](const PersonGeoms& a, const PersonGeoms& b) { return a.id < b.id; });
+  for (size_t k = 0; k < people_.size(); ++k) {
+    for (const BodyGeom& geom : people_[k].geoms) {
+      person_of_geom_[static_cast<size_t>(geom.geom)] = static_cast<int>(k);
+      hs_of_geom_[static_cast<size_t>(geom.geom)] = geom.head_shoulder ? 1 : 0;
+    }
+  }
+
+  // the visibility grid: pixel centres at stride * i + stride / 2
+  const int s = config_.visibility_stride_px;
+  const camera_model::CameraIntrinsics& in = camera_.intrinsics();
+  grid_cols_ = (in.width_px - s / 2 + s - 1) / s;
+  grid_rows_ = (in.height_px - s / 2 + s - 1) / s;
+  grid_rays_C_.assign(static_cast<size_t>(grid_cols_) * static_cast<size_t>(grid_rows_), Eigen::Vector3f::Zero());
+  for (int r = 0; r < grid_rows_; ++r) {
+    for (int c = 0; c < grid_cols_; ++c) {
+      const auto ray = camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
+      if (ray) grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)] = ray->cast<float>();
+    }
+  }
+}
+
+std::vector<int> GroundTruthExtractor::PersonIds() const {
+  std::vector<int> ids;
+  for (const PersonGeoms& person : people_) ids.push_back(person.id);
+  return ids;
+}
+
+std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const Eigen::Isometry3d& X_WC,
+                                                       const cv::Mat& geom_id, const cv::Mat& range_m) const {
+  const camera_model::CameraIntrinsics& in = camera_.intrinsics();
+  if (geom_id.type() != CV_32SC1 || geom_id.rows != in.height_px || geom_id.cols != in.width_px ||
+      range_m.type() != CV_32FC1 || range_m.size() != geom_id.size()) {
+    throw InputError("ground truth: geom-id and range images must be " + std::to_string(in.width_px) + " x " +
+                     std::to_string(in.height_px) + " (CV_32SC1, CV_32FC1)");
+  }
+  const double width = in.width_px;
+  const double height = in.height_px;
+  const Eigen::Isometry3d X_CW = X_WC.inverse();
+  const Eigen::Matrix3d R_WC = X_WC.linear();
+  const Eigen::Vector3d p_WC = X_WC.translation();
+  const size_t n = people_.size();
+
+  std::vector<PersonTruth> truths(n);
+  std::vector<BoxAccumulator> wb_amodal(n), hs_amodal(n), wb_tight(n), hs_tight(n);
+  std::vector<double> far_m(n, 0.0);
+
+  // amodal boxes: every surface sample through the camera model
+  for (size_t k = 0; k < n; ++k) {
+    const PersonGeoms& person = people_[k];
+    PersonTruth& truth = truths[k];
+    truth.id = person.id;
+    if (person.root_body >= 0) {
+      truth.p_W = Vec3(data.xpos + 3 * person.root_body);
+      truth.p_C = X_CW * truth.p_W;
+    }
+    if (person.head_geom >= 0) truth.head_W = Vec3(data.geom_xpos + 3 * person.head_geom);
+    for (const BodyGeom& geom : person.geoms) {
+      const Eigen::Vector3d p_WG = Vec3(data.geom_xpos + 3 * geom.geom);
+      const Eigen::Matrix3d R_CG = X_CW.linear() * Mat3(data.geom_xmat + 9 * geom.geom);
+      const Eigen::Vector3d p_CG = X_CW * p_WG;
+      far_m[k] = std::max(far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
+      for (const Eigen::Vector3d& s_G : geom.samples_G) {
+        const camera_model::Projection projection = camera_.Project(p_CG + R_CG * s_G);
+        if (!projection.valid) continue;
+        // pixel centre i is at u = i: edge coordinates are u + 0.5
+        const double x = projection.uv_px.x() + 0.5;
+        const double y = projection.uv_px.y() + 0.5;
+        if (x < 0.0 || y < 0.0 || x > width || y > height) continue;
+        wb_amodal[k].AddPoint(x, y);
+        if (geom.head_shoulder) hs_amodal[k].AddPoint(x, y);
+      }
+    }
+  }
+
+  // tight boxes and visible pixels from the instance image
+  const int s = config_.visibility_stride_px;
+  std::vector<int> wb_grid_visible(n, 0), hs_grid_visible(n, 0);
+  for (int j = 0; j < geom_id.rows; ++j) {
+    const int* row = geom_id.ptr<int>(j);
+    const bool grid_row = (j % s) == s / 2;
+    for (int i = 0; i < geom_id.cols; ++i) {
+      const int g = row[i];
+      if (g < 0) continue;
+      const int k = person_of_geom_[static_cast<size_t>(g)];
+      if (k < 0) continue;
+      const bool hs = hs_of_geom_[static_cast<size_t>(g)] != 0;
+      const auto uk = static_cast<size_t>(k);
+      wb_tight[uk].AddPixel(i, j);
+      ++truths[uk].wb_pixels;
+      if (hs) {
+        hs_tight[uk].AddPixel(i, j);
+        ++truths[uk].hs_pixels;
+      }
+      if (grid_row && (i % s) == s / 2) {
+        ++wb_grid_visible[uk];
+        if (hs) ++hs_grid_visible[uk];
+      }
+    }
+  }
+
+  for (size_t k = 0; k < n; ++k) {
+    PersonTruth& truth = truths[k];
+    truth.wb_tight = wb_tight[k].Clipped(width, height);
+    truth.hs_tight = hs_tight[k].Clipped(width, height);
+    wb_amodal[k].AddBox(truth.wb_tight);
+    hs_amodal[k].AddBox(truth.hs_tight);
+    truth.wb_amodal = wb_amodal[k].Clipped(width, height);
+    truth.hs_amodal = hs_amodal[k].Clipped(width, height);
+    truth.in_view = !truth.wb_amodal.Empty();
+    if (!truth.in_view) continue;
+
+    // occluded grid pixels inside the amodal box: something else nearer, and the ray meets the body
+    const PersonGeoms& person = people_[k];
+    int wb_occluded = 0;
+    int hs_occluded = 0;
+    const int c0 = std::max(0, static_cast<int>(std::floor((truth.wb_amodal.left_px - s / 2) / s)));
+    const int c1 = std::min(grid_cols_ - 1, static_cast<int>(std::ceil((truth.wb_amodal.right_px - s / 2) / s)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((truth.wb_amodal.top_px - s / 2) / s)));
+    const int r1 = std::min(grid_rows_ - 1, static_cast<int>(std::ceil((truth.wb_amodal.bottom_px - s / 2) / s)));
+    for (int r = r0; r <= r1; ++r) {
+      const int j = r * s + s / 2;
+      const int* ids = geom_id.ptr<int>(j);
+      const float* range = range_m.ptr<float>(j);
+      for (int c = c0; c <= c1; ++c) {
+        const int i = c * s + s / 2;
+        const int g = ids[i];
+        if (g < 0) continue;  // nothing seen (outside the fov or open sky): nothing can hide the body there
+        if (person_of_geom_[static_cast<size_t>(g)] == static_cast<int>(k)) continue;  // visible
+        if (!(range[i] > 0.0f) || range[i] >= far_m[k]) continue;  // what is seen lies beyond the body
+        const Eigen::Vector3f& ray_C = grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)];
+        if (ray_C.isZero()) continue;
+        const Eigen::Vector3d ray_W = R_WC * ray_C.cast<double>().normalized();
+        double nearest = std::numeric_limits<double>::infinity();
+        bool nearest_hs = false;
+        for (const BodyGeom& geom : person.geoms) {
+          const mjtNum distance = mju_rayGeom(data.geom_xpos + 3 * geom.geom, data.geom_xmat + 9 * geom.geom,
+                                              model_.geom_size + 3 * geom.geom, p_WC.data(), ray_W.data(),
+                                              model_.geom_type[geom.geom]);
+          if (distance >= 0.0 && distance < nearest) {
+            nearest = distance;
+            nearest_hs = geom.head_shoulder;
+          }
+        }
+        if (std::isfinite(nearest) && nearest > range[i]) {
+          ++wb_occluded;
+          if (nearest_hs) ++hs_occluded;
+        }
+      }
+    }
+    const int wb_total = wb_grid_visible[k] + wb_occluded;
+    const int hs_total = hs_grid_visible[k] + hs_occluded;
+    truth.visibility = wb_total > 0 ? static_cast<double>(wb_grid_visible[k]) / wb_total : 0.0;
+    truth.hs_visibility = hs_total > 0 ? static_cast<double>(hs_grid_visible[k]) / hs_total : 0.0;
+  }
+  return truths;
+}
+
+}  // namespace tgrsim::sim
