@@ -18,6 +18,7 @@ output:
   jpeg_quality: 95
   min_visibility: 0.1
 tour:
-  greeting_s: 7
-  dwell_s: 22
+  greeting_s: 10     # the group gathers in front of the robot (5-10 s)
+  dwell_s: 22        # paper: about 22 s at each exhibit
   dwell_jitter_s: 3
+  speed_mps: 0.6     # a guided group's slow walk

@@ -16,3 +16,8 @@ output:
   image_format: jpg
   jpeg_quality: 95
   min_visibility: 0.1
+tour:
+  greeting_s: 10
+  dwell_s: 22
+  dwell_jitter_s: 3
+  speed_mps: 0.6

@@ -139,6 +139,30 @@ std::vector<Eigen::Vector3d> GeomSamples(int type, const mjtNum* size, int n) {
   return out;
 }
 
+// Connects every sample to its nearest neighbours: the segments along which the surface crosses the
+// border of the field of view are searched.
+std::vector<std::pair<int, int>> NeighbourEdges(const std::vector<Eigen::Vector3d>& samples) {
+  constexpr size_t kNeighbours = 4;
+  std::vector<std::pair<int, int>> edges;
+  const int n = static_cast<int>(samples.size());
+  std::vector<std::pair<double, int>> distances;
+  for (int i = 0; i < n; ++i) {
+    distances.clear();
+    for (int j = 0; j < n; ++j) {
+      if (j != i) distances.emplace_back((samples[static_cast<size_t>(i)] - samples[static_cast<size_t>(j)]).squaredNorm(), j);
+    }
+    const size_t k = std::min(kNeighbours, distances.size());
+    std::partial_sort(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(k), distances.end());
+    for (size_t m = 0; m < k; ++m) {
+      const int j = distances[m].second;
+      edges.emplace_back(std::min(i, j), std::max(i, j));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 Eigen::Vector3d Vec3(const mjtNum* v) { return {v[0], v[1], v[2]}; }
 
 Eigen::Matrix3d Mat3(const mjtNum* m) {
@@ -194,6 +218,7 @@ GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_mo
     geom.geom = g;
     geom.head_shoulder = IsHeadShoulderPart(part);
     geom.samples_G = GeomSamples(model.geom_type[g], model.geom_size + 3 * g, config_.samples_per_circle);
+    geom.edges = NeighbourEdges(geom.samples_G);
     if (part == BodyPart::kHead) it->head_geom = g;
     it->geoms.push_back(std::move(geom));
   }
@@ -245,6 +270,7 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
   std::vector<double> far_m(n, 0.0);
 
   // amodal boxes: every surface sample through the camera model
+  std::vector<char> valid;
   for (size_t k = 0; k < n; ++k) {
     const PersonGeoms& person = people_[k];
     PersonTruth& truth = truths[k];
@@ -259,15 +285,42 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
       const Eigen::Matrix3d R_CG = X_CW.linear() * Mat3(data.geom_xmat + 9 * geom.geom);
       const Eigen::Vector3d p_CG = X_CW * p_WG;
       far_m[k] = std::max(far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
-      for (const Eigen::Vector3d& s_G : geom.samples_G) {
-        const camera_model::Projection projection = camera_.Project(p_CG + R_CG * s_G);
-        if (!projection.valid) continue;
+      auto add = [&](const camera_model::Projection& projection) {
         // pixel centre i is at u = i: edge coordinates are u + 0.5
         const double x = projection.uv_px.x() + 0.5;
         const double y = projection.uv_px.y() + 0.5;
-        if (x < 0.0 || y < 0.0 || x > width || y > height) continue;
+        if (x < 0.0 || y < 0.0 || x > width || y > height) return;
         wb_amodal[k].AddPoint(x, y);
         if (geom.head_shoulder) hs_amodal[k].AddPoint(x, y);
+      };
+      valid.assign(geom.samples_G.size(), 0);
+      size_t valid_count = 0;
+      for (size_t i = 0; i < geom.samples_G.size(); ++i) {
+        const camera_model::Projection projection = camera_.Project(p_CG + R_CG * geom.samples_G[i]);
+        if (!projection.valid) continue;
+        valid[i] = 1;
+        ++valid_count;
+        add(projection);
+      }
+      if (valid_count == 0 || valid_count == geom.samples_G.size()) continue;
+      // the geom crosses the border of the field of view: add the border points between
+      // neighbouring samples on either side (bisection), so the box reaches the image circle
+      for (const auto& [i, j] : geom.edges) {
+        if (valid[static_cast<size_t>(i)] == valid[static_cast<size_t>(j)]) continue;
+        Eigen::Vector3d inside = p_CG + R_CG * geom.samples_G[static_cast<size_t>(valid[static_cast<size_t>(i)] ? i : j)];
+        Eigen::Vector3d outside = p_CG + R_CG * geom.samples_G[static_cast<size_t>(valid[static_cast<size_t>(i)] ? j : i)];
+        camera_model::Projection border = camera_.Project(inside);
+        for (int step = 0; step < 12; ++step) {
+          const Eigen::Vector3d middle = 0.5 * (inside + outside);
+          const camera_model::Projection projection = camera_.Project(middle);
+          if (projection.valid) {
+            inside = middle;
+            border = projection;
+          } else {
+            outside = middle;
+          }
+        }
+        add(border);
       }
     }
   }
@@ -302,8 +355,10 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
     PersonTruth& truth = truths[k];
     truth.wb_tight = wb_tight[k].Clipped(width, height);
     truth.hs_tight = hs_tight[k].Clipped(width, height);
-    wb_amodal[k].AddBox(truth.wb_tight);
-    hs_amodal[k].AddBox(truth.hs_tight);
+    if (config_.amodal_includes_tight) {
+      wb_amodal[k].AddBox(truth.wb_tight);
+      hs_amodal[k].AddBox(truth.hs_tight);
+    }
     truth.wb_amodal = wb_amodal[k].Clipped(width, height);
     truth.hs_amodal = hs_amodal[k].Clipped(width, height);
     truth.in_view = !truth.wb_amodal.Empty();

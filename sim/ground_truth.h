@@ -18,6 +18,9 @@ struct GroundTruthConfig {
   // Surface samples per full circle of a geom (amodal boxes); 24 keeps the silhouette error below
   // 1 % of a geom's radius.
   int samples_per_circle{24};
+  // The amodal box includes the tight box (so "tight inside amodal" holds exactly); off in tests,
+  // to check the projected geometry alone against the rendered pixels.
+  bool amodal_includes_tight{true};
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
@@ -85,6 +88,7 @@ class GroundTruthExtractor {
     int geom{-1};
     bool head_shoulder{false};
     std::vector<Eigen::Vector3d> samples_G;  // surface samples in the geom's frame
+    std::vector<std::pair<int, int>> edges;   // neighbouring samples (for clipping at the fov border)
   };
   struct PersonGeoms {
     int id{0};

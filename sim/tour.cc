@@ -15,6 +15,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kPointsAroundObstacle = 12;   // visibility-graph nodes per obstacle
 constexpr double kNodeMargin = 1.08;        // nodes sit just outside the inflated circle
 constexpr double kArrived_m = 1e-9;
+constexpr double kHeadForward_rad = 0.5 * std::numbers::pi / 180.0;  // head "forward" within half a degree
 
 double SegmentPointDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
   const Eigen::Vector2d ab = b - a;
@@ -154,9 +155,15 @@ TourScript::TourScript(const HallConfig& hall, const TourConfig& config, uint64_
     }
   }
   state_.p_W = stops_[0];
-  // facing the visitors, away from the first exhibit; it turns to lead them there after the greeting
-  const Eigen::Vector2d first = PlanPath(hall_, stops_[0], stops_[1], config_.robot_radius_m)[1] - stops_[0];
-  state_.heading_rad = WrapAngle(std::atan2(first.y(), first.x()) + std::numbers::pi);
+  // facing the visitors, who gather from the hall: toward its centre (or, from the centre, away
+  // from the first exhibit); it turns to lead them there after the greeting
+  const Eigen::Vector2d to_centre = centre - stops_[0];
+  if (to_centre.norm() > 1.0) {
+    state_.heading_rad = std::atan2(to_centre.y(), to_centre.x());
+  } else {
+    const Eigen::Vector2d first = PlanPath(hall_, stops_[0], stops_[1], config_.robot_radius_m)[1] - stops_[0];
+    state_.heading_rad = WrapAngle(std::atan2(first.y(), first.x()) + std::numbers::pi);
+  }
   state_.phase = TourPhase::kGreeting;
   phase_end_s_ = config_.greeting_s;
 }
@@ -189,7 +196,7 @@ void TourScript::StartDwell(const Eigen::Vector2d& group_centre_W) {
 }
 
 void TourScript::StepHead(double dt_s) {
-  if (state_.phase == TourPhase::kDwell && state_.time_s >= head_hold_until_s_) {
+  if (state_.phase == TourPhase::kDwell && !departing_ && state_.time_s >= head_hold_until_s_) {
     std::bernoulli_distribution random_pose(config_.head_random_share);
     std::uniform_real_distribution<double> pan(-config_.pan_limit_deg * kDeg, config_.pan_limit_deg * kDeg);
     std::uniform_real_distribution<double> tilt(-config_.max_tilt_deg * kDeg, config_.max_tilt_deg * kDeg);
@@ -202,8 +209,8 @@ void TourScript::StepHead(double dt_s) {
       head_target_tilt_ = 0.0;
     }
     head_hold_until_s_ = state_.time_s + hold(rng_);
-  } else if (state_.phase != TourPhase::kDwell) {
-    head_target_pan_ = 0.0;  // looking forward while greeting and driving
+  } else if (state_.phase != TourPhase::kDwell || departing_) {
+    head_target_pan_ = 0.0;  // looking forward while greeting, leaving and driving
     head_target_tilt_ = 0.0;
   }
   const double step = config_.head_rate_dps * kDeg * dt_s;
@@ -220,8 +227,13 @@ void TourScript::Step(double dt_s, const Eigen::Vector2d& group_centre_W, bool g
     const Eigen::Vector2d to = waypoints_[next_waypoint_] - state_.p_W;
     const double error = WrapAngle(std::atan2(to.y(), to.x()) - state_.heading_rad);
     state_.heading_rad = WrapAngle(state_.heading_rad + std::clamp(error, -turn_step, turn_step));
-    if (std::fabs(error) <= turn_step && (group_behind || state_.time_s >= leave_deadline_s_)) StartDriving();
     StepHead(dt_s);
+    // the drive starts once aligned, with the head looking forward again, and the group behind (or
+    // after the leave timeout)
+    const bool head_forward = std::fabs(state_.pan_rad) < kHeadForward_rad && std::fabs(state_.tilt_rad) < kHeadForward_rad;
+    if (std::fabs(error) <= turn_step && head_forward && (group_behind || state_.time_s >= leave_deadline_s_)) {
+      StartDriving();
+    }
     return;
   }
   switch (state_.phase) {

@@ -1,5 +1,6 @@
 #include "sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -19,6 +20,19 @@ constexpr const char* kJointNames[9] = {"neck", "hip_left", "hip_right", "knee_l
                                         "shoulder_left", "shoulder_right", "elbow_left", "elbow_right"};
 
 uint64_t SubSeed(uint64_t seed, uint64_t stream) { return seed * 0x9E3779B97F4A7C15ull + stream; }
+
+// Moves a spawn point inside the hall (clear of the walls) and out of the stands, pillars and cases.
+Eigen::Vector2d SpawnPoint(const HallConfig& hall, Eigen::Vector2d p_W, double radius_m) {
+  const double margin = 0.5 * hall.wall_thickness_m + radius_m + 0.2;
+  p_W.x() = std::clamp(p_W.x(), margin, hall.length_m - margin);
+  p_W.y() = std::clamp(p_W.y(), margin, hall.width_m - margin);
+  for (const Footprint& f : HallFootprints(hall)) {
+    const Eigen::Vector2d away = p_W - f.p_W;
+    const double clear = f.radius_m + radius_m + 0.2;
+    if (away.norm() < clear) p_W = f.p_W + (away.norm() > 1e-9 ? away.normalized() : Eigen::Vector2d::UnitX()) * clear;
+  }
+  return p_W;
+}
 
 }  // namespace
 
@@ -61,9 +75,11 @@ World::World(const WorldConfig& config)
                                        : SampleCasualOutfit(clothes);
     person.walker.radius_m = kShoulderRadiusPerHeight * person.look.height_m * person.look.build;
     person.walker.group = 0;
-    // arriving from in front of the robot, spread out
+    // arriving from in front of the robot, spread out, inside the hall and clear of its objects
     const Eigen::Vector2d left(-forward.y(), forward.x());
-    person.walker.p_W = start.p_W + (3.0 + 0.8 * (k / 3)) * forward + (static_cast<double>(k % 3) - 1.0) * 0.8 * left;
+    person.walker.p_W = SpawnPoint(config_.hall, start.p_W + (3.0 + 0.8 * (k / 3)) * forward +
+                                                     (static_cast<double>(k % 3) - 1.0) * 0.8 * left,
+                                   person.walker.radius_m);
     person.walker.goal_W = person.walker.p_W;
     person.heading_rad = std::atan2(-forward.y(), -forward.x());
     person.gait_phase_rad = 2.0 * std::numbers::pi * unit(rng_);

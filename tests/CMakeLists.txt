@@ -80,6 +80,11 @@ tgrsim_add_test(scenarios_test
     scenarios/sequence_files_test.cc
   LIBS tgrsim::scenarios)
 
+tgrsim_add_test(scenarios_render_test
+  SOURCES scenarios/generate_test.cc
+  LIBS tgrsim::scenarios
+  LABEL render)
+
 tgrsim_add_test(sim_render_test
   SOURCES sim/fisheye_renderer_test.cc sim/ground_truth_test.cc
   LIBS tgrsim::sim opencv_imgcodecs opencv_imgproc

@@ -74,10 +74,9 @@ TEST(WorldTest, WholeRoundKeepsEveryoneApartFollowsOutOfViewAndComesBack) {
   std::printf("round %.1f s, min clearance %.3f m, transit person-frames in view %.2f%%\n", stats.duration_s,
               stats.min_clearance_m, 100.0 * stats.transit_in_view / std::max(1L, stats.transit_person_frames));
   EXPECT_GE(stats.min_clearance_m, 0.0);  // nobody interpenetrates anybody or anything
-  // the tour-world issue asks for fewer than 5% of transit person-frames in view; this round has
-  // 7.1% (one visitor left behind a stand stays in view for ~8 s after the robot sets off), so
-  // for now the check guards against getting worse
-  EXPECT_LT(static_cast<double>(stats.transit_in_view), 0.10 * static_cast<double>(stats.transit_person_frames));
+  // fewer than 5% of transit person-frames in view (head centres here; the rendered ground truth is
+  // checked the same way in tests/scenarios/generate_test.cc)
+  EXPECT_LT(static_cast<double>(stats.transit_in_view), 0.05 * static_cast<double>(stats.transit_person_frames));
   ASSERT_EQ(stats.seen_after_transit.size(), 4u);
   for (size_t stop = 0; stop < 4; ++stop) {
     for (size_t person = 0; person < stats.seen_after_transit[stop].size(); ++person) {
