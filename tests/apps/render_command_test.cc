@@ -137,7 +137,7 @@ TEST_F(RenderCommandTest, BadFlagsAreNamed) {
   std::string err;
   const std::string model = "--model " TGRSIM_SCENES_DIR "/test_room.xml --out " + Out().string();
   EXPECT_EQ(RenderWith(model + " --face-size 3", &err), 2);
-  EXPECT_THAT(err, MatchesRegex("tgrsim: renderer: face_size_px must be even and within 16\\.\\.2048, got 3\n"));
+  EXPECT_THAT(err, MatchesRegex("tgrsim: renderer\\.face_size_px must be even and within 16\\.\\.2048, got 3\n"));
   EXPECT_EQ(RenderWith(model + " --yaw-deg nan", &err), 2);
   EXPECT_THAT(err, MatchesRegex("tgrsim: render: --yaw-deg must be finite, got nan\n"));
   EXPECT_EQ(RenderWith(model + " --position 1,2", &err), 2);

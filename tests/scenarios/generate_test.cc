@@ -102,8 +102,8 @@ class TourGroundTruthTest : public ::testing::Test {
 
 TourFigures* TourGroundTruthTest::figures_ = nullptr;
 
-TEST_F(TourGroundTruthTest, RobotVisitsTheFourExhibitsInOrderAndStopsAbout22s) {
-  const TourFigures& t = *figures_;
+void CheckRobotVisitsTheFourExhibitsInOrderAndStopsAbout22s(const TourFigures& t_in) {
+  const TourFigures& t = t_in;
   const std::vector<std::string> expected = {"greeting",   "transit_E1", "dwell_E1", "transit_E2",
                                              "dwell_E2",   "transit_E3", "dwell_E3", "transit_E4",
                                              "dwell_E4",   "transit_start"};
@@ -114,13 +114,13 @@ TEST_F(TourGroundTruthTest, RobotVisitsTheFourExhibitsInOrderAndStopsAbout22s) {
     EXPECT_GE(last - first, 19.0 - 0.1) << dwell;
     EXPECT_LE(last - first, 25.0 + 15.0) << dwell;
   }
-  RecordProperty("tour_s", std::to_string(t.duration_s));
+  ::testing::Test::RecordProperty("tour_s", std::to_string(t.duration_s));
 }
 
-TEST_F(TourGroundTruthTest, FewPersonFramesInViewDuringTransitsEveryoneComesBack) {
-  const TourFigures& t = *figures_;
+void CheckFewPersonFramesInViewDuringTransitsEveryoneComesBack(const TourFigures& t_in) {
+  const TourFigures& t = t_in;
   const double share = static_cast<double>(t.transit_in_view) / static_cast<double>(t.transit_person_frames);
-  RecordProperty("transit_in_view_share", std::to_string(share));
+  ::testing::Test::RecordProperty("transit_in_view_share", std::to_string(share));
   EXPECT_LT(share, 0.05);
   ASSERT_EQ(t.seen_in_dwell.size(), 4u);
   for (const auto& [dwell, seen] : t.seen_in_dwell) {
@@ -128,21 +128,41 @@ TEST_F(TourGroundTruthTest, FewPersonFramesInViewDuringTransitsEveryoneComesBack
   }
 }
 
-TEST_F(TourGroundTruthTest, HeadShoulderBoxHoldsTheHeadAndSitsAtTheTopOfTheBody) {
-  const TourFigures& t = *figures_;
+void CheckHeadShoulderBoxHoldsTheHeadAndSitsAtTheTopOfTheBody(const TourFigures& t_in) {
+  const TourFigures& t = t_in;
   ASSERT_GT(t.checked_people, 3000);
   EXPECT_EQ(t.head_outside_hs, 0);
   EXPECT_EQ(t.hs_outside_wb, 0);
   EXPECT_EQ(t.hs_not_at_top, 0);
 }
 
-TEST_F(TourGroundTruthTest, TightBoxesLieInsideTheProjectedGeometry) {
+void CheckTightBoxesLieInsideTheProjectedGeometry(const TourFigures& t_in) {
   // up to a pixel and a half: rasterised tessellated surfaces against sampled exact ones
-  RecordProperty("worst_tight_excess_px", std::to_string(figures_->worst_tight_excess_px));
-  RecordProperty("worst_border_excess_px", std::to_string(figures_->worst_border_excess_px));
+  ::testing::Test::RecordProperty("worst_tight_excess_px", std::to_string(t_in.worst_tight_excess_px));
+  ::testing::Test::RecordProperty("worst_border_excess_px", std::to_string(t_in.worst_border_excess_px));
   std::printf("tight box beyond the projected geometry: at most %.2f px (central), %.2f px (near the fov border)\n",
-              figures_->worst_tight_excess_px, figures_->worst_border_excess_px);
-  EXPECT_LE(figures_->worst_tight_excess_px, 1.5);
+              t_in.worst_tight_excess_px, t_in.worst_border_excess_px);
+  EXPECT_LE(t_in.worst_tight_excess_px, 1.5);
+}
+
+// One test, one pass over the world: each gtest case runs in its own process under ctest.
+TEST_F(TourGroundTruthTest, WholeDefaultTour) {
+  {
+    SCOPED_TRACE("RobotVisitsTheFourExhibitsInOrderAndStopsAbout22s");
+    CheckRobotVisitsTheFourExhibitsInOrderAndStopsAbout22s(*figures_);
+  }
+  {
+    SCOPED_TRACE("FewPersonFramesInViewDuringTransitsEveryoneComesBack");
+    CheckFewPersonFramesInViewDuringTransitsEveryoneComesBack(*figures_);
+  }
+  {
+    SCOPED_TRACE("HeadShoulderBoxHoldsTheHeadAndSitsAtTheTopOfTheBody");
+    CheckHeadShoulderBoxHoldsTheHeadAndSitsAtTheTopOfTheBody(*figures_);
+  }
+  {
+    SCOPED_TRACE("TightBoxesLieInsideTheProjectedGeometry");
+    CheckTightBoxesLieInsideTheProjectedGeometry(*figures_);
+  }
 }
 
 std::string Slurp(const fs::path& path) {

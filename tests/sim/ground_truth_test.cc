@@ -97,8 +97,8 @@ class PillarWalkTest : public ::testing::Test {
 
 std::vector<Sample>* PillarWalkTest::samples_ = nullptr;
 
-TEST_F(PillarWalkTest, VisibilityGoesFromOneToZeroAndBack) {
-  const std::vector<Sample>& samples = *samples_;
+void CheckVisibilityGoesFromOneToZeroAndBack(const std::vector<Sample>& samples_in) {
+  const std::vector<Sample>& samples = samples_in;
   EXPECT_GT(samples.front().truth.visibility, 0.97);
   EXPECT_GT(samples.back().truth.visibility, 0.97);
   const Sample& middle = samples[samples.size() / 2];
@@ -113,20 +113,20 @@ TEST_F(PillarWalkTest, VisibilityGoesFromOneToZeroAndBack) {
   EXPECT_EQ(flips, 2);
 }
 
-TEST_F(PillarWalkTest, VisibilityAgreesWithRendersWithoutThePillar) {
+void CheckVisibilityAgreesWithRendersWithoutThePillar(const std::vector<Sample>& samples_in) {
   // independent figure: visible pixels with the pillar / visible pixels when it is removed
   double worst = 0.0;
-  for (const Sample& sample : *samples_) {
+  for (const Sample& sample : samples_in) {
     ASSERT_GT(sample.pixels_without_pillar, 500);
     const double reference = static_cast<double>(sample.truth.wb_pixels) / sample.pixels_without_pillar;
     worst = std::max(worst, std::abs(sample.truth.visibility - reference));
   }
-  RecordProperty("worst_visibility_error", std::to_string(worst));
+  ::testing::Test::RecordProperty("worst_visibility_error", std::to_string(worst));
   EXPECT_LT(worst, 0.025);  // measured 0.020 at 1024 px, stride 2
 }
 
-TEST_F(PillarWalkTest, TightBoxShrinksAmodalBoxDoesNot) {
-  const std::vector<Sample>& samples = *samples_;
+void CheckTightBoxShrinksAmodalBoxDoesNot(const std::vector<Sample>& samples_in) {
+  const std::vector<Sample>& samples = samples_in;
   const double amodal_width = samples.front().truth.wb_amodal.Width();
   bool some_partial = false;
   for (const Sample& sample : samples) {
@@ -141,9 +141,9 @@ TEST_F(PillarWalkTest, TightBoxShrinksAmodalBoxDoesNot) {
   EXPECT_TRUE(some_partial);
 }
 
-TEST_F(PillarWalkTest, AmodalBoxOfAnUnoccludedPersonMatchesItsPixels) {
+void CheckAmodalBoxOfAnUnoccludedPersonMatchesItsPixels(const std::vector<Sample>& samples_in) {
   // geometry projected through the camera model against the rasterised instance image
-  for (const Sample& sample : *samples_) {
+  for (const Sample& sample : samples_in) {
     const PersonTruth& t = sample.truth;
     if (t.visibility < 0.999) continue;
     EXPECT_NEAR(t.wb_amodal.left_px, t.wb_tight.left_px, 1.5) << "y = " << sample.y_m;
@@ -153,9 +153,9 @@ TEST_F(PillarWalkTest, AmodalBoxOfAnUnoccludedPersonMatchesItsPixels) {
   }
 }
 
-TEST_F(PillarWalkTest, HeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody) {
+void CheckHeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody(const std::vector<Sample>& samples_in) {
   const camera_model::CameraModel camera(camera_model::DefaultFisheye(1024, 1024));
-  for (const Sample& sample : *samples_) {
+  for (const Sample& sample : samples_in) {
     const PersonTruth& t = sample.truth;
     const camera_model::Projection head = camera.Project(CameraPose().inverse() * t.head_W);
     ASSERT_TRUE(head.valid);
@@ -163,6 +163,30 @@ TEST_F(PillarWalkTest, HeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody) {
     EXPECT_TRUE(t.wb_amodal.Contains(t.hs_amodal, 1e-9));
     EXPECT_NEAR(t.hs_amodal.top_px, t.wb_amodal.top_px, 1.0);
     EXPECT_LT(t.hs_amodal.Height(), 0.4 * t.wb_amodal.Height());
+  }
+}
+
+// One test, one pass over the world: each gtest case runs in its own process under ctest.
+TEST_F(PillarWalkTest, PersonWalkingBehindAPillar) {
+  {
+    SCOPED_TRACE("VisibilityGoesFromOneToZeroAndBack");
+    CheckVisibilityGoesFromOneToZeroAndBack(*samples_);
+  }
+  {
+    SCOPED_TRACE("VisibilityAgreesWithRendersWithoutThePillar");
+    CheckVisibilityAgreesWithRendersWithoutThePillar(*samples_);
+  }
+  {
+    SCOPED_TRACE("TightBoxShrinksAmodalBoxDoesNot");
+    CheckTightBoxShrinksAmodalBoxDoesNot(*samples_);
+  }
+  {
+    SCOPED_TRACE("AmodalBoxOfAnUnoccludedPersonMatchesItsPixels");
+    CheckAmodalBoxOfAnUnoccludedPersonMatchesItsPixels(*samples_);
+  }
+  {
+    SCOPED_TRACE("HeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody");
+    CheckHeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody(*samples_);
   }
 }
 
