@@ -23,6 +23,7 @@ add_subdirectory(camera_model)
 add_subdirectory(dataset)
 add_subdirectory(metrics)
 add_subdirectory(sim)
+add_subdirectory(tracker)
 add_subdirectory(scenarios)
 add_subdirectory(apps)
 

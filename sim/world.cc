@@ -15,6 +15,8 @@ constexpr double kShoulderRadiusPerHeight = 0.13;  // walker radius: half the sh
 constexpr double kTurnRate_rps = 3.0;              // how fast a body turns to face where it goes
 constexpr double kMovingSpeed_mps = 0.15;          // faster than this, a person faces its velocity
 constexpr double kBehindMargin_m = 0.5;            // "behind the robot": this far behind its centre
+constexpr double kNeckLimit_rad = 1.2;             // how far a head turns from the body's facing (~70 deg)
+constexpr double kNeckRate_rps = 2.0;              // how fast it turns
 
 constexpr const char* kJointNames[9] = {"neck", "hip_left", "hip_right", "knee_left", "knee_right",
                                         "shoulder_left", "shoulder_right", "elbow_left", "elbow_right"};
@@ -153,6 +155,21 @@ void World::StepFrame() {
       const double error = std::remainder(target - person.heading_rad, 2.0 * std::numbers::pi);
       person.heading_rad += std::clamp(error, -kTurnRate_rps * dt, kTurnRate_rps * dt);
     }
+    // standing at a stop, a visitor looks at the exhibit (or, greeting, at the robot); walking,
+    // ahead: the head turns within the neck's limits, so the head-shoulder view changes
+    double neck_target = 0.0;
+    const TourState& tour = tour_.state();
+    if (speed <= kMovingSpeed_mps && (tour.phase == TourPhase::kDwell || tour.phase == TourPhase::kGreeting)) {
+      const Eigen::Vector2d look_at = tour.phase == TourPhase::kDwell && tour.stop >= 1
+                                          ? config_.hall.exhibits[static_cast<size_t>(tour.stop - 1)].p_W
+                                          : tour.p_W;
+      const Eigen::Vector2d to = look_at - walkers[k].p_W;
+      if (to.norm() > 1e-6) {
+        neck_target = std::clamp(std::remainder(std::atan2(to.y(), to.x()) - person.heading_rad, 2.0 * std::numbers::pi),
+                                 -kNeckLimit_rad, kNeckLimit_rad);
+      }
+    }
+    person.neck_yaw_rad += std::clamp(neck_target - person.neck_yaw_rad, -kNeckRate_rps * dt, kNeckRate_rps * dt);
   }
   WriteState();
 }
@@ -176,7 +193,7 @@ void World::WriteState() {
     QuaternionToMujoco(Eigen::Quaterniond(Eigen::AngleAxisd(person.heading_rad, Eigen::Vector3d::UnitZ())),
                        &d.mocap_quat[4 * mocap]);
     const GaitPose pose = GaitAngles(config_.gait, person.gait_phase_rad, person.walker.v_W.norm());
-    const double angles[9] = {0.0, pose.hip_left, pose.hip_right, pose.knee_left, pose.knee_right,
+    const double angles[9] = {person.neck_yaw_rad, pose.hip_left, pose.hip_right, pose.knee_left, pose.knee_right,
                               pose.shoulder_left, pose.shoulder_right, pose.elbow_left, pose.elbow_right};
     for (size_t j = 0; j < 9; ++j) d.qpos[joint_qpos_[k][j]] = angles[j];
   }

@@ -46,6 +46,7 @@ struct Person {
   Walker walker;             // crowd state (position, velocity, goal)
   double heading_rad{0.0};   // body facing about +z
   double gait_phase_rad{0.0};
+  double neck_yaw_rad{0.0};  // head turned left (+) or right (-) of the body's facing
   int body_id{-1};           // MuJoCo root body
 };
 

@@ -70,8 +70,21 @@ tgrsim_add_test(sim_test
     sim/robot_test.cc
     sim/social_force_test.cc
     sim/tour_test.cc
-    sim/world_test.cc
   LIBS tgrsim::sim)
+
+# Whole tours: minutes under the sanitizers, so the asan preset leaves out the label `slow` (the
+# code they run is covered there by the shorter tests).
+tgrsim_add_test(sim_world_test
+  SOURCES sim/world_test.cc
+  LIBS tgrsim::sim
+  LABEL slow)
+
+tgrsim_add_test(tracker_test
+  SOURCES
+    tracker/deep_sort_tracker_test.cc
+    tracker/kalman_filter_test.cc
+    tracker/pairing_test.cc
+  LIBS tgrsim::tracker)
 
 tgrsim_add_test(scenarios_test
   SOURCES
@@ -83,7 +96,7 @@ tgrsim_add_test(scenarios_test
 tgrsim_add_test(scenarios_render_test
   SOURCES scenarios/generate_test.cc
   LIBS tgrsim::scenarios
-  LABEL render)
+  LABEL slow)
 
 tgrsim_add_test(sim_render_test
   SOURCES sim/fisheye_renderer_test.cc sim/ground_truth_test.cc

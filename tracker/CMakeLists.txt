@@ -1,0 +1,13 @@
+# Trackers (plain C++, Eigen): the DeepSORT family (TGRMPT, DeepSORT, SORT) with deep_sort's Kalman
+# filter, TGRMPT's whole-body / head-shoulder pairing. Uses the SciPy-exact assignment solver.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(tgrsim_tracker
+  deep_sort_tracker.cc
+  detection.cc
+  kalman_filter.cc
+  pairing.cc)
+add_library(tgrsim::tracker ALIAS tgrsim_tracker)
+target_include_directories(tgrsim_tracker PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tgrsim_tracker
+  PUBLIC tgrsim::assignment tgrsim::common Eigen3::Eigen
+  PRIVATE tgrsim::options)

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "assignment/linear_assignment.h"
+#include "tracker/detection.h"
+#include "tracker/kalman_filter.h"
+
+namespace tgrsim::tracker {
+
+// How a track's appearance gallery is compared with a detection's feature.
+enum class GalleryDistance {
+  kMin,   // smallest cosine distance to any gallery feature (deep_sort)
+  kMean,  // mean cosine distance over the gallery (TGRMPT)
+};
+
+// Cosine distance (1 - cos) of a feature to a gallery of features, the smallest or the mean over
+// the gallery; 1 for an empty gallery or a zero vector (deep_sort normalises both sides).
+double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature,
+                             GalleryDistance kind);
+
+// The DeepSORT family in one configuration: TGRMPT (the defaults), the original DeepSORT and an
+// IoU-only SORT are presets. Every TGRMPT change of the paper is a value here, so its ablations run.
+struct DeepSortConfig {
+  bool use_appearance{true};       // false: IoU association only (SORT)
+  bool matching_cascade{false};    // deep_sort: match tracks by time since update, oldest last
+  bool gating{false};              // deep_sort: Mahalanobis gate at chi2(4, 0.95) on appearance costs
+  GalleryDistance distance{GalleryDistance::kMean};
+  int gallery_budget{50};          // features kept per track (the last ones)
+  double max_cosine_distance{0.85};  // tau: appearance matches need a distance at most this
+  double max_iou_distance{0.7};    // IoU stage: 1 - IoU at most this
+  int max_age{0};                  // frames a confirmed track survives without a match; 0: forever
+  int n_init{3};                   // hits that confirm a track
+  double min_confidence{0.8};      // detections below are not used (TGRMPT: wb confidence >= 0.8)
+
+  // Throws InputError naming a bad value.
+  void ValidateOrThrow() const;
+
+  static DeepSortConfig Tgrmpt();    // paper's TGRMPT: no cascade, no gating, mean over 50, tau 0.85, never deleted
+  static DeepSortConfig DeepSort();  // nwojke's deep_sort_app: cascade, gating, min distance, budget 100, 0.2, max_age 30
+  static DeepSortConfig Sort();      // IoU only, max_age 1, n_init 3 (SORT's behaviour in this framework)
+};
+
+// A track as the tracker reports it for one frame.
+struct TrackBox {
+  int id{0};
+  Tlwh box;  // the Kalman filter's state after this frame's update
+};
+
+// deep_sort's tracker (nwojke) with TGRMPT's changes selectable: Kalman filter on the whole-body
+// box, tentative / confirmed / deleted tracks, appearance assignment (cascade or one stage) then an
+// IoU stage for unconfirmed tracks and tracks missed for exactly one frame; SciPy-exact assignment.
+class DeepSortTracker {
+ public:
+  explicit DeepSortTracker(const DeepSortConfig& config);
+
+  // Processes one frame: predicts every track, associates the detections (those with confidence
+  // >= min_confidence), updates, starts tracks for unmatched detections. Returns what deep_sort_app
+  // writes: confirmed tracks updated this frame or missed only in this frame, in track order.
+  std::vector<TrackBox> Step(const std::vector<Detection>& detections);
+
+  // Number of live tracks (any state).
+  size_t NumTracks() const { return tracks_.size(); }
+
+ private:
+  enum class State { kTentative, kConfirmed, kDeleted };
+  struct Track {
+    int id{0};
+    KalmanFilter::Gaussian state;
+    State status{State::kTentative};
+    int hits{1};
+    int age{1};
+    int time_since_update{0};
+    std::vector<Eigen::VectorXf> pending_features;  // since the last gallery update
+    std::deque<Eigen::VectorXf> gallery;            // confirmed tracks: the last gallery_budget features
+  };
+  struct Matching {
+    std::vector<std::pair<int, int>> matches;  // (track index, detection index)
+    std::vector<int> unmatched_tracks;
+    std::vector<int> unmatched_detections;
+  };
+
+  Matching MinCostMatching(bool appearance, double max_distance, const std::vector<int>& track_indices,
+                           const std::vector<int>& detection_indices, const std::vector<Detection>& detections);
+
+  DeepSortConfig config_;
+  KalmanFilter filter_;
+  assignment::LinearAssignmentSolver solver_;
+  std::vector<Track> tracks_;
+  int next_id_{1};
+};
+
+}  // namespace tgrsim::tracker
