@@ -4,8 +4,9 @@ add_executable(tgrsim
   eval_command.cc
   generate_command.cc
   render_command.cc
-  tgrsim_main.cc)
+  tgrsim_main.cc
+  track_command.cc)
 target_include_directories(tgrsim PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-target_link_libraries(tgrsim PRIVATE tgrsim::scenarios tgrsim::metrics tgrsim::dataset tgrsim::sim tgrsim::camera_model
+target_link_libraries(tgrsim PRIVATE tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset tgrsim::sim tgrsim::camera_model
   opencv_imgproc opencv_imgcodecs CLI11::CLI11 tgrsim::options)

@@ -8,6 +8,7 @@
 #include "apps/eval_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
+#include "apps/track_command.h"
 #include "common/input_error.h"
 #include "sim/mujoco_guard.h"
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   tgrsim::apps::AddGenerateCommand(app);
   tgrsim::apps::AddDatasetCommand(app);
   tgrsim::apps::AddDrawCommand(app);
+  tgrsim::apps::AddTrackCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

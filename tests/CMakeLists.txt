@@ -81,10 +81,12 @@ tgrsim_add_test(sim_world_test
 
 tgrsim_add_test(tracker_test
   SOURCES
+    tracker/appearance_test.cc
     tracker/deep_sort_tracker_test.cc
     tracker/kalman_filter_test.cc
     tracker/pairing_test.cc
-  LIBS tgrsim::tracker)
+    tracker/simulated_detector_test.cc
+  LIBS tgrsim::tracker opencv_imgproc)
 
 tgrsim_add_test(scenarios_test
   SOURCES

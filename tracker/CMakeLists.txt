@@ -1,13 +1,17 @@
 # Trackers (plain C++, Eigen): the DeepSORT family (TGRMPT, DeepSORT, SORT) with deep_sort's Kalman
 # filter, TGRMPT's whole-body / head-shoulder pairing. Uses the SciPy-exact assignment solver.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(tgrsim_tracker
+  appearance.cc
   deep_sort_tracker.cc
   detection.cc
   kalman_filter.cc
-  pairing.cc)
+  pairing.cc
+  sequence_tracking.cc
+  simulated_detector.cc)
 add_library(tgrsim::tracker ALIAS tgrsim_tracker)
 target_include_directories(tgrsim_tracker PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_tracker
-  PUBLIC tgrsim::assignment tgrsim::common Eigen3::Eigen
-  PRIVATE tgrsim::options)
+  PUBLIC tgrsim::assignment tgrsim::dataset tgrsim::common Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs tgrsim::options)

@@ -1,0 +1,95 @@
+#include "apps/track_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/input_error.h"
+#include "dataset/mot_file.h"
+#include "tracker/sequence_tracking.h"
+
+namespace tgrsim::apps {
+namespace {
+
+struct TrackArguments {
+  std::string sequence;
+  std::string out;
+  std::string tracker{"tgrmpt"};
+  std::string features{"both"};
+  std::string detector{"default"};
+  uint64_t detector_seed{1};
+  std::optional<double> tau;
+  std::optional<int> gallery;
+  std::optional<std::string> distance;
+  std::optional<int> max_age;
+};
+
+void RunTrack(const TrackArguments& args) {
+  tracker::TrackingOptions options;
+  if (args.tracker == "tgrmpt") {
+    options.tracker = tracker::DeepSortConfig::Tgrmpt();
+  } else if (args.tracker == "deepsort") {
+    options.tracker = tracker::DeepSortConfig::DeepSort();
+  } else if (args.tracker == "sort") {
+    options.tracker = tracker::DeepSortConfig::Sort();
+  } else {
+    throw InputError("track: --tracker must be tgrmpt, deepsort or sort, got '" + args.tracker + "'");
+  }
+  if (args.features == "both") {
+    options.parts = tracker::FeatureParts::kBoth;
+  } else if (args.features == "wb") {
+    options.parts = tracker::FeatureParts::kWholeBody;
+  } else if (args.features == "hs") {
+    options.parts = tracker::FeatureParts::kHeadShoulder;
+  } else {
+    throw InputError("track: --features must be both, wb or hs, got '" + args.features + "'");
+  }
+  if (args.detector == "perfect") {
+    options.detector = tracker::SimulatedDetectorConfig::Perfect();
+  } else if (args.detector != "default") {
+    throw InputError("track: --detector must be default or perfect, got '" + args.detector + "'");
+  }
+  options.detector.seed = args.detector_seed;
+  if (args.tau) options.tracker.max_cosine_distance = *args.tau;
+  if (args.gallery) options.tracker.gallery_budget = *args.gallery;
+  if (args.max_age) options.tracker.max_age = *args.max_age;
+  if (args.distance) {
+    if (*args.distance == "mean") {
+      options.tracker.distance = tracker::GalleryDistance::kMean;
+    } else if (*args.distance == "min") {
+      options.tracker.distance = tracker::GalleryDistance::kMin;
+    } else {
+      throw InputError("track: --distance must be mean or min, got '" + *args.distance + "'");
+    }
+  }
+  options.tracker.ValidateOrThrow();
+  tracker::TrackingReport report;
+  const std::vector<dataset::MotRow> rows = tracker::TrackSequence(args.sequence, options, &report);
+  WriteFileAtomically(args.out, dataset::FormatMotText(rows, dataset::MotFileKind::kTracker));
+  char line[200];
+  std::snprintf(line, sizeof(line), "Tracked %d frames (detect %.2f s, appearance %.2f s, tracking %.2f s); wrote %s\n",
+                report.frames, report.detect_s, report.embed_s, report.track_s, args.out.c_str());
+  std::cout << line;
+}
+
+}  // namespace
+
+void AddTrackCommand(CLI::App& app) {
+  auto args = std::make_shared<TrackArguments>();
+  CLI::App* cmd = app.add_subcommand("track", "Track a sequence folder (simulated detections, built-in appearance)");
+  cmd->add_option("sequence", args->sequence, "Sequence folder (seqinfo.ini, img1/, gt/)")->required();
+  cmd->add_option("--out", args->out, "MOTChallenge tracker file to write")->required();
+  cmd->add_option("--tracker", args->tracker, "tgrmpt, deepsort or sort")->capture_default_str();
+  cmd->add_option("--features", args->features, "appearance parts: both ([f_wb, f_hs]), wb or hs")->capture_default_str();
+  cmd->add_option("--detector", args->detector, "simulated detector: default or perfect")->capture_default_str();
+  cmd->add_option("--detector-seed", args->detector_seed, "seed of the simulated detector");
+  cmd->add_option("--tau", args->tau, "appearance threshold (max cosine distance)");
+  cmd->add_option("--gallery", args->gallery, "gallery budget (features per track)");
+  cmd->add_option("--distance", args->distance, "gallery distance: mean or min");
+  cmd->add_option("--max-age", args->max_age, "frames a lost track survives (0: forever)");
+  cmd->callback([args] { RunTrack(*args); });
+}
+
+}  // namespace tgrsim::apps

@@ -1,0 +1,67 @@
+#include "tracker/appearance.h"
+
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+namespace tgrsim::tracker {
+namespace {
+
+// A drawn "person": hair, face, shirt and trousers colours in bands (BGR).
+cv::Mat Person(const cv::Scalar& hair, const cv::Scalar& skin, const cv::Scalar& shirt, const cv::Scalar& trousers) {
+  cv::Mat image(240, 80, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::rectangle(image, cv::Rect(25, 0, 30, 14), hair, cv::FILLED);
+  cv::rectangle(image, cv::Rect(27, 14, 26, 22), skin, cv::FILLED);
+  cv::rectangle(image, cv::Rect(10, 40, 60, 90), shirt, cv::FILLED);
+  cv::rectangle(image, cv::Rect(18, 130, 44, 110), trousers, cv::FILLED);
+  return image;
+}
+
+double Cosine(const Eigen::VectorXf& a, const Eigen::VectorXf& b) { return a.dot(b) / (a.norm() * b.norm()); }
+
+TEST(BuiltinEmbedderTest, HairTellsLookAlikesApartInHeadShoulderCrops) {
+  const BuiltinEmbedder embedder;
+  const cv::Scalar shirt(120, 60, 20);
+  const cv::Scalar trousers(30, 30, 30);
+  const cv::Mat a = Person({20, 40, 90}, {120, 160, 210}, shirt, trousers);   // brown hair
+  const cv::Mat a2 = Person({22, 42, 92}, {118, 158, 212}, shirt, trousers);  // the same, other light
+  const cv::Mat b = Person({180, 200, 230}, {120, 160, 210}, shirt, trousers);  // blond
+  const cv::Rect hs(0, 0, 80, 60);
+  const Eigen::VectorXf fa = embedder.Embed(a(hs));
+  const Eigen::VectorXf fa2 = embedder.Embed(a2(hs));
+  const Eigen::VectorXf fb = embedder.Embed(b(hs));
+  EXPECT_EQ(fa.size(), embedder.Dimension());
+  EXPECT_NEAR(fa.norm(), 1.0f, 1e-5f);
+  // the other person is farther (cosine distance) than the same person under other light, by far
+  const double same = 1.0 - Cosine(fa, fa2);
+  const double other = 1.0 - Cosine(fa, fb);
+  std::printf("cosine distance: same person %.4f, other hair %.4f\n", same, other);
+  EXPECT_LT(same, 0.01);
+  EXPECT_GT(other, 10.0 * same);
+  EXPECT_GT(other, 0.05);
+}
+
+TEST(MakeDetectionsTest, FusesPairedPartsAndZeroesTheMissingHeadShoulder) {
+  const BuiltinEmbedder embedder;
+  cv::Mat frame(400, 400, CV_8UC3, cv::Scalar(60, 60, 60));
+  Person({20, 40, 90}, {120, 160, 210}, {120, 60, 20}, {30, 30, 30}).copyTo(frame(cv::Rect(50, 100, 80, 240)));
+  FrameDetections d;
+  d.wb = {{50, 100, 80, 240}, {250, 100, 80, 240}};
+  d.wb_confidence = {0.9, 0.9};
+  d.hs = {{50, 100, 80, 60}};
+  d.hs_confidence = {0.9};
+  const std::vector<Detection> both = MakeDetections(d, frame, embedder, FeatureParts::kBoth, true);
+  ASSERT_EQ(both.size(), 2u);
+  const int n = embedder.Dimension();
+  EXPECT_EQ(both[0].feature.size(), 2 * n);
+  EXPECT_NEAR(both[0].feature.head(n).norm(), 1.0f, 1e-5f);
+  EXPECT_NEAR(both[0].feature.tail(n).norm(), 1.0f, 1e-5f);
+  EXPECT_EQ(both[1].feature.tail(n).norm(), 0.0f);  // [f_wb, 0]: no head-shoulder partner
+  const std::vector<Detection> wb = MakeDetections(d, frame, embedder, FeatureParts::kWholeBody, true);
+  EXPECT_EQ(wb[0].feature.size(), n);
+  EXPECT_TRUE(wb[0].feature.isApprox(both[0].feature.head(n)));
+}
+
+}  // namespace
+}  // namespace tgrsim::tracker

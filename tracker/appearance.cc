@@ -1,0 +1,124 @@
+#include "tracker/appearance.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/pairing.h"
+
+namespace tgrsim::tracker {
+namespace {
+
+constexpr int kStripes = 8;
+constexpr int kHueBins = 12;
+constexpr int kSatBins = 4;
+constexpr int kValBins = 8;
+constexpr int kGradBins = 8;
+constexpr int kPerStripe = kHueBins + kSatBins + kValBins + kGradBins;
+
+}  // namespace
+
+int BuiltinEmbedder::Dimension() const { return kStripes * kPerStripe; }
+
+Eigen::VectorXf BuiltinEmbedder::Embed(const cv::Mat& bgr_crop) const {
+  Eigen::VectorXf feature = Eigen::VectorXf::Zero(Dimension());
+  if (bgr_crop.empty()) return feature;
+  cv::Mat resized;
+  cv::resize(bgr_crop, resized, cv::Size(128, 256), 0, 0, cv::INTER_LINEAR);
+  cv::Mat hsv;
+  cv::cvtColor(resized, hsv, cv::COLOR_BGR2HSV);  // H 0..179, S, V 0..255
+  cv::Mat gray;
+  cv::cvtColor(resized, gray, cv::COLOR_BGR2GRAY);
+  cv::Mat gx;
+  cv::Mat gy;
+  cv::Sobel(gray, gx, CV_32F, 1, 0, 3);
+  cv::Sobel(gray, gy, CV_32F, 0, 1, 3);
+  const int rows_per_stripe = resized.rows / kStripes;
+  // people stand in the middle of their boxes: columns weighted by a Gaussian across the width, so
+  // the background at the sides counts less
+  float column_weight[128];
+  for (int x = 0; x < 128; ++x) {
+    const float u = (static_cast<float>(x) - 63.5f) / 32.0f;
+    column_weight[x] = std::exp(-0.5f * u * u);
+  }
+  for (int y = 0; y < resized.rows; ++y) {
+    const int stripe = std::min(kStripes - 1, y / rows_per_stripe);
+    float* f = feature.data() + stripe * kPerStripe;
+    const cv::Vec3b* px = hsv.ptr<cv::Vec3b>(y);
+    const float* dx = gx.ptr<float>(y);
+    const float* dy = gy.ptr<float>(y);
+    for (int x = 0; x < resized.cols; ++x) {
+      const float h = px[x][0];
+      const float s = px[x][1] / 255.0f;
+      const float v = px[x][2] / 255.0f;
+      const float w = column_weight[x];
+      f[std::min(kHueBins - 1, static_cast<int>(h / 180.0f * kHueBins))] += w * s;
+      f[kHueBins + std::min(kSatBins - 1, static_cast<int>(s * kSatBins))] += w;
+      f[kHueBins + kSatBins + std::min(kValBins - 1, static_cast<int>(v * kValBins))] += w;
+      const float magnitude = std::hypot(dx[x], dy[x]);
+      if (magnitude > 1e-3f) {
+        float angle = std::atan2(dy[x], dx[x]);  // orientation without sign: 0..pi
+        if (angle < 0.0f) angle += 3.14159265f;
+        f[kHueBins + kSatBins + kValBins + std::min(kGradBins - 1, static_cast<int>(angle / 3.14159265f * kGradBins))] +=
+            w * magnitude / 255.0f;
+      }
+    }
+  }
+  // each block normalised within its stripe, then the whole vector: one block cannot drown the rest
+  for (int s = 0; s < kStripes; ++s) {
+    for (const auto& [start, size] : {std::pair{0, kHueBins}, std::pair{kHueBins, kSatBins},
+                                     std::pair{kHueBins + kSatBins, kValBins},
+                                     std::pair{kHueBins + kSatBins + kValBins, kGradBins}}) {
+      auto block = feature.segment(s * kPerStripe + start, size);
+      const float norm = block.norm();
+      if (norm > 0.0f) block /= norm;
+    }
+  }
+  const float norm = feature.norm();
+  if (norm > 0.0f) feature /= norm;
+  return feature;
+}
+
+cv::Mat Crop(const cv::Mat& image, const Tlwh& box) {
+  const int x0 = std::max(0, static_cast<int>(std::floor(box.left)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(box.top)));
+  const int x1 = std::min(image.cols, static_cast<int>(std::ceil(box.Right())));
+  const int y1 = std::min(image.rows, static_cast<int>(std::ceil(box.Bottom())));
+  if (x1 <= x0 || y1 <= y0) return {};
+  return image(cv::Rect(x0, y0, x1 - x0, y1 - y0));
+}
+
+std::vector<Detection> MakeDetections(const FrameDetections& frame, const cv::Mat& bgr, const Embedder& embedder,
+                                      FeatureParts parts, bool normalise_parts) {
+  const std::vector<int> partner = PairWholeBodyHeadShoulder(frame.wb, frame.hs);
+  const int d = embedder.Dimension();
+  std::vector<Detection> out;
+  out.reserve(frame.wb.size());
+  for (size_t i = 0; i < frame.wb.size(); ++i) {
+    Detection det;
+    det.box = frame.wb[i];
+    det.confidence = frame.wb_confidence[i];
+    Eigen::VectorXf wb = Eigen::VectorXf::Zero(d);
+    Eigen::VectorXf hs = Eigen::VectorXf::Zero(d);
+    if (parts != FeatureParts::kHeadShoulder) wb = embedder.Embed(Crop(bgr, frame.wb[i]));
+    if (parts != FeatureParts::kWholeBody && partner[i] >= 0) {
+      hs = embedder.Embed(Crop(bgr, frame.hs[static_cast<size_t>(partner[i])]));
+    }
+    if (normalise_parts) {
+      if (wb.norm() > 0.0f) wb.normalize();
+      if (hs.norm() > 0.0f) hs.normalize();
+    }
+    switch (parts) {
+      case FeatureParts::kWholeBody: det.feature = wb; break;
+      case FeatureParts::kHeadShoulder: det.feature = hs; break;
+      case FeatureParts::kBoth:
+        det.feature.resize(2 * d);
+        det.feature << wb, hs;
+        break;
+    }
+    out.push_back(std::move(det));
+  }
+  return out;
+}
+
+}  // namespace tgrsim::tracker

@@ -1,0 +1,88 @@
+#include "tracker/sequence_tracking.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/input_error.h"
+#include "dataset/seqinfo.h"
+
+namespace tgrsim::tracker {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// MOTChallenge boxes are 1-based; image pixels 0-based.
+Tlwh FromMot(const dataset::MotRow& row) { return {row.x - 1.0, row.y - 1.0, row.width, row.height}; }
+
+}  // namespace
+
+std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const TrackingOptions& options,
+                                           TrackingReport* report) {
+  const dataset::SeqInfo info = dataset::ReadSeqInfo(sequence / "seqinfo.ini");
+  if (!info.image_width_px || !info.image_height_px) {
+    throw InputError((sequence / "seqinfo.ini").string() + ": imWidth and imHeight are needed to track");
+  }
+  const auto wb_rows = dataset::ReadMotFile(sequence / "gt" / "gt.txt", dataset::MotFileKind::kGroundTruth, info.seq_length);
+  const auto hs_rows = dataset::ReadMotFile(sequence / "gt" / "gt_hs.txt", dataset::MotFileKind::kGroundTruth, info.seq_length);
+  std::vector<std::vector<TruthBox>> truth(static_cast<size_t>(info.seq_length) + 1);
+  for (const dataset::MotRow& row : wb_rows) {
+    truth[static_cast<size_t>(row.frame_index)].push_back({row.id, FromMot(row), {}, std::max(0.0, row.visibility), 0.0});
+  }
+  for (const dataset::MotRow& row : hs_rows) {
+    for (TruthBox& t : truth[static_cast<size_t>(row.frame_index)]) {
+      if (t.id == row.id) {
+        t.hs = FromMot(row);
+        t.hs_visibility = std::max(0.0, row.visibility);
+      }
+    }
+  }
+  SimulatedDetector detector(options.detector, *info.image_width_px, *info.image_height_px);
+  DeepSortTracker tracker(options.tracker);
+  const BuiltinEmbedder embedder;
+  std::vector<dataset::MotRow> out;
+  TrackingReport figures;
+  for (int frame = 1; frame <= info.seq_length; ++frame) {
+    Clock::time_point start = Clock::now();
+    const FrameDetections detections = detector.Detect(truth[static_cast<size_t>(frame)]);
+    figures.detect_s += SecondsSince(start);
+    start = Clock::now();
+    cv::Mat image;
+    if (options.tracker.use_appearance && !detections.wb.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "%06d", frame);
+      const fs::path path = sequence / info.image_dir / (name + info.image_ext);
+      image = cv::imread(path.string(), cv::IMREAD_COLOR);
+      if (image.empty()) {
+        throw InputError(path.string() + ": no such image; appearance features need the frames (generate without --no-images)");
+      }
+    }
+    const std::vector<Detection> dets =
+        image.empty() ? MakeDetections(detections, cv::Mat(), embedder, options.parts, options.normalise_parts)
+                      : MakeDetections(detections, image, embedder, options.parts, options.normalise_parts);
+    figures.embed_s += SecondsSince(start);
+    start = Clock::now();
+    for (const TrackBox& t : tracker.Step(dets)) {
+      dataset::MotRow row;
+      row.frame_index = frame;
+      row.id = t.id;
+      row.x = t.box.left + 1.0;
+      row.y = t.box.top + 1.0;
+      row.width = t.box.width;
+      row.height = t.box.height;
+      row.confidence = 1.0;
+      out.push_back(row);
+    }
+    figures.track_s += SecondsSince(start);
+  }
+  figures.frames = info.seq_length;
+  if (report != nullptr) *report = figures;
+  return out;
+}
+
+}  // namespace tgrsim::tracker

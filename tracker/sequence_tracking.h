@@ -1,0 +1,36 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dataset/mot_file.h"
+#include "tracker/appearance.h"
+#include "tracker/deep_sort_tracker.h"
+#include "tracker/simulated_detector.h"
+
+namespace tgrsim::tracker {
+
+// How a sequence folder is tracked.
+struct TrackingOptions {
+  DeepSortConfig tracker{DeepSortConfig::Tgrmpt()};
+  FeatureParts parts{FeatureParts::kBoth};
+  bool normalise_parts{true};
+  SimulatedDetectorConfig detector;  // detections simulated from gt/gt.txt and gt/gt_hs.txt
+};
+
+// Figures of one run.
+struct TrackingReport {
+  int frames{0};
+  double detect_s{0.0};
+  double embed_s{0.0};
+  double track_s{0.0};
+};
+
+// Tracks a MOTChallenge / TGRDB sequence folder (seqinfo.ini, img1/, gt/gt.txt, gt/gt_hs.txt):
+// simulated detections from the ground truth, appearance from the frames, one tracker. Returns the
+// tracker's rows (MOTChallenge, 1-based boxes); throws InputError naming a missing or bad file.
+std::vector<dataset::MotRow> TrackSequence(const std::filesystem::path& sequence, const TrackingOptions& options,
+                                           TrackingReport* report = nullptr);
+
+}  // namespace tgrsim::tracker
