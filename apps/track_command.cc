@@ -69,8 +69,10 @@ void RunTrack(const TrackArguments& args) {
   const std::vector<dataset::MotRow> rows = tracker::TrackSequence(args.sequence, options, &report);
   WriteFileAtomically(args.out, dataset::FormatMotText(rows, dataset::MotFileKind::kTracker));
   char line[200];
-  std::snprintf(line, sizeof(line), "Tracked %d frames (detect %.2f s, appearance %.2f s, tracking %.2f s); wrote %s\n",
-                report.frames, report.detect_s, report.embed_s, report.track_s, args.out.c_str());
+  std::snprintf(line, sizeof(line),
+                "Tracked %d frames (detect %.2f s, appearance %.2f s, tracking %.2f s; %d degenerate boxes left out); "
+                "wrote %s\n",
+                report.frames, report.detect_s, report.embed_s, report.track_s, report.degenerate_boxes, args.out.c_str());
   std::cout << line;
 }
 

@@ -108,7 +108,7 @@ target_compile_definitions(sim_render_test PRIVATE
   TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 tgrsim_add_test(apps_render_test
-  SOURCES apps/generate_command_test.cc apps/render_command_test.cc
+  SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/track_command_test.cc
   LIBS tgrsim::common tgrsim::dataset
   LABEL render)
 target_compile_definitions(apps_render_test PRIVATE

@@ -68,6 +68,12 @@ std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const Track
     figures.embed_s += SecondsSince(start);
     start = Clock::now();
     for (const TrackBox& t : tracker.Step(dets)) {
+      // a filter state can turn degenerate after a wild association; MOTChallenge files hold no
+      // negative sizes, so such a box is not reported for the frame
+      if (!(t.box.width > 0.0 && t.box.height > 0.0)) {
+        ++figures.degenerate_boxes;
+        continue;
+      }
       dataset::MotRow row;
       row.frame_index = frame;
       row.id = t.id;

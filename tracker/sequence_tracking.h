@@ -25,11 +25,13 @@ struct TrackingReport {
   double detect_s{0.0};
   double embed_s{0.0};
   double track_s{0.0};
+  int degenerate_boxes{0};  // track boxes with width or height <= 0, left out of the output
 };
 
 // Tracks a MOTChallenge / TGRDB sequence folder (seqinfo.ini, img1/, gt/gt.txt, gt/gt_hs.txt):
 // simulated detections from the ground truth, appearance from the frames, one tracker. Returns the
-// tracker's rows (MOTChallenge, 1-based boxes); throws InputError naming a missing or bad file.
+// tracker's rows (MOTChallenge, 1-based boxes; boxes the Kalman filter made degenerate are left
+// out and counted); throws InputError naming a missing or bad file.
 std::vector<dataset::MotRow> TrackSequence(const std::filesystem::path& sequence, const TrackingOptions& options,
                                            TrackingReport* report = nullptr);
 

@@ -1,0 +1,113 @@
+// Runs `tgrsim track` as users do, on a small generated sequence: a tracker file that the evaluator
+// scores; a sequence without frames, or a bad option, gives exit code 2 and one message.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dataset/mot_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream stream(path);
+  std::stringstream buffer;
+  buffer << stream.rdbuf();
+  return buffer.str();
+}
+
+class TrackCommandTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fs::temp_directory_path() / "tgrsim_track_cli");
+    fs::remove_all(*root_);
+    fs::create_directories(*root_);
+    std::ofstream(*root_ / "small.yaml") << "name: small\nseed: 3\ngroup: {seed: 2, size: 5}\n"
+                                            "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n";
+    for (const char* images : {"", " --no-images"}) {
+      const std::string out = (*root_ / (std::string(images).empty() ? "seq" : "seq_noimg")).string();
+      const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " generate " +
+                                  (*root_ / "small.yaml").string() + " --out " + out + " --duration 5" + images +
+                                  " >/dev/null 2>&1 </dev/null";
+      ASSERT_EQ(std::system(command.c_str()), 0);
+    }
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
+
+  int Run(const std::string& args, std::string* err) const {
+    const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " " + args + " </dev/null >" +
+                                (*root_ / "out.txt").string() + " 2>" + (*root_ / "err.txt").string();
+    const int status = std::system(command.c_str());
+    *err = Slurp(*root_ / "err.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  static fs::path* root_;
+};
+
+fs::path* TrackCommandTest::root_ = nullptr;
+
+TEST_F(TrackCommandTest, PerfectDetectionsGiveTracksTheEvaluatorScoresHigh) {
+  std::string err;
+  const fs::path seq = *root_ / "seq";
+  const fs::path out = *root_ / "tgrmpt.txt";
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + out.string() + " --detector perfect", &err), 0) << err;
+  const auto rows = tgrsim::dataset::ReadMotFile(out, tgrsim::dataset::MotFileKind::kTracker, 200);
+  EXPECT_GT(rows.size(), 250u);
+  ASSERT_EQ(Run("eval --gt " + (seq / "gt" / "gt.txt").string() + " --pred " + out.string() + " --json " +
+                    (*root_ / "scores.json").string(),
+                &err),
+            0)
+      << err;
+  // the greeting and the first leg: every person in view is tracked, boxes from the Kalman filter
+  const std::string json = Slurp(*root_ / "scores.json");
+  EXPECT_THAT(json, HasSubstr("\"MOTA\""));
+  const size_t at = json.find("\"MOTA\":");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stod(json.substr(at + 7)), 0.7) << json.substr(at, 40);
+}
+
+TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
+  std::string err;
+  for (const char* args : {"--tracker deepsort", "--tracker sort", "--features wb", "--features hs",
+                           "--distance min --gallery 5 --tau 0.3 --max-age 10"}) {
+    EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " " + args, &err),
+              0)
+        << args << ": " << err;
+  }
+}
+
+TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
+  std::string err;
+  EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("no such image; appearance features need the frames"));
+  EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --tracker magic",
+                &err),
+            2);
+  EXPECT_THAT(err, HasSubstr("--tracker must be tgrmpt, deepsort or sort, got 'magic'"));
+  EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --gallery 0", &err),
+            2);
+  EXPECT_THAT(err, HasSubstr("tracker.gallery_budget must be at least 1, got 0"));
+  EXPECT_EQ(Run("track " + (*root_ / "nowhere").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("seqinfo.ini"));
+  // SORT needs no frames
+  EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string() +
+                    " --tracker sort",
+                &err),
+            0)
+      << err;
+}
+
+}  // namespace
