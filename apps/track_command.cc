@@ -34,8 +34,10 @@ void RunTrack(const TrackArguments& args) {
     options.tracker = tracker::DeepSortConfig::DeepSort();
   } else if (args.tracker == "sort") {
     options.tracker = tracker::DeepSortConfig::Sort();
+  } else if (args.tracker == "bytetrack") {
+    options.byte_track = true;
   } else {
-    throw InputError("track: --tracker must be tgrmpt, deepsort or sort, got '" + args.tracker + "'");
+    throw InputError("track: --tracker must be tgrmpt, deepsort, sort or bytetrack, got '" + args.tracker + "'");
   }
   if (args.features == "both") {
     options.parts = tracker::FeatureParts::kBoth;
@@ -83,7 +85,7 @@ void AddTrackCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("track", "Track a sequence folder (simulated detections, built-in appearance)");
   cmd->add_option("sequence", args->sequence, "Sequence folder (seqinfo.ini, img1/, gt/)")->required();
   cmd->add_option("--out", args->out, "MOTChallenge tracker file to write")->required();
-  cmd->add_option("--tracker", args->tracker, "tgrmpt, deepsort or sort")->capture_default_str();
+  cmd->add_option("--tracker", args->tracker, "tgrmpt, deepsort, sort or bytetrack")->capture_default_str();
   cmd->add_option("--features", args->features, "appearance parts: both ([f_wb, f_hs]), wb or hs")->capture_default_str();
   cmd->add_option("--detector", args->detector, "simulated detector: default or perfect")->capture_default_str();
   cmd->add_option("--detector-seed", args->detector_seed, "seed of the simulated detector");

@@ -82,6 +82,7 @@ tgrsim_add_test(sim_world_test
 tgrsim_add_test(tracker_test
   SOURCES
     tracker/appearance_test.cc
+    tracker/byte_tracker_test.cc
     tracker/deep_sort_tracker_test.cc
     tracker/kalman_filter_test.cc
     tracker/pairing_test.cc

@@ -44,6 +44,10 @@ std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const Track
   }
   SimulatedDetector detector(options.detector, *info.image_width_px, *info.image_height_px);
   DeepSortTracker tracker(options.tracker);
+  ByteTrackConfig byte_config = options.byte_track_config;
+  if (info.frame_rate) byte_config.frame_rate_hz = *info.frame_rate;
+  ByteTracker byte_tracker(byte_config);
+  const bool appearance = !options.byte_track && options.tracker.use_appearance;
   const BuiltinEmbedder embedder;
   std::vector<dataset::MotRow> out;
   TrackingReport figures;
@@ -53,7 +57,7 @@ std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const Track
     figures.detect_s += SecondsSince(start);
     start = Clock::now();
     cv::Mat image;
-    if (options.tracker.use_appearance && !detections.wb.empty()) {
+    if (appearance && !detections.wb.empty()) {
       char name[32];
       std::snprintf(name, sizeof(name), "%06d", frame);
       const fs::path path = sequence / info.image_dir / (name + info.image_ext);
@@ -62,12 +66,15 @@ std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const Track
         throw InputError(path.string() + ": no such image; appearance features need the frames (generate without --no-images)");
       }
     }
-    const std::vector<Detection> dets =
-        image.empty() ? MakeDetections(detections, cv::Mat(), embedder, options.parts, options.normalise_parts)
-                      : MakeDetections(detections, image, embedder, options.parts, options.normalise_parts);
+    std::vector<Detection> dets;
+    if (appearance) {
+      dets = MakeDetections(detections, image, embedder, options.parts, options.normalise_parts);
+    } else {
+      for (size_t k = 0; k < detections.wb.size(); ++k) dets.push_back({detections.wb[k], detections.wb_confidence[k], {}});
+    }
     figures.embed_s += SecondsSince(start);
     start = Clock::now();
-    for (const TrackBox& t : tracker.Step(dets)) {
+    for (const TrackBox& t : options.byte_track ? byte_tracker.Step(dets) : tracker.Step(dets)) {
       // a filter state can turn degenerate after a wild association; MOTChallenge files hold no
       // negative sizes, so such a box is not reported for the frame
       if (!(t.box.width > 0.0 && t.box.height > 0.0)) {

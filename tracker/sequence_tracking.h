@@ -6,6 +6,7 @@
 
 #include "dataset/mot_file.h"
 #include "tracker/appearance.h"
+#include "tracker/byte_tracker.h"
 #include "tracker/deep_sort_tracker.h"
 #include "tracker/simulated_detector.h"
 
@@ -14,6 +15,8 @@ namespace tgrsim::tracker {
 // How a sequence folder is tracked.
 struct TrackingOptions {
   DeepSortConfig tracker{DeepSortConfig::Tgrmpt()};
+  bool byte_track{false};   // ByteTrack instead of the DeepSORT family (no appearance)
+  ByteTrackConfig byte_track_config;
   FeatureParts parts{FeatureParts::kBoth};
   bool normalise_parts{true};
   SimulatedDetectorConfig detector;  // detections simulated from gt/gt.txt and gt/gt_hs.txt

@@ -81,7 +81,7 @@ TEST_F(TrackCommandTest, PerfectDetectionsGiveTracksTheEvaluatorScoresHigh) {
 
 TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
   std::string err;
-  for (const char* args : {"--tracker deepsort", "--tracker sort", "--features wb", "--features hs",
+  for (const char* args : {"--tracker deepsort", "--tracker sort", "--tracker bytetrack", "--features wb", "--features hs",
                            "--distance min --gallery 5 --tau 0.3 --max-age 10"}) {
     EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " " + args, &err),
               0)
@@ -96,7 +96,7 @@ TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
   EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --tracker magic",
                 &err),
             2);
-  EXPECT_THAT(err, HasSubstr("--tracker must be tgrmpt, deepsort or sort, got 'magic'"));
+  EXPECT_THAT(err, HasSubstr("--tracker must be tgrmpt, deepsort, sort or bytetrack, got 'magic'"));
   EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --gallery 0", &err),
             2);
   EXPECT_THAT(err, HasSubstr("tracker.gallery_budget must be at least 1, got 0"));

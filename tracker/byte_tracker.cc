@@ -1,0 +1,202 @@
+#include "tracker/byte_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/input_error.h"
+
+namespace tgrsim::tracker {
+
+double ByteIou(const Tlwh& a, const Tlwh& b) {
+  // tlbr with the +1 pixel convention of cython_bbox.bbox_overlaps
+  const double iw = std::min(a.Right(), b.Right()) - std::max(a.left, b.left) + 1.0;
+  if (iw <= 0.0) return 0.0;
+  const double ih = std::min(a.Bottom(), b.Bottom()) - std::max(a.top, b.top) + 1.0;
+  if (ih <= 0.0) return 0.0;
+  const double area_a = (a.width + 1.0) * (a.height + 1.0);
+  const double area_b = (b.width + 1.0) * (b.height + 1.0);
+  return iw * ih / (area_a + area_b - iw * ih);
+}
+
+void ByteTrackConfig::ValidateOrThrow() const {
+  const std::pair<const char*, double> unit[] = {{"tracker.track_thresh", track_thresh},
+                                                 {"tracker.low_thresh", low_thresh},
+                                                 {"tracker.match_thresh", match_thresh},
+                                                 {"tracker.second_match_thresh", second_match_thresh},
+                                                 {"tracker.unconfirmed_thresh", unconfirmed_thresh},
+                                                 {"tracker.duplicate_iou_distance", duplicate_iou_distance}};
+  for (const auto& [name, value] : unit) {
+    if (!(value >= 0.0 && value <= 1.0)) throw InputError(std::string(name) + " must lie in [0, 1], got " + ShortestText(value));
+  }
+  if (track_buffer < 0) throw InputError("tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
+  if (!(frame_rate_hz > 0.0)) throw InputError("tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
+}
+
+ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) { config_.ValidateOrThrow(); }
+
+std::vector<std::pair<int, int>> ByteTracker::Assign(const std::vector<double>& cost, int rows, int cols, double limit) {
+  std::vector<std::pair<int, int>> pairs;
+  if (rows == 0 || cols == 0) return pairs;
+  // lap.lapjv(extend_cost=True, cost_limit=limit): (rows + cols) square matrix, limit / 2 for leaving
+  // a row or a column unmatched, 0 between the dummies
+  const int n = rows + cols;
+  std::vector<double> extended(static_cast<size_t>(n) * static_cast<size_t>(n), limit / 2.0);
+  for (int r = rows; r < n; ++r) {
+    for (int c = cols; c < n; ++c) extended[static_cast<size_t>(r) * static_cast<size_t>(n) + static_cast<size_t>(c)] = 0.0;
+  }
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      extended[static_cast<size_t>(r) * static_cast<size_t>(n) + static_cast<size_t>(c)] =
+          cost[static_cast<size_t>(r) * static_cast<size_t>(cols) + static_cast<size_t>(c)];
+    }
+  }
+  const assignment::Assignment& a = solver_.Solve(extended, n, n);
+  for (size_t k = 0; k < a.row_indices.size(); ++k) {
+    if (a.row_indices[k] < rows && a.col_indices[k] < cols) pairs.emplace_back(a.row_indices[k], a.col_indices[k]);
+  }
+  return pairs;
+}
+
+std::vector<TrackBox> ByteTracker::Step(const std::vector<Detection>& detections) {
+  ++frame_;
+  const int max_time_lost = static_cast<int>(config_.frame_rate_hz / 30.0 * config_.track_buffer);
+  std::vector<const Detection*> high;
+  std::vector<const Detection*> low;
+  for (const Detection& d : detections) {
+    if (d.confidence > config_.track_thresh) {
+      high.push_back(&d);
+    } else if (d.confidence > config_.low_thresh) {
+      low.push_back(&d);
+    }
+  }
+
+  // the pool: activated tracked tracks, then lost tracks; unconfirmed tracks stay aside
+  std::vector<Track*> pool;
+  std::vector<Track*> unconfirmed;
+  for (Track& t : tracked_) (t.activated ? pool : unconfirmed).push_back(&t);
+  for (Track& t : lost_) pool.push_back(&t);
+  for (Track* t : pool) {
+    if (t->status != State::kTracked) t->state.mean[7] = 0.0;
+    t->state = filter_.Predict(t->state);
+  }
+
+  auto update = [&](Track& t, const Detection& d) {
+    t.state = filter_.Update(t.state, d.box.ToXyah());
+    t.status = State::kTracked;
+    t.activated = true;
+    t.score = d.confidence;
+    t.frame = frame_;
+  };
+  auto iou_cost = [&](const std::vector<Track*>& tracks, const std::vector<const Detection*>& dets, bool fuse) {
+    std::vector<double> cost(tracks.size() * dets.size());
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const Tlwh box = tracks[i]->Box();
+      for (size_t j = 0; j < dets.size(); ++j) {
+        const double iou = ByteIou(box, dets[j]->box);
+        cost[i * dets.size() + j] = fuse ? 1.0 - iou * dets[j]->confidence : 1.0 - iou;
+      }
+    }
+    return cost;
+  };
+
+  // first association: high-score boxes, IoU fused with the score
+  std::vector<char> pool_matched(pool.size(), 0);
+  std::vector<char> high_matched(high.size(), 0);
+  for (const auto& [i, j] : Assign(iou_cost(pool, high, true), static_cast<int>(pool.size()),
+                                   static_cast<int>(high.size()), config_.match_thresh)) {
+    Track& t = *pool[static_cast<size_t>(i)];
+    update(t, *high[static_cast<size_t>(j)]);
+    pool_matched[static_cast<size_t>(i)] = 1;
+    high_matched[static_cast<size_t>(j)] = 1;
+  }
+  // second association: low-score boxes against the tracked tracks still unmatched
+  std::vector<Track*> remaining;
+  for (size_t i = 0; i < pool.size(); ++i) {
+    if (!pool_matched[i] && pool[i]->status == State::kTracked) remaining.push_back(pool[i]);
+  }
+  std::vector<char> remaining_matched(remaining.size(), 0);
+  for (const auto& [i, j] : Assign(iou_cost(remaining, low, false), static_cast<int>(remaining.size()),
+                                   static_cast<int>(low.size()), config_.second_match_thresh)) {
+    update(*remaining[static_cast<size_t>(i)], *low[static_cast<size_t>(j)]);
+    remaining_matched[static_cast<size_t>(i)] = 1;
+  }
+  for (size_t i = 0; i < remaining.size(); ++i) {
+    if (!remaining_matched[i]) remaining[i]->status = State::kLost;
+  }
+  // unconfirmed tracks (born last frame) against the high boxes left
+  std::vector<const Detection*> left;
+  for (size_t j = 0; j < high.size(); ++j) {
+    if (!high_matched[j]) left.push_back(high[j]);
+  }
+  std::vector<char> unconfirmed_matched(unconfirmed.size(), 0);
+  std::vector<char> left_matched(left.size(), 0);
+  for (const auto& [i, j] : Assign(iou_cost(unconfirmed, left, true), static_cast<int>(unconfirmed.size()),
+                                   static_cast<int>(left.size()), config_.unconfirmed_thresh)) {
+    update(*unconfirmed[static_cast<size_t>(i)], *left[static_cast<size_t>(j)]);
+    unconfirmed_matched[static_cast<size_t>(i)] = 1;
+    left_matched[static_cast<size_t>(j)] = 1;
+  }
+  for (size_t i = 0; i < unconfirmed.size(); ++i) {
+    if (!unconfirmed_matched[i]) unconfirmed[i]->status = State::kRemoved;
+  }
+  // lost too long: removed
+  for (Track& t : lost_) {
+    if (t.status == State::kLost && frame_ - t.frame > max_time_lost) t.status = State::kRemoved;
+  }
+
+  // new lists: tracked (old order, then new tracks, then re-found ones), lost (old, then newly lost)
+  std::vector<Track> tracked;
+  std::vector<Track> lost;
+  for (Track& t : tracked_) {
+    if (t.status == State::kTracked) tracked.push_back(t);
+  }
+  for (size_t j = 0; j < left.size(); ++j) {
+    if (left_matched[j] || left[j]->confidence < config_.track_thresh + config_.new_track_margin) continue;
+    Track t;
+    t.id = next_id_++;
+    t.state = filter_.Initiate(left[j]->box.ToXyah());
+    t.status = State::kTracked;
+    t.activated = frame_ == 1;
+    t.score = left[j]->confidence;
+    t.frame = frame_;
+    t.start_frame = frame_;
+    tracked.push_back(t);
+  }
+  for (Track& t : lost_) {
+    if (t.status == State::kTracked) tracked.push_back(t);  // re-found
+  }
+  for (Track& t : lost_) {
+    if (t.status == State::kLost) lost.push_back(t);
+  }
+  for (Track& t : tracked_) {
+    if (t.status == State::kLost) lost.push_back(t);
+  }
+  // duplicates between tracked and lost: the one followed for longer stays
+  std::vector<char> drop_tracked(tracked.size(), 0);
+  std::vector<char> drop_lost(lost.size(), 0);
+  for (size_t p = 0; p < tracked.size(); ++p) {
+    for (size_t q = 0; q < lost.size(); ++q) {
+      if (1.0 - ByteIou(tracked[p].Box(), lost[q].Box()) >= config_.duplicate_iou_distance) continue;
+      const int time_p = tracked[p].frame - tracked[p].start_frame;
+      const int time_q = lost[q].frame - lost[q].start_frame;
+      (time_p > time_q ? drop_lost[q] : drop_tracked[p]) = 1;
+    }
+  }
+  tracked_.clear();
+  lost_.clear();
+  for (size_t p = 0; p < tracked.size(); ++p) {
+    if (!drop_tracked[p]) tracked_.push_back(tracked[p]);
+  }
+  for (size_t q = 0; q < lost.size(); ++q) {
+    if (!drop_lost[q]) lost_.push_back(lost[q]);
+  }
+
+  std::vector<TrackBox> out;
+  for (const Track& t : tracked_) {
+    if (t.activated) out.push_back({t.id, t.Box()});
+  }
+  return out;
+}
+
+}  // namespace tgrsim::tracker
