@@ -24,6 +24,11 @@ struct TrackArguments {
   std::optional<int> gallery;
   std::optional<std::string> distance;
   std::optional<int> max_age;
+  std::optional<double> false_positives;
+  std::optional<double> hs_miss;
+  std::optional<double> jitter;
+  std::string detections{"sim"};
+  std::string export_detections;
 };
 
 void RunTrack(const TrackArguments& args) {
@@ -53,7 +58,17 @@ void RunTrack(const TrackArguments& args) {
   } else if (args.detector != "default") {
     throw InputError("track: --detector must be default or perfect, got '" + args.detector + "'");
   }
+  if (args.detections == "files") {
+    options.source = tracker::DetectionSource::kFiles;
+  } else if (args.detections != "sim") {
+    throw InputError("track: --detections must be sim or files, got '" + args.detections + "'");
+  }
+  options.export_detections = args.export_detections;
   options.detector.seed = args.detector_seed;
+  if (args.false_positives) options.detector.false_positives = *args.false_positives;
+  if (args.hs_miss) options.detector.hs_miss = *args.hs_miss;
+  if (args.jitter) options.detector.jitter = *args.jitter;
+  options.detector.ValidateOrThrow();
   if (args.tau) options.tracker.max_cosine_distance = *args.tau;
   if (args.gallery) options.tracker.gallery_budget = *args.gallery;
   if (args.max_age) options.tracker.max_age = *args.max_age;
@@ -93,6 +108,12 @@ void AddTrackCommand(CLI::App& app) {
   cmd->add_option("--gallery", args->gallery, "gallery budget (features per track)");
   cmd->add_option("--distance", args->distance, "gallery distance: mean or min");
   cmd->add_option("--max-age", args->max_age, "frames a lost track survives (0: forever)");
+  cmd->add_option("--detections", args->detections,
+                  "sim (simulated from gt/) or files (det/det_wb.txt, det/det_hs.txt)")->capture_default_str();
+  cmd->add_option("--export-detections", args->export_detections, "write the detections used (det_wb.txt, det_hs.txt) here");
+  cmd->add_option("--false-positives", args->false_positives, "simulated detector: false boxes per frame");
+  cmd->add_option("--hs-miss", args->hs_miss, "simulated detector: extra share of missed head-shoulder boxes");
+  cmd->add_option("--jitter", args->jitter, "simulated detector: box noise as a share of the box size");
   cmd->callback([args] { RunTrack(*args); });
 }
 

@@ -14,6 +14,7 @@ namespace {
 
 constexpr int kGroundTruthMinColumns = 8;  // TrackEval: GT rows need the class column
 constexpr int kTrackerMinColumns = 6;      // frame, id and the box
+constexpr int kDetectionMinColumns = 7;    // frame, id, the box and the confidence
 constexpr int kMaxColumns = 64;            // MOTChallenge rows have 9 or 10 columns
 constexpr double kIntLimit = 2147483647.0;
 
@@ -120,7 +121,7 @@ const char* ColumnName(int column, MotFileKind kind) {
       "frame", "id", "x", "y", "width", "height", "consider flag", "class", "visibility"};
   static constexpr const char* kTrackerNames[] = {"frame", "id", "x", "y", "width", "height", "confidence"};
   if (kind == MotFileKind::kGroundTruth && column < 9) return kGroundTruthNames[column];
-  if (kind == MotFileKind::kTracker && column < 7) return kTrackerNames[column];
+  if (kind != MotFileKind::kGroundTruth && column < 7) return kTrackerNames[column];
   return nullptr;
 }
 
@@ -232,7 +233,9 @@ void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser) {
 std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_label, MotFileKind kind,
                                  int seq_length) {
   const LineParser parser(file_label, kind);
-  const int min_columns = kind == MotFileKind::kGroundTruth ? kGroundTruthMinColumns : kTrackerMinColumns;
+  const int min_columns = kind == MotFileKind::kGroundTruth ? kGroundTruthMinColumns
+                          : kind == MotFileKind::kDetection ? kDetectionMinColumns
+                                                            : kTrackerMinColumns;
   std::vector<MotRow> rows;
   // a row has at least 12 characters ("1,1,1,1,1,1\n"): never reserve more than the text can hold
   const auto newlines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -264,7 +267,9 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     if (count < min_columns) {
       parser.Fail(line_number, "has " + std::to_string(count) + " columns, expected at least " +
                                    std::to_string(min_columns) +
-                                   (kind == MotFileKind::kGroundTruth ? " for ground truth" : " for a tracker"));
+                                   (kind == MotFileKind::kGroundTruth ? " for ground truth"
+                                    : kind == MotFileKind::kDetection ? " for detections"
+                                                                      : " for a tracker"));
     }
     // every field must be a finite number, as TrackEval converts the whole row to float
     const int num_values = std::min(count, kMaxColumns);
@@ -303,7 +308,7 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     }
     rows.push_back(row);
   }
-  CheckUniqueIds(rows, parser);
+  if (kind != MotFileKind::kDetection) CheckUniqueIds(rows, parser);  // detections all carry id -1
   return rows;
 }
 

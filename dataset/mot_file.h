@@ -10,6 +10,7 @@ namespace tgrsim::dataset {
 enum class MotFileKind {
   kGroundTruth,  // frame, id, x, y, w, h, consider flag, class, visibility (at least 8 columns)
   kTracker,      // frame, id, x, y, w, h, confidence, [class or x, y, z] (at least 6 columns)
+  kDetection,    // frame, -1, x, y, w, h, confidence, ... (at least 7 columns; ids may repeat)
 };
 
 // One row of a MOTChallenge ground-truth or tracker file.

@@ -79,6 +79,23 @@ TEST_F(TrackCommandTest, PerfectDetectionsGiveTracksTheEvaluatorScoresHigh) {
   EXPECT_GT(std::stod(json.substr(at + 7)), 0.7) << json.substr(at, 40);
 }
 
+TEST_F(TrackCommandTest, ExportedDetectionsReadBackGiveTheSameTracks) {
+  std::string err;
+  const fs::path seq = *root_ / "seq";
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "a.txt").string() + " --export-detections " +
+                    (seq / "det").string(),
+                &err),
+            0)
+      << err;
+  EXPECT_TRUE(fs::exists(seq / "det" / "det_wb.txt"));
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "b.txt").string() + " --detections files", &err), 0)
+      << err;
+  EXPECT_EQ(Slurp(*root_ / "a.txt"), Slurp(*root_ / "b.txt"));
+  fs::remove_all(seq / "det");
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "b.txt").string() + " --detections files", &err), 2);
+  EXPECT_THAT(err, HasSubstr("det_wb.txt: no such file"));
+}
+
 TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
   std::string err;
   for (const char* args : {"--tracker deepsort", "--tracker sort", "--tracker bytetrack", "--features wb", "--features hs",

@@ -74,6 +74,17 @@ TEST(ParseMotTextTest, TooFewColumnsForTracker) {
               MatchesRegex("seq/gt\\.txt:1: has 5 columns, expected at least 6 for a tracker"));
 }
 
+TEST(ParseMotTextTest, DetectionsMayRepeatTheirIdButNeedAConfidence) {
+  const std::vector<MotRow> rows =
+      ParseMotText("1,-1,10,20,30,40,0.9,-1,-1,-1\n1,-1,50,20,30,40,0.4,-1,-1,-1\n", "det.txt", MotFileKind::kDetection, 5);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[1].confidence, 0.4);
+  EXPECT_THAT(ParseError("1,-1,1,1,1,1\n", MotFileKind::kDetection),
+              MatchesRegex("seq/gt\\.txt:1: has 6 columns, expected at least 7 for detections"));
+  EXPECT_THAT(ParseError("1,-1,1,1,1,1,1\n1,-1,1,1,1,1,1\n", MotFileKind::kTracker),
+              MatchesRegex("seq/gt\\.txt:2: id -1 appears twice in frame 1.*"));
+}
+
 TEST(ParseMotTextTest, TooFewColumnsForGroundTruth) {
   EXPECT_THAT(ParseError("1,1,1,1,1,1,1\n", MotFileKind::kGroundTruth),
               MatchesRegex("seq/gt\\.txt:1: has 7 columns, expected at least 8 for ground truth"));
