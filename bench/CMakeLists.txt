@@ -12,3 +12,7 @@ add_executable(generate_bench scenarios/generate_bench.cc)
 target_include_directories(generate_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(generate_bench PRIVATE TGRSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(generate_bench PRIVATE tgrsim::scenarios benchmark::benchmark tgrsim::options)
+
+add_executable(track_bench tracker/track_bench.cc)
+target_include_directories(track_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(track_bench PRIVATE tgrsim::tracker benchmark::benchmark tgrsim::options)
