@@ -12,6 +12,7 @@
 #include "common/input_error.h"
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
+#include "scenarios/generate.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -24,12 +25,6 @@ struct DrawArguments {
   std::string tracker;
   std::string out;
 };
-
-cv::Scalar IdColour(int id) {
-  static const cv::Scalar colours[] = {{80, 80, 255},  {80, 200, 80},  {255, 140, 60}, {60, 200, 255},
-                                       {220, 90, 220}, {255, 230, 90}, {150, 150, 255}, {90, 255, 200}};
-  return colours[static_cast<size_t>(std::abs(id)) % std::size(colours)];
-}
 
 // MOTChallenge boxes are 1-based: pixel column left - 1 is the first one covered.
 cv::Rect ToRect(const dataset::MotRow& row) {
@@ -66,7 +61,7 @@ void RunDraw(const DrawArguments& args) {
   }
   for (const dataset::MotRow& row : wb) {
     if (row.frame_index != args.frame) continue;
-    const cv::Scalar colour = row.zero_marked != 0 ? IdColour(row.id) : cv::Scalar(150, 150, 150);
+    const cv::Scalar colour = row.zero_marked != 0 ? scenarios::IdColour(row.id) : cv::Scalar(150, 150, 150);
     const cv::Rect rect = ToRect(row);
     cv::rectangle(image, rect, colour, 2);
     char text[48];

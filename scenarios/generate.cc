@@ -158,12 +158,6 @@ void CheckTarget(const fs::path& out) {
   }
 }
 
-cv::Scalar IdColour(int id) {
-  static const cv::Scalar colours[] = {{80, 80, 255},  {80, 200, 80},  {255, 140, 60}, {60, 200, 255},
-                                       {220, 90, 220}, {255, 230, 90}, {150, 150, 255}, {90, 255, 200}};
-  return colours[static_cast<size_t>(id) % std::size(colours)];
-}
-
 cv::Rect ToRect(const sim::PixelBox& box) {
   return cv::Rect(cv::Point(static_cast<int>(std::floor(box.left_px)), static_cast<int>(std::floor(box.top_px))),
                   cv::Point(static_cast<int>(std::ceil(box.right_px)) - 1, static_cast<int>(std::ceil(box.bottom_px)) - 1));
@@ -209,6 +203,12 @@ bool SequenceGenerator::Next() {
   frame_.people = extractor_.Extract(world_.data(), X_WC, images_.geom_id, images_.range_m);
   ground_truth_s_ += SecondsSince(start);
   return true;
+}
+
+cv::Scalar IdColour(int id) {
+  static const cv::Scalar colours[] = {{80, 80, 255},  {80, 200, 80},  {255, 140, 60}, {60, 200, 255},
+                                       {220, 90, 220}, {255, 230, 90}, {150, 150, 255}, {90, 255, 200}};
+  return colours[static_cast<size_t>(std::abs(id)) % std::size(colours)];
 }
 
 void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility) {
