@@ -52,6 +52,18 @@ DeepSortConfig DeepSortConfig::Sort() {
 
 DeepSortTracker::DeepSortTracker(const DeepSortConfig& config) : config_(config) { config_.ValidateOrThrow(); }
 
+namespace {
+
+// A feature as a unit vector in double (zero stays zero: its cosine distance is 1 to everything).
+Eigen::VectorXd Unit(const Eigen::VectorXf& feature) {
+  Eigen::VectorXd v = feature.cast<double>();
+  const double norm = v.norm();
+  if (norm > 0.0) v /= norm;
+  return v;
+}
+
+}  // namespace
+
 double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature,
                              GalleryDistance kind) {
   const Eigen::VectorXd b = feature.cast<double>();
@@ -89,7 +101,14 @@ DeepSortTracker::Matching DeepSortTracker::MinCostMatching(bool appearance, doub
       const Detection& det = detections[static_cast<size_t>(detection_indices[static_cast<size_t>(c)])];
       double value = 0.0;
       if (appearance) {
-        value = GalleryCosineDistance(track.gallery, det.feature, config_.distance);
+        if (config_.distance == GalleryDistance::kMean) {
+          const Eigen::VectorXd& unit = detection_units_[static_cast<size_t>(detection_indices[static_cast<size_t>(c)])];
+          value = track.gallery.empty() || unit.size() != track.unit_sum.size() || unit.isZero()
+                      ? 1.0
+                      : 1.0 - track.unit_sum.dot(unit) / static_cast<double>(track.gallery.size());
+        } else {
+          value = GalleryCosineDistance(track.gallery, det.feature, config_.distance);
+        }
         if (config_.gating && filter_.GatingDistance(track.state, det.box.ToXyah()) > KalmanFilter::kChi2Gate95) {
           value = kInfiniteCost;
         }
@@ -125,6 +144,10 @@ std::vector<TrackBox> DeepSortTracker::Step(const std::vector<Detection>& all_de
   std::vector<Detection> detections;
   for (const Detection& d : all_detections) {
     if (d.confidence >= config_.min_confidence) detections.push_back(d);
+  }
+  detection_units_.clear();
+  if (config_.use_appearance && config_.distance == GalleryDistance::kMean) {
+    for (const Detection& d : detections) detection_units_.push_back(Unit(d.feature));
   }
   for (Track& track : tracks_) {
     track.state = filter_.Predict(track.state);
@@ -214,9 +237,18 @@ std::vector<TrackBox> DeepSortTracker::Step(const std::vector<Detection>& all_de
   // galleries: confirmed tracks take their new features, keeping the last gallery_budget
   for (Track& track : tracks_) {
     if (track.status != State::kConfirmed) continue;
-    for (Eigen::VectorXf& f : track.pending_features) track.gallery.push_back(std::move(f));
+    for (Eigen::VectorXf& f : track.pending_features) {
+      const Eigen::VectorXd unit = Unit(f);
+      if (track.unit_sum.size() != unit.size()) track.unit_sum = Eigen::VectorXd::Zero(unit.size());
+      track.unit_sum += unit;
+      track.gallery.push_back(std::move(f));
+    }
     track.pending_features.clear();
-    while (static_cast<int>(track.gallery.size()) > config_.gallery_budget) track.gallery.pop_front();
+    while (static_cast<int>(track.gallery.size()) > config_.gallery_budget) {
+      const Eigen::VectorXd unit = Unit(track.gallery.front());
+      if (unit.size() == track.unit_sum.size()) track.unit_sum -= unit;
+      track.gallery.pop_front();
+    }
   }
 
   std::vector<TrackBox> out;

@@ -75,6 +75,9 @@ class DeepSortTracker {
     int time_since_update{0};
     std::vector<Eigen::VectorXf> pending_features;  // since the last gallery update
     std::deque<Eigen::VectorXf> gallery;            // confirmed tracks: the last gallery_budget features
+    // the sum of the gallery's unit vectors: the mean cosine distance is 1 - sum . f / (n |f|), one
+    // dot product per track and detection instead of one per gallery feature
+    Eigen::VectorXd unit_sum;
   };
   struct Matching {
     std::vector<std::pair<int, int>> matches;  // (track index, detection index)
@@ -89,6 +92,7 @@ class DeepSortTracker {
   KalmanFilter filter_;
   assignment::LinearAssignmentSolver solver_;
   std::vector<Track> tracks_;
+  std::vector<Eigen::VectorXd> detection_units_;  // this frame's features as unit vectors (mean distance)
   int next_id_{1};
 };
 
