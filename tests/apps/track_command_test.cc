@@ -1,6 +1,7 @@
 // Runs `tgrsim track` as users do, on a small generated sequence: a tracker file that the evaluator
 // scores; a sequence without frames, or a bad option, gives exit code 2 and one message.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +29,8 @@ std::string Slurp(const fs::path& path) {
 class TrackCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(fs::temp_directory_path() / "tgrsim_track_cli");
+    // ctest runs each case in its own process, possibly at the same time: one folder per process
+    root_ = new fs::path(fs::temp_directory_path() / ("tgrsim_track_cli_" + std::to_string(getpid())));
     fs::remove_all(*root_);
     fs::create_directories(*root_);
     std::ofstream(*root_ / "small.yaml") << "name: small\nseed: 3\ngroup: {seed: 2, size: 5}\n"
