@@ -1,6 +1,8 @@
 #include "apps/track_command.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,6 +14,8 @@
 
 namespace tgrsim::apps {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct TrackArguments {
   std::string sequence;
@@ -82,15 +86,39 @@ void RunTrack(const TrackArguments& args) {
     }
   }
   options.tracker.ValidateOrThrow();
-  tracker::TrackingReport report;
-  const std::vector<dataset::MotRow> rows = tracker::TrackSequence(args.sequence, options, &report);
-  WriteFileAtomically(args.out, dataset::FormatMotText(rows, dataset::MotFileKind::kTracker));
-  char line[200];
-  std::snprintf(line, sizeof(line),
-                "Tracked %d frames (detect %.2f s, appearance %.2f s, tracking %.2f s; %d degenerate boxes left out); "
-                "wrote %s\n",
-                report.frames, report.detect_s, report.embed_s, report.track_s, report.degenerate_boxes, args.out.c_str());
-  std::cout << line;
+  // one sequence (SEQUENCE_DIR holds seqinfo.ini) -> one file; a folder of sequences (TrackEval's
+  // <BENCH>-<SPLIT>/) -> --out as TrackEval's <tracker>/data/ folder with one <seq>.txt per sequence
+  const fs::path input = args.sequence;
+  std::vector<std::pair<fs::path, fs::path>> jobs;  // (sequence, tracker file)
+  if (fs::exists(input / "seqinfo.ini")) {
+    jobs.emplace_back(input, args.out);
+  } else if (fs::is_directory(input)) {
+    std::vector<fs::path> sequences;
+    for (const auto& entry : fs::directory_iterator(input)) {
+      if (entry.is_directory() && fs::exists(entry.path() / "seqinfo.ini")) sequences.push_back(entry.path());
+    }
+    std::sort(sequences.begin(), sequences.end());
+    if (sequences.empty()) {
+      throw InputError(input.string() + ": neither a sequence (seqinfo.ini) nor a folder of sequences");
+    }
+    std::error_code error;
+    fs::create_directories(args.out, error);
+    if (error) throw InputError(args.out + ": cannot create the output folder (" + error.message() + ")");
+    for (const fs::path& sequence : sequences) jobs.emplace_back(sequence, fs::path(args.out) / (sequence.filename().string() + ".txt"));
+  } else {
+    throw InputError(input.string() + "/seqinfo.ini: no such file");
+  }
+  for (const auto& [sequence, out] : jobs) {
+    tracker::TrackingReport report;
+    const std::vector<dataset::MotRow> rows = tracker::TrackSequence(sequence, options, &report);
+    WriteFileAtomically(out, dataset::FormatMotText(rows, dataset::MotFileKind::kTracker));
+    char line[200];
+    std::snprintf(line, sizeof(line),
+                  "Tracked %d frames (detect %.2f s, appearance %.2f s, tracking %.2f s; %d degenerate boxes left out); "
+                  "wrote ",
+                  report.frames, report.detect_s, report.embed_s, report.track_s, report.degenerate_boxes);
+    std::cout << line << out.string() << "\n";
+  }
 }
 
 }  // namespace
@@ -98,8 +126,13 @@ void RunTrack(const TrackArguments& args) {
 void AddTrackCommand(CLI::App& app) {
   auto args = std::make_shared<TrackArguments>();
   CLI::App* cmd = app.add_subcommand("track", "Track a sequence folder (simulated detections, built-in appearance)");
-  cmd->add_option("sequence", args->sequence, "Sequence folder (seqinfo.ini, img1/, gt/)")->required();
-  cmd->add_option("--out", args->out, "MOTChallenge tracker file to write")->required();
+  cmd->add_option("sequence", args->sequence,
+                  "Sequence folder (seqinfo.ini, img1/, gt/), or a folder of them (TrackEval's <BENCH>-<SPLIT>/)")
+      ->required();
+  cmd->add_option("--out", args->out,
+                  "MOTChallenge tracker file; for a folder of sequences the folder of <seq>.txt files "
+                  "(TrackEval: TRACKERS_FOLDER/<BENCH>-<SPLIT>/<tracker>/data)")
+      ->required();
   cmd->add_option("--tracker", args->tracker, "tgrmpt, deepsort, sort or bytetrack")->capture_default_str();
   cmd->add_option("--features", args->features, "appearance parts: both ([f_wb, f_hs]), wb or hs")->capture_default_str();
   cmd->add_option("--detector", args->detector, "simulated detector: default or perfect")->capture_default_str();

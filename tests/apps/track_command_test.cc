@@ -108,6 +108,26 @@ TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
   }
 }
 
+TEST_F(TrackCommandTest, AFolderOfSequencesGoesIntoTrackEvalsLayoutAndEvaluates) {
+  std::string err;
+  const fs::path ds = *root_ / "ds";
+  ASSERT_EQ(Run("dataset " + (*root_ / "small.yaml").string() + " --out " + ds.string() +
+                    " --groups 1 --duration 0.6 --no-images",
+                &err),
+            0)
+      << err;
+  const fs::path data = *root_ / "trackers" / "TGRSIM-train" / "sort" / "data";
+  ASSERT_EQ(Run("track " + (ds / "TGRSIM-train").string() + " --out " + data.string() + " --tracker sort", &err), 0)
+      << err;
+  EXPECT_TRUE(fs::exists(data / "G01_original.txt"));
+  ASSERT_EQ(Run("eval --gt-folder " + ds.string() + " --trackers-folder " + (*root_ / "trackers").string() +
+                    " --benchmark TGRSIM --split train",
+                &err),
+            0)
+      << err;
+  EXPECT_THAT(Slurp(*root_ / "out.txt"), HasSubstr("G01_original"));
+}
+
 TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
   std::string err;
   EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
@@ -120,7 +140,7 @@ TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
             2);
   EXPECT_THAT(err, HasSubstr("tracker.gallery_budget must be at least 1, got 0"));
   EXPECT_EQ(Run("track " + (*root_ / "nowhere").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
-  EXPECT_THAT(err, HasSubstr("seqinfo.ini"));
+  EXPECT_THAT(err, HasSubstr("nowhere/seqinfo.ini: no such file"));
   // SORT needs no frames
   EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string() +
                     " --tracker sort",
