@@ -12,6 +12,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/apps/cli_test_support.h"
+
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
 
@@ -19,13 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream stream(path);
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
-}
+using tgrsim::testing::Slurp;
 
 // A small, fast scenario: 256 x 256 fisheye, cube faces of 128.
 constexpr const char* kSmall = R"(name: small
@@ -46,13 +42,7 @@ class GenerateCommandTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // Runs tgrsim with arguments, stdin closed and a time limit; returns the exit code, fills err.
-  int Run(const std::string& args, std::string* err) const {
-    const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " " + args + " </dev/null >" +
-                                (root_ / "out.txt").string() + " 2>" + (root_ / "err.txt").string();
-    const int status = std::system(command.c_str());
-    *err = Slurp(root_ / "err.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  int Run(const std::string& args, std::string* err) const { return tgrsim::testing::RunTgrsim(args, root_, err); }
 
   fs::path Scenario(const std::string& text) const {
     std::ofstream(root_ / "scenario.yaml") << text;

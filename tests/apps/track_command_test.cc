@@ -12,19 +12,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/apps/cli_test_support.h"
+
 #include "dataset/mot_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream stream(path);
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
-}
+using tgrsim::testing::Slurp;
 
 class TrackCommandTest : public ::testing::Test {
  protected:
@@ -48,13 +44,7 @@ class TrackCommandTest : public ::testing::Test {
     delete root_;
   }
 
-  int Run(const std::string& args, std::string* err) const {
-    const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " " + args + " </dev/null >" +
-                                (*root_ / "out.txt").string() + " 2>" + (*root_ / "err.txt").string();
-    const int status = std::system(command.c_str());
-    *err = Slurp(*root_ / "err.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  int Run(const std::string& args, std::string* err) const { return tgrsim::testing::RunTgrsim(args, *root_, err); }
 
   static fs::path* root_;
 };
