@@ -1,6 +1,8 @@
 # MOTChallenge / TrackEval file formats: reading, checking and writing.
 add_library(tgrsim_dataset
+  feature_detections.cc
   mot_file.cc
+  npy_file.cc
   seqinfo.cc
   trackeval_layout.cc)
 add_library(tgrsim::dataset ALIAS tgrsim_dataset)

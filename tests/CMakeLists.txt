@@ -30,7 +30,9 @@ tgrsim_add_test(camera_model_test
 
 tgrsim_add_test(dataset_test
   SOURCES
+    dataset/feature_detections_test.cc
     dataset/mot_file_test.cc
+    dataset/npy_file_test.cc
     dataset/seqinfo_test.cc
     dataset/trackeval_layout_test.cc
   LIBS tgrsim::dataset)
