@@ -6,9 +6,10 @@ add_library(tgrsim_scenarios
   dataset_plan.cc
   generate.cc
   scenario.cc
-  sequence_files.cc)
+  sequence_files.cc
+  tracking_config.cc)
 add_library(tgrsim::scenarios ALIAS tgrsim_scenarios)
 target_include_directories(tgrsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_scenarios
-  PUBLIC tgrsim::sim tgrsim::dataset tgrsim::camera_model tgrsim::common
+  PUBLIC tgrsim::sim tgrsim::tracker tgrsim::dataset tgrsim::camera_model tgrsim::common
   PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)

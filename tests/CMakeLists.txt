@@ -87,6 +87,7 @@ tgrsim_add_test(tracker_test
     tracker/byte_tracker_test.cc
     tracker/deep_sort_tracker_test.cc
     tracker/kalman_filter_test.cc
+    tracker/onnx_embedder_test.cc
     tracker/pairing_test.cc
     tracker/simulated_detector_test.cc
   LIBS tgrsim::tracker opencv_imgproc)
@@ -96,6 +97,7 @@ tgrsim_add_test(scenarios_test
     scenarios/dataset_plan_test.cc
     scenarios/scenario_test.cc
     scenarios/sequence_files_test.cc
+    scenarios/tracking_config_test.cc
   LIBS tgrsim::scenarios)
 
 tgrsim_add_test(scenarios_render_test

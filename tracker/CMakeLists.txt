@@ -1,18 +1,20 @@
-# Trackers (plain C++, Eigen): the DeepSORT family (TGRMPT, DeepSORT, SORT) with deep_sort's Kalman
+# Trackers (plain C++, Eigen, OpenCV: crops, HOG, DNN for ONNX embedders): the DeepSORT family (TGRMPT, DeepSORT, SORT) with deep_sort's Kalman
 # filter, TGRMPT's whole-body / head-shoulder pairing. Uses the SciPy-exact assignment solver.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect dnn)
 add_library(tgrsim_tracker
   appearance.cc
   byte_tracker.cc
   deep_sort_tracker.cc
   detection.cc
+  hog_detector.cc
   kalman_filter.cc
+  onnx_embedder.cc
   pairing.cc
   sequence_tracking.cc
   simulated_detector.cc)
 add_library(tgrsim::tracker ALIAS tgrsim_tracker)
 target_include_directories(tgrsim_tracker PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_tracker
-  PUBLIC tgrsim::assignment tgrsim::dataset tgrsim::common Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs tgrsim::options)
+  PUBLIC tgrsim::assignment tgrsim::dataset tgrsim::common Eigen3::Eigen opencv_core opencv_objdetect
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_dnn tgrsim::options)

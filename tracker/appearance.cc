@@ -1,6 +1,8 @@
 #include "tracker/appearance.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -16,12 +18,8 @@ constexpr int kValBins = 8;
 constexpr int kGradBins = 8;
 constexpr int kPerStripe = kHueBins + kSatBins + kValBins + kGradBins;
 
-}  // namespace
-
-int BuiltinEmbedder::Dimension() const { return kStripes * kPerStripe; }
-
-Eigen::VectorXf BuiltinEmbedder::Embed(const cv::Mat& bgr_crop) const {
-  Eigen::VectorXf feature = Eigen::VectorXf::Zero(Dimension());
+Eigen::VectorXf EmbedOne(const cv::Mat& bgr_crop) {
+  Eigen::VectorXf feature = Eigen::VectorXf::Zero(kStripes * kPerStripe);
   if (bgr_crop.empty()) return feature;
   cv::Mat resized;
   cv::resize(bgr_crop, resized, cv::Size(128, 256), 0, 0, cv::INTER_LINEAR);
@@ -79,6 +77,19 @@ Eigen::VectorXf BuiltinEmbedder::Embed(const cv::Mat& bgr_crop) const {
   return feature;
 }
 
+}  // namespace
+
+int BuiltinEmbedder::Dimension() const { return kStripes * kPerStripe; }
+
+std::vector<Eigen::VectorXf> BuiltinEmbedder::EmbedBatch(const std::vector<cv::Mat>& bgr_crops) const {
+  std::vector<Eigen::VectorXf> out(bgr_crops.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(bgr_crops.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) out[static_cast<size_t>(k)] = EmbedOne(bgr_crops[static_cast<size_t>(k)]);
+  });
+  return out;
+}
+
+
 cv::Mat Crop(const cv::Mat& image, const Tlwh& box) {
   const int x0 = std::max(0, static_cast<int>(std::floor(box.left)));
   const int y0 = std::max(0, static_cast<int>(std::floor(box.top)));
@@ -88,21 +99,45 @@ cv::Mat Crop(const cv::Mat& image, const Tlwh& box) {
   return image(cv::Rect(x0, y0, x1 - x0, y1 - y0));
 }
 
-std::vector<Detection> MakeDetections(const FrameDetections& frame, const cv::Mat& bgr, const Embedder& embedder,
-                                      FeatureParts parts, bool normalise_parts) {
+void EmbedCrops(const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts, FrameDetections* frame) {
+  const bool want_wb = parts != FeatureParts::kHeadShoulder;
+  const bool want_hs = parts != FeatureParts::kWholeBody;
+  std::vector<cv::Mat> crops;
+  if (want_wb) {
+    for (const Tlwh& box : frame->wb) crops.push_back(Crop(bgr, box));
+  }
+  if (want_hs) {
+    for (const Tlwh& box : frame->hs) crops.push_back(Crop(bgr, box));
+  }
+  std::vector<Eigen::VectorXf> features = crops.empty() ? std::vector<Eigen::VectorXf>{} : embedder.EmbedBatch(crops);
+  const Eigen::VectorXf zero = Eigen::VectorXf::Zero(embedder.Dimension());
+  size_t next = 0;
+  frame->wb_feature.assign(frame->wb.size(), zero);
+  frame->hs_feature.assign(frame->hs.size(), zero);
+  if (want_wb) {
+    for (Eigen::VectorXf& f : frame->wb_feature) f = std::move(features[next++]);
+  }
+  if (want_hs) {
+    for (Eigen::VectorXf& f : frame->hs_feature) f = std::move(features[next++]);
+  }
+}
+
+std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts) {
+  if (frame.wb_feature.size() != frame.wb.size() || frame.hs_feature.size() != frame.hs.size()) {
+    throw std::invalid_argument("FuseDetections: every box needs a feature");
+  }
   const std::vector<int> partner = PairWholeBodyHeadShoulder(frame.wb, frame.hs);
-  const int d = embedder.Dimension();
   std::vector<Detection> out;
   out.reserve(frame.wb.size());
   for (size_t i = 0; i < frame.wb.size(); ++i) {
     Detection det;
     det.box = frame.wb[i];
     det.confidence = frame.wb_confidence[i];
-    Eigen::VectorXf wb = Eigen::VectorXf::Zero(d);
-    Eigen::VectorXf hs = Eigen::VectorXf::Zero(d);
-    if (parts != FeatureParts::kHeadShoulder) wb = embedder.Embed(Crop(bgr, frame.wb[i]));
-    if (parts != FeatureParts::kWholeBody && partner[i] >= 0) {
-      hs = embedder.Embed(Crop(bgr, frame.hs[static_cast<size_t>(partner[i])]));
+    Eigen::VectorXf wb = frame.wb_feature[i];
+    Eigen::VectorXf hs = partner[i] >= 0 ? frame.hs_feature[static_cast<size_t>(partner[i])] : Eigen::VectorXf::Zero(wb.size());
+    if (hs.size() != wb.size()) {
+      throw std::invalid_argument("FuseDetections: wb features of dimension " + std::to_string(wb.size()) +
+                                  ", hs features of dimension " + std::to_string(hs.size()));
     }
     if (normalise_parts) {
       if (wb.norm() > 0.0f) wb.normalize();
@@ -112,13 +147,19 @@ std::vector<Detection> MakeDetections(const FrameDetections& frame, const cv::Ma
       case FeatureParts::kWholeBody: det.feature = wb; break;
       case FeatureParts::kHeadShoulder: det.feature = hs; break;
       case FeatureParts::kBoth:
-        det.feature.resize(2 * d);
+        det.feature.resize(wb.size() + hs.size());
         det.feature << wb, hs;
         break;
     }
     out.push_back(std::move(det));
   }
   return out;
+}
+
+std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder,
+                                      FeatureParts parts, bool normalise_parts) {
+  EmbedCrops(bgr, embedder, parts, &frame);
+  return FuseDetections(frame, parts, normalise_parts);
 }
 
 }  // namespace tgrsim::tracker

@@ -10,34 +10,45 @@
 
 namespace tgrsim::tracker {
 
-// Turns an image crop (BGR, any size) into an appearance feature.
+// Turns image crops (BGR, any size) into appearance features.
 class Embedder {
  public:
   virtual ~Embedder() = default;
   virtual int Dimension() const = 0;
-  virtual Eigen::VectorXf Embed(const cv::Mat& bgr_crop) const = 0;
+  // One feature per crop (an empty crop gives a zero vector), in the order of the crops.
+  virtual std::vector<Eigen::VectorXf> EmbedBatch(const std::vector<cv::Mat>& bgr_crops) const = 0;
+  Eigen::VectorXf Embed(const cv::Mat& bgr_crop) const { return EmbedBatch({bgr_crop}).front(); }
 };
 
 // A hand-crafted descriptor that needs no model file: the crop resized to 256 x 128 (H x W, the
 // paper's input), then per horizontal stripe (8) a hue histogram weighted by saturation (12 bins),
 // saturation (4) and value (8) histograms and a gradient-orientation histogram weighted by
 // magnitude (8 bins), columns weighted by a Gaussian across the width (the person is in the middle);
-// each block normalised, then the whole vector. Hair, skin and clothes land in different stripes, so it tells
-// look-alike heads apart in head-shoulder crops.
+// each block normalised, then the whole vector. Hair, skin and clothes land in different stripes, so
+// it tells look-alike heads apart in head-shoulder crops. A batch is spread over OpenCV's threads.
 class BuiltinEmbedder : public Embedder {
  public:
   int Dimension() const override;
-  Eigen::VectorXf Embed(const cv::Mat& bgr_crop) const override;
+  std::vector<Eigen::VectorXf> EmbedBatch(const std::vector<cv::Mat>& bgr_crops) const override;
 };
 
 // Which parts make the tracker's feature (the paper's ablation).
 enum class FeatureParts { kWholeBody, kHeadShoulder, kBoth };
 
-// TGRMPT's detections for one frame: whole-body / head-shoulder pairing (PairWholeBodyHeadShoulder),
-// crops of both boxes from the frame, features fused as [f_wb, f_hs], [f_wb, 0] for a wb box with no
-// hs partner; with parts kWholeBody only f_wb, with kHeadShoulder only f_hs (0 without a partner).
-// normalise_parts L2-normalises each part first (the authors' deploy code).
-std::vector<Detection> MakeDetections(const FrameDetections& frame, const cv::Mat& bgr, const Embedder& embedder,
+// Fills frame->wb_feature and frame->hs_feature with the embeddings of every box's crop from the
+// frame image, for the parts the tracker uses (the other part's features are zero vectors, so that
+// exported files keep one dimension).
+void EmbedCrops(const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts, FrameDetections* frame);
+
+// TGRMPT's detections for one frame from boxes that carry features: whole-body / head-shoulder
+// pairing (PairWholeBodyHeadShoulder), features fused as [f_wb, f_hs], [f_wb, 0] for a wb box with
+// no hs partner; with parts kWholeBody only f_wb, with kHeadShoulder only f_hs (0 without a
+// partner). normalise_parts L2-normalises each part first (the authors' deploy code). Throws
+// std::invalid_argument when a feature is missing or the dimensions differ.
+std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts);
+
+// EmbedCrops then FuseDetections.
+std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder,
                                       FeatureParts parts, bool normalise_parts);
 
 // The crop of a box from an image (clipped to it; empty when nothing is left).

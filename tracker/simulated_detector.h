@@ -4,6 +4,8 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "tracker/detection.h"
 
 namespace tgrsim::tracker {
@@ -18,12 +20,15 @@ struct TruthBox {
 };
 
 // A detector's output for one frame: whole-body and head-shoulder boxes with confidences, as the
-// authors' two YOLOv5 detectors give them.
+// authors' two YOLOv5 detectors give them, and (once embedded, or read from deep_sort feature
+// files) one appearance feature per box.
 struct FrameDetections {
   std::vector<Tlwh> wb;
   std::vector<double> wb_confidence;
   std::vector<Tlwh> hs;
   std::vector<double> hs_confidence;
+  std::vector<Eigen::VectorXf> wb_feature;  // empty, or one per wb box
+  std::vector<Eigen::VectorXf> hs_feature;  // empty, or one per hs box
 };
 
 // A seeded model of a detector applied to ground truth (documented defaults; Perfect() reproduces

@@ -88,9 +88,81 @@ TEST_F(TrackCommandTest, ExportedDetectionsReadBackGiveTheSameTracks) {
   EXPECT_THAT(err, HasSubstr("det_wb.txt: no such file"));
 }
 
+TEST_F(TrackCommandTest, ExportedFeaturesAloneGiveTheSameTracksWithoutFrames) {
+  std::string err;
+  const fs::path features = *root_ / "features";
+  ASSERT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "fa.txt").string() + " --export-features " +
+                    features.string(),
+                &err),
+            0)
+      << err;
+  ASSERT_TRUE(fs::exists(features / "det_wb.npy"));
+  // the same scenario without images: the deep_sort files carry everything the tracker needs
+  ASSERT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "fb.txt").string() +
+                    " --detections features:" + (features / "det_wb.npy").string() + "," + (features / "det_hs.npy").string(),
+                &err),
+            0)
+      << err;
+  EXPECT_EQ(Slurp(*root_ / "fa.txt"), Slurp(*root_ / "fb.txt"));
+  EXPECT_GT(Slurp(*root_ / "fa.txt").size(), 1000u);
+  // a wb file whose features have another dimension than the hs file's
+  std::ofstream(*root_ / "wb_short.txt") << "1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,0.5\n";
+  EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "fc.txt").string() +
+                    " --detections features:" + (*root_ / "wb_short.txt").string() + "," + (features / "det_hs.npy").string(),
+                &err),
+            2);
+  EXPECT_THAT(err, HasSubstr("det_hs.npy: features of dimension 256"));
+  EXPECT_FALSE(fs::exists(*root_ / "fc.txt"));
+}
+
+TEST_F(TrackCommandTest, MalformedDetectionRowsAreRejected) {
+  std::string err;
+  const fs::path seq = *root_ / "seq_noimg";
+  fs::create_directories(seq / "det");
+  std::ofstream(seq / "det" / "det_wb.txt") << "1,-1,10,20,30,60,0.9\n2,-1,10,20,thirty,60,0.9\n";
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "m.txt").string() + " --detections files --tracker sort", &err), 2);
+  EXPECT_THAT(err, HasSubstr("det_wb.txt:2:"));
+  EXPECT_THAT(err, HasSubstr("thirty"));
+  EXPECT_FALSE(fs::exists(*root_ / "m.txt"));
+  fs::remove_all(seq / "det");
+}
+
+TEST_F(TrackCommandTest, OnnxEmbedderRunsAndAWrongOutputSizeIsRejected) {
+  std::string err;
+  const fs::path model = fs::path(TGRSIM_TEST_DATA_DIR) / "onnx" / "tiny_reid.onnx";
+  const fs::path seq = *root_ / "seq";
+  // the test model gives 8 values per crop; the default config expects 512
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "o.txt").string() + " --embedder onnx:" + model.string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("tiny_reid.onnx: the model gives 8 values per crop, embedder.output_dim is 512"));
+  EXPECT_FALSE(fs::exists(*root_ / "o.txt"));
+  std::ofstream(*root_ / "onnx.yaml") << "embedder:\n  type: onnx\n  model: " << model.string() << "\n  output_dim: 8\n";
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "o.txt").string() + " --config " + (*root_ / "onnx.yaml").string(), &err), 0)
+      << err;
+  EXPECT_GT(Slurp(*root_ / "o.txt").size(), 1000u);
+}
+
+TEST_F(TrackCommandTest, AConfigFileSetsWhatTheFlagsSet) {
+  std::string err;
+  const fs::path seq = *root_ / "seq";
+  std::ofstream(*root_ / "ds.yaml") << "tracker:\n  type: deepsort\n  gallery_budget: 7\ndetector:\n  seed: 4\n";
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c1.txt").string() + " --config " + (*root_ / "ds.yaml").string(), &err), 0)
+      << err;
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c2.txt").string() + " --tracker deepsort --gallery 7 --detector-seed 4", &err), 0)
+      << err;
+  EXPECT_EQ(Slurp(*root_ / "c1.txt"), Slurp(*root_ / "c2.txt"));
+  std::ofstream(*root_ / "bad.yaml") << "tracker:\n  type: tgrmpt\n  galery_budget: 7\n";
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c3.txt").string() + " --config " + (*root_ / "bad.yaml").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("bad.yaml:3: unknown key 'tracker.galery_budget'"));
+  std::ofstream(*root_ / "bad2.yaml") << "tracker:\n  type: tgrmpt\n  max_cosine_distance: 3\n";
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c3.txt").string() + " --config " + (*root_ / "bad2.yaml").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("bad2.yaml:3: tracker.max_cosine_distance must lie in [0, 2], got 3"));
+  EXPECT_FALSE(fs::exists(*root_ / "c3.txt"));
+}
+
 TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
   std::string err;
   for (const char* args : {"--tracker deepsort", "--tracker sort", "--tracker bytetrack", "--features wb", "--features hs",
+                           "--detections hog --tracker deepsort",
                            "--distance min --gallery 5 --tau 0.3 --max-age 10"}) {
     EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " " + args, &err),
               0)
@@ -121,7 +193,7 @@ TEST_F(TrackCommandTest, AFolderOfSequencesGoesIntoTrackEvalsLayoutAndEvaluates)
 TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
   std::string err;
   EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
-  EXPECT_THAT(err, HasSubstr("no such image; appearance features need the frames"));
+  EXPECT_THAT(err, HasSubstr("no such image (or not readable); appearance features and HOG need the frames"));
   EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --tracker magic",
                 &err),
             2);

@@ -63,5 +63,39 @@ TEST(MakeDetectionsTest, FusesPairedPartsAndZeroesTheMissingHeadShoulder) {
   EXPECT_TRUE(wb[0].feature.isApprox(both[0].feature.head(n)));
 }
 
+TEST(FuseDetectionsTest, GivenFeaturesAreFusedAsThePaperSays) {
+  // two wb boxes, one hs box inside the first: [f_wb / |f_wb|, f_hs / |f_hs|] and [f_wb / |f_wb|, 0]
+  FrameDetections d;
+  d.wb = {{0, 0, 40, 120}, {100, 0, 40, 120}};
+  d.wb_confidence = {0.9, 0.8};
+  d.hs = {{5, 0, 30, 30}};
+  d.hs_confidence = {0.9};
+  d.wb_feature = {Eigen::Vector2f(3, 4), Eigen::Vector2f(0, 2)};
+  d.hs_feature = {Eigen::Vector2f(1, 0)};
+  const std::vector<Detection> both = FuseDetections(d, FeatureParts::kBoth, true);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_TRUE(both[0].feature.isApprox(Eigen::Vector4f(0.6f, 0.8f, 1.0f, 0.0f)));
+  EXPECT_TRUE(both[1].feature.isApprox(Eigen::Vector4f(0.0f, 1.0f, 0.0f, 0.0f)));
+  EXPECT_EQ(both[1].confidence, 0.8);
+  const std::vector<Detection> raw = FuseDetections(d, FeatureParts::kBoth, false);
+  EXPECT_TRUE(raw[0].feature.isApprox(Eigen::Vector4f(3.0f, 4.0f, 1.0f, 0.0f)));
+  const std::vector<Detection> hs = FuseDetections(d, FeatureParts::kHeadShoulder, true);
+  EXPECT_TRUE(hs[0].feature.isApprox(Eigen::Vector2f(1.0f, 0.0f)));
+  EXPECT_EQ(hs[1].feature.norm(), 0.0f);
+  d.hs_feature = {Eigen::Vector3f(1, 0, 0)};
+  EXPECT_THROW(FuseDetections(d, FeatureParts::kBoth, true), std::invalid_argument);
+}
+
+TEST(BuiltinEmbedderTest, ABatchGivesWhatOneCropAtATimeGives) {
+  const BuiltinEmbedder embedder;
+  std::vector<cv::Mat> crops;
+  for (int k = 0; k < 7; ++k) crops.push_back(Person({20.0 * k, 40, 90}, {120, 160, 210}, {120, 60, 20.0 + 30 * k}, {30, 30, 30}));
+  crops.push_back(cv::Mat());
+  const std::vector<Eigen::VectorXf> batch = embedder.EmbedBatch(crops);
+  ASSERT_EQ(batch.size(), crops.size());
+  for (size_t k = 0; k + 1 < crops.size(); ++k) EXPECT_EQ(batch[k], embedder.Embed(crops[k])) << k;
+  EXPECT_EQ(batch.back().norm(), 0.0f);
+}
+
 }  // namespace
 }  // namespace tgrsim::tracker

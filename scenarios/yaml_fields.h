@@ -1,0 +1,333 @@
+#pragma once
+
+// The strict YAML reader and the writer behind scenario files (scenario.h) and tracking configs
+// (tracking_config.h): one field table per config, visited by both, so a written file reads back
+// to the same values. Internal to scenarios/.
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "camera_model/camera_intrinsics.h"
+#include "common/input_error.h"
+
+namespace tgrsim::scenarios {
+
+// Reads the fields a Visit function names (VisitScenario, VisitTracking) from a YAML tree,
+// strictly: unknown or repeated keys, wrong types and bad values throw InputError naming the file,
+// the line and the key path. Visit functions call Value / Choice / Section / List / OnRead.
+class YamlReader {
+ public:
+  YamlReader(const YAML::Node& root, std::string label) : label_(std::move(label)) {
+    if (!root.IsMap()) throw InputError(LocatedMessage(label_, root.Mark().line + 1, "expected a YAML map (a scenario)"));
+    Enter(root, "");
+  }
+
+  // Throws for keys of the top level that no field names.
+  void Finish() { Leave(); }
+
+  // Returns the line where a key path (or an alias, or "section: key") appears in the text.
+  std::optional<int> LineOf(const std::string& message) const {
+    size_t best_pos = std::string::npos;
+    size_t best_len = 0;
+    int best_line = 0;
+    for (const auto& [path, line] : lines_) {
+      const size_t pos = message.find(path);
+      if (pos == std::string::npos) continue;
+      if (pos < best_pos || (pos == best_pos && path.size() > best_len)) {
+        best_pos = pos;
+        best_len = path.size();
+        best_line = line;
+      }
+    }
+    if (best_pos == std::string::npos) return std::nullopt;
+    return best_line;
+  }
+
+  template <class T>
+  void Value(const char* key, T& value, const std::string& alias = {}) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    const int line = node.Mark().line + 1;
+    Record(Path(key), line);
+    if (!alias.empty()) Record(alias, line);
+    Convert(node, Path(key), value);
+  }
+
+  void Choice(const char* key, int& index, const std::vector<std::string>& names) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    std::string text;
+    Convert(node, Path(key), text);
+    for (size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == text) {
+        index = static_cast<int>(k);
+        return;
+      }
+    }
+    std::string allowed;
+    for (const std::string& name : names) allowed += (allowed.empty() ? "" : ", ") + name;
+    throw Error(node, Path(key) + " must be one of " + allowed + ", got '" + text + "'");
+  }
+
+  void Section(const char* key, const std::function<void()>& body) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    if (!node.IsMap()) throw Error(node, Path(key) + " must be a map of keys");
+    Enter(node, Path(key));
+    body();
+    Leave();
+  }
+
+  template <class T, class F>
+  void List(const char* key, std::vector<T>& items, F body) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    if (!node.IsSequence()) throw Error(node, Path(key) + " must be a list");
+    items.clear();
+    const std::string base = Path(key);
+    for (size_t k = 0; k < node.size(); ++k) {
+      const YAML::Node element = node[k];
+      const std::string path = base + "[" + std::to_string(k) + "]";
+      if (!element.IsMap()) throw Error(element, path + " must be a map of keys");
+      T item{};
+      Enter(element, path);
+      const std::string alias = body(item, k);
+      Record(alias, element.Mark().line + 1);
+      Record(path, element.Mark().line + 1);
+      Leave();
+      items.push_back(item);
+    }
+  }
+
+  // Camera defaults: unless given, focal length and principal point are the default fisheye's.
+  void CameraDefaults(camera_model::CameraIntrinsics& c) {
+    const camera_model::CameraIntrinsics d = camera_model::DefaultFisheye(c.width_px, c.height_px, c.fov_deg);
+    c.fx_px = d.fx_px;
+    c.fy_px = d.fy_px;
+    c.cx_px = d.cx_px;
+    c.cy_px = d.cy_px;
+  }
+
+  // Runs `apply` while reading (presets: a tracker type sets the defaults its other keys change).
+  void OnRead(const std::function<void()>& apply) { apply(); }
+
+  const std::string& label() const { return label_; }
+
+ private:
+  struct Frame {
+    YAML::Node node;
+    std::string path;
+    std::set<std::string> known;
+  };
+
+  InputError Error(const YAML::Node& node, const std::string& message) const {
+    return InputError(LocatedMessage(label_, node.Mark().line + 1, message));
+  }
+
+  std::string Path(const char* key) const {
+    return frames_.back().path.empty() ? std::string(key) : frames_.back().path + "." + key;
+  }
+
+  void Record(const std::string& path, int line) {
+    if (path.empty()) return;
+    lines_.emplace(path, line);
+    const size_t dot = path.rfind('.');
+    if (dot != std::string::npos) lines_.emplace(path.substr(0, dot) + ": " + path.substr(dot + 1), line);
+  }
+
+  YAML::Node Child(const char* key) {
+    Frame& frame = frames_.back();
+    frame.known.insert(key);
+    return frame.node[key];
+  }
+
+  void Enter(const YAML::Node& node, const std::string& path) {
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) throw Error(entry.first, "keys must be plain words");
+      const std::string key = entry.first.Scalar();
+      if (!seen.insert(key).second) {
+        throw Error(entry.first, "key '" + (path.empty() ? key : path + "." + key) + "' is given twice");
+      }
+    }
+    frames_.push_back({node, path, {}});
+  }
+
+  void Leave() {
+    const Frame frame = frames_.back();
+    frames_.pop_back();
+    for (const auto& entry : frame.node) {
+      const std::string key = entry.first.Scalar();
+      if (frame.known.count(key) == 0) {
+        throw Error(entry.first, "unknown key '" + (frame.path.empty() ? key : frame.path + "." + key) + "'");
+      }
+    }
+  }
+
+  void Convert(const YAML::Node& node, const std::string& path, double& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be a number");
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) throw Error(node, path + " must be finite, got '" + node.Scalar() + "'");
+  }
+  void Convert(const YAML::Node& node, const std::string& path, float& value) const {
+    double wide = 0.0;
+    Convert(node, path, wide);
+    value = static_cast<float>(wide);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, int& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be a whole number");
+    try {
+      value = node.as<int>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be a whole number, got '" + node.Scalar() + "'");
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, uint64_t& value) const {
+    if (!node.IsScalar() || node.Scalar().empty() || node.Scalar()[0] == '-') {
+      throw Error(node, path + " must be a whole number >= 0, got '" + (node.IsScalar() ? node.Scalar() : "") + "'");
+    }
+    try {
+      value = node.as<uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be a whole number >= 0, got '" + node.Scalar() + "'");
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, bool& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be true or false");
+    try {
+      value = node.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, path + " must be true or false, got '" + node.Scalar() + "'");
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, std::string& value) const {
+    if (!node.IsScalar()) throw Error(node, path + " must be text");
+    value = node.Scalar();
+  }
+  template <class Vector>
+  void ConvertVector(const YAML::Node& node, const std::string& path, Vector& value, int n) const {
+    if (!node.IsSequence() || static_cast<int>(node.size()) != n) {
+      throw Error(node, path + " must be a list of " + std::to_string(n) + " numbers");
+    }
+    for (int k = 0; k < n; ++k) {
+      double x = 0.0;
+      Convert(node[static_cast<size_t>(k)], path + "[" + std::to_string(k) + "]", x);
+      value[k] = static_cast<typename std::decay_t<decltype(value[0])>>(x);
+    }
+  }
+  void Convert(const YAML::Node& node, const std::string& path, Eigen::Vector2d& value) const {
+    ConvertVector(node, path, value, 2);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, Eigen::Vector3d& value) const {
+    ConvertVector(node, path, value, 3);
+  }
+  void Convert(const YAML::Node& node, const std::string& path, Eigen::Vector3f& value) const {
+    ConvertVector(node, path, value, 3);
+  }
+  template <size_t N>
+  void Convert(const YAML::Node& node, const std::string& path, std::array<double, N>& value) const {
+    ConvertVector(node, path, value, static_cast<int>(N));
+  }
+
+  std::string label_;
+  std::vector<Frame> frames_;
+  std::map<std::string, int> lines_;
+};
+
+// Writes the fields a Visit function names as YAML (every value spelled out).
+class YamlWriter {
+ public:
+  YamlWriter() { out_ << YAML::BeginMap; }
+  std::string Finish() {
+    out_ << YAML::EndMap;
+    return std::string(out_.c_str()) + "\n";
+  }
+
+  void Value(const char* key, double value, const std::string& = {}) { out_ << YAML::Key << key << YAML::Value << Number(value); }
+  void Value(const char* key, float value, const std::string& = {}) { Value(key, static_cast<double>(value)); }
+  void Value(const char* key, int value, const std::string& = {}) { out_ << YAML::Key << key << YAML::Value << value; }
+  void Value(const char* key, uint64_t value, const std::string& = {}) { out_ << YAML::Key << key << YAML::Value << value; }
+  void Value(const char* key, bool value, const std::string& = {}) {
+    out_ << YAML::Key << key << YAML::Value << (value ? "true" : "false");
+  }
+  void Value(const char* key, const std::string& value, const std::string& = {}) {
+    out_ << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
+  }
+  template <class Vector>
+  void Value(const char* key, const Vector& value, const std::string& = {}) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int k = 0; k < static_cast<int>(value.size()); ++k) out_ << Number(static_cast<double>(value[k]));
+    out_ << YAML::EndSeq;
+  }
+  void Choice(const char* key, int index, const std::vector<std::string>& names) {
+    out_ << YAML::Key << key << YAML::Value << names.at(static_cast<size_t>(index));
+  }
+  void Section(const char* key, const std::function<void()>& body) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    body();
+    out_ << YAML::EndMap;
+  }
+  template <class T, class F>
+  void List(const char* key, std::vector<T>& items, F body) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (size_t k = 0; k < items.size(); ++k) {
+      out_ << YAML::BeginMap;
+      body(items[k], k);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+  }
+  void CameraDefaults(const camera_model::CameraIntrinsics&) {}
+  void OnRead(const std::function<void()>&) {}
+
+ private:
+  // Numbers as their shortest round-trip text, so that a written scenario reads back exactly.
+  std::string Number(double value) { return ShortestText(value); }
+
+  YAML::Emitter out_;
+};
+
+
+// Loads text that must hold exactly one YAML document; throws InputError naming label and line.
+inline YAML::Node LoadOneYamlDocument(std::string_view text, const std::string& label) {
+  try {
+    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
+    if (documents.size() != 1) {
+      throw InputError(label + ": expected one YAML document, found " + std::to_string(documents.size()));
+    }
+    return documents[0];
+  } catch (const YAML::Exception& error) {
+    throw InputError(LocatedMessage(label, error.mark.line + 1, "YAML syntax: " + error.msg));
+  }
+}
+
+// Runs a ValidateOrThrow and re-throws its message located at the line of the key it names.
+template <class F>
+void ValidateAtKeyLine(const YamlReader& reader, F validate) {
+  try {
+    validate();
+  } catch (const InputError& error) {
+    const std::optional<int> line = reader.LineOf(error.what());
+    if (line) throw InputError(LocatedMessage(reader.label(), *line, error.what()));
+    throw InputError(reader.label() + ": " + error.what());
+  }
+}
+
+}  // namespace tgrsim::scenarios

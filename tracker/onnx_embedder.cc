@@ -1,0 +1,95 @@
+#include "tracker/onnx_embedder.h"
+
+#include <cmath>
+
+#include <opencv2/dnn.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/input_error.h"
+
+namespace tgrsim::tracker {
+
+struct OnnxEmbedder::Network {
+  cv::dnn::Net net;
+  cv::Mat blob;  // reused: fresh large buffers are slow on these machines
+};
+
+void OnnxEmbedderConfig::ValidateOrThrow() const {
+  if (model.empty()) throw InputError("embedder.model must name an .onnx file");
+  if (input_width_px < 8 || input_width_px > 2048 || input_height_px < 8 || input_height_px > 2048) {
+    throw InputError("embedder.input_width_px and input_height_px must lie in 8..2048, got " + std::to_string(input_width_px) +
+                     " x " + std::to_string(input_height_px));
+  }
+  if (output_dim < 1 || output_dim > 65536) {
+    throw InputError("embedder.output_dim must lie in 1..65536, got " + std::to_string(output_dim));
+  }
+  for (int c = 0; c < 3; ++c) {
+    if (!(std_rgb[static_cast<size_t>(c)] > 0.0) || !std::isfinite(std_rgb[static_cast<size_t>(c)])) {
+      throw InputError("embedder.std_rgb values must be > 0, got " + ShortestText(std_rgb[static_cast<size_t>(c)]));
+    }
+    if (!std::isfinite(mean_rgb[static_cast<size_t>(c)])) throw InputError("embedder.mean_rgb values must be finite");
+  }
+}
+
+OnnxEmbedder::OnnxEmbedder(const OnnxEmbedderConfig& config) : config_(config), network_(std::make_unique<Network>()) {
+  config_.ValidateOrThrow();
+  const std::string path = config_.model.string();
+  if (!std::filesystem::is_regular_file(config_.model)) throw InputError(path + ": no such model file");
+  try {
+    network_->net = cv::dnn::readNetFromONNX(path);
+  } catch (const cv::Exception& error) {
+    throw InputError(path + ": OpenCV cannot load this ONNX model (" + std::string(TrimSpaces(error.err)) + ")");
+  }
+  if (network_->net.empty()) throw InputError(path + ": OpenCV cannot load this ONNX model");
+  network_->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  // one probe crop: the output size must be what the config says
+  const cv::Mat probe(config_.input_height_px, config_.input_width_px, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::Mat output;
+  try {
+    cv::Mat blob = cv::dnn::blobFromImage(probe, 1.0 / 255.0, cv::Size(), cv::Scalar(), true, false, CV_32F);
+    network_->net.setInput(blob);
+    output = network_->net.forward();
+  } catch (const cv::Exception& error) {
+    throw InputError(path + ": the model does not run on a 1 x 3 x " + std::to_string(config_.input_height_px) + " x " +
+                     std::to_string(config_.input_width_px) + " input (embedder.input_width_px / input_height_px?): " +
+                     std::string(TrimSpaces(error.err)));
+  }
+  if (output.total() != static_cast<size_t>(config_.output_dim)) {
+    throw InputError(path + ": the model gives " + std::to_string(output.total()) + " values per crop, embedder.output_dim is " +
+                     std::to_string(config_.output_dim));
+  }
+}
+
+OnnxEmbedder::~OnnxEmbedder() = default;
+
+Eigen::VectorXf OnnxEmbedder::Forward(const cv::Mat& bgr_crop) const {
+  cv::Mat resized;
+  cv::resize(bgr_crop, resized, cv::Size(config_.input_width_px, config_.input_height_px), 0, 0, cv::INTER_LINEAR);
+  // (x / 255 - mean) / std: blobFromImage subtracts the mean (0-255 units, RGB after the swap) and
+  // scales; the division by std is done per channel plane afterwards
+  const cv::Scalar mean(config_.mean_rgb[0] * 255.0, config_.mean_rgb[1] * 255.0, config_.mean_rgb[2] * 255.0);
+  cv::dnn::blobFromImage(resized, network_->blob, 1.0 / 255.0, cv::Size(), mean, true, false, CV_32F);
+  const int plane = config_.input_width_px * config_.input_height_px;
+  for (int c = 0; c < 3; ++c) {
+    float* p = network_->blob.ptr<float>() + static_cast<ptrdiff_t>(c) * plane;
+    const auto inverse = static_cast<float>(1.0 / config_.std_rgb[static_cast<size_t>(c)]);
+    for (int k = 0; k < plane; ++k) p[k] *= inverse;
+  }
+  network_->net.setInput(network_->blob);
+  const cv::Mat output = network_->net.forward();
+  Eigen::VectorXf feature(config_.output_dim);
+  const cv::Mat flat = output.reshape(1, 1);
+  for (int k = 0; k < config_.output_dim; ++k) feature[k] = flat.at<float>(0, k);
+  return feature;
+}
+
+std::vector<Eigen::VectorXf> OnnxEmbedder::EmbedBatch(const std::vector<cv::Mat>& bgr_crops) const {
+  std::vector<Eigen::VectorXf> out;
+  out.reserve(bgr_crops.size());
+  for (const cv::Mat& crop : bgr_crops) {
+    out.push_back(crop.empty() ? Eigen::VectorXf::Zero(config_.output_dim) : Forward(crop));
+  }
+  return out;
+}
+
+}  // namespace tgrsim::tracker
