@@ -86,11 +86,12 @@ tgrsim_add_test(tracker_test
     tracker/appearance_test.cc
     tracker/byte_tracker_test.cc
     tracker/deep_sort_tracker_test.cc
+    tracker/hog_detector_test.cc
     tracker/kalman_filter_test.cc
     tracker/onnx_embedder_test.cc
     tracker/pairing_test.cc
     tracker/simulated_detector_test.cc
-  LIBS tgrsim::tracker opencv_imgproc)
+  LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs)
 
 tgrsim_add_test(scenarios_test
   SOURCES

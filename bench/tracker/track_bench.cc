@@ -1,14 +1,22 @@
 // Per-frame association time of the trackers, side by side in one process: 6 people walking, one
 // detection each per frame, 1024-d features (TGRMPT's fused [f_wb, f_hs] size), galleries full
-// (TGRMPT 50, DeepSORT 100) after a warm-up. Also the built-in descriptor on one 256 x 128 crop.
+// (TGRMPT 50, DeepSORT 100) after a warm-up. Also the built-in descriptor on one crop, 12 crops
+// one after another (the baseline) and as one batch over OpenCV's threads, and the whole tracker
+// (simulated detector, crops, built-in descriptor, pairing, TGRMPT) on a rendered tour frame with 6
+// people, each with a wb and an hs box.
+#include <algorithm>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "tracker/appearance.h"
 #include "tracker/byte_tracker.h"
 #include "tracker/deep_sort_tracker.h"
+#include "tracker/sequence_tracking.h"
 
 namespace {
 
@@ -65,6 +73,60 @@ void BuiltinDescriptor(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(embedder.Embed(crop));
 }
 
+std::vector<cv::Mat> TwelveCrops() {
+  std::vector<cv::Mat> crops;
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 12; ++k) {
+    cv::Mat crop(k % 2 == 0 ? 300 : 80, k % 2 == 0 ? 100 : 70, CV_8UC3);
+    cv::randu(crop, 0, 255);
+    crops.push_back(crop);
+  }
+  return crops;
+}
+
+void BuiltinDescriptor12CropsOneByOne(benchmark::State& state) {
+  const std::vector<cv::Mat> crops = TwelveCrops();
+  const tgrsim::tracker::BuiltinEmbedder embedder;
+  for (auto _ : state) {
+    for (const cv::Mat& crop : crops) benchmark::DoNotOptimize(embedder.Embed(crop));
+  }
+}
+
+void BuiltinDescriptor12CropsBatch(benchmark::State& state) {
+  const std::vector<cv::Mat> crops = TwelveCrops();
+  const tgrsim::tracker::BuiltinEmbedder embedder;
+  for (auto _ : state) benchmark::DoNotOptimize(embedder.EmbedBatch(crops));
+}
+
+// The whole tracker per frame on tests/data/hog's rendered frame (1024 x 1024): the ground truth of
+// its 6 people with head-shoulder boxes (the top 30% of each body box), the default simulated
+// detector, crops and the built-in descriptor, pairing, fusion and TGRMPT.
+void WholeTgrmptBuiltin(benchmark::State& state) {
+  const std::string dir = std::string(TGRSIM_TEST_DATA_DIR) + "/hog/";
+  const cv::Mat frame = cv::imread(dir + "tour_default_frame100.jpg", cv::IMREAD_COLOR);
+  std::vector<tgrsim::tracker::TruthBox> truth;
+  std::ifstream in(dir + "tour_default_frame100_gt.txt");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream f(line);
+    double fr, id, x, y, w, h;
+    f >> fr >> id >> x >> y >> w >> h;
+    truth.push_back({static_cast<int>(id), {x - 1, y - 1, w, h}, {x - 1 + 0.15 * w, y - 1, 0.7 * w, 0.3 * h}, 1.0, 1.0});
+  }
+  if (frame.empty() || truth.size() != 6) {
+    state.SkipWithError("tests/data/hog fixture missing");
+    return;
+  }
+  cv::setNumThreads(static_cast<int>(state.range(0)));  // 1: the serial baseline; 2: both cores
+  tgrsim::tracker::SequenceTracker tracker(tgrsim::tracker::TrackingOptions{}, frame.cols, frame.rows, 25.0);
+  int k = 1;
+  for (; k <= 60; ++k) tracker.Step(k, truth, {}, frame);  // galleries filling
+  for (auto _ : state) benchmark::DoNotOptimize(tracker.Step(k++, truth, {}, frame));
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  cv::setNumThreads(-1);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(DeepSortFamily, Tgrmpt_gallery50_mean, tgrsim::tracker::DeepSortConfig::Tgrmpt())->Unit(benchmark::kMicrosecond);
@@ -72,4 +134,7 @@ BENCHMARK_CAPTURE(DeepSortFamily, DeepSort_gallery100_min, tgrsim::tracker::Deep
 BENCHMARK_CAPTURE(DeepSortFamily, Sort, tgrsim::tracker::DeepSortConfig::Sort())->Unit(benchmark::kMicrosecond);
 BENCHMARK(ByteTrack)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BuiltinDescriptor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BuiltinDescriptor12CropsOneByOne)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BuiltinDescriptor12CropsBatch)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(WholeTgrmptBuiltin)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_MAIN();
