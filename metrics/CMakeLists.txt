@@ -5,6 +5,7 @@ add_library(tgrsim_metrics
   eval_sequence.cc
   evaluator.cc
   hota.cc
+  id_events.cc
   identity.cc
   numpy_sum.cc
   report.cc

@@ -305,10 +305,12 @@ class YamlWriter {
 };
 
 
-// Loads text that must hold exactly one YAML document; throws InputError naming label and line.
+// Loads text that must hold one YAML document (an empty file is an empty map: every default);
+// throws InputError naming label and line.
 inline YAML::Node LoadOneYamlDocument(std::string_view text, const std::string& label) {
   try {
     const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
+    if (documents.empty()) return YAML::Node(YAML::NodeType::Map);
     if (documents.size() != 1) {
       throw InputError(label + ": expected one YAML document, found " + std::to_string(documents.size()));
     }

@@ -48,6 +48,7 @@ tgrsim_add_test(metrics_test
     metrics/eval_sequence_test.cc
     metrics/evaluator_test.cc
     metrics/hota_test.cc
+    metrics/id_events_test.cc
     metrics/identity_test.cc
     metrics/numpy_sum_test.cc
     metrics/report_test.cc

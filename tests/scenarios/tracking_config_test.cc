@@ -27,6 +27,7 @@ TEST(TrackingConfigTest, EmptyFileIsTgrmptOnSimulatedDetections) {
   EXPECT_EQ(options.tracker.max_cosine_distance, 0.85);
   EXPECT_EQ(options.tracker.max_age, 0);
   EXPECT_EQ(options.parts, tracker::FeatureParts::kBoth);
+  EXPECT_EQ(FormatTrackingConfigYaml(ParseTrackingConfigYaml("", "empty.yaml")), FormatTrackingConfigYaml(options));
 }
 
 TEST(TrackingConfigTest, TheTypeSetsThePresetWhateverTheKeyOrder) {

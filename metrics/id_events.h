@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "metrics/eval_sequence.h"
+
+namespace tgrsim::metrics {
+
+// What happened to the identities of a sequence, frame by frame: which tracker id each
+// ground-truth person got, and the events a tour-guide robot's tracker is judged by (id switches,
+// tracks lost while the person is in view, re-appearances and whether the old id came back).
+// Matching per frame as CLEAR's: IoU >= 0.5, pairs of the previous frame kept first, then the
+// highest total IoU (SciPy-exact assignment).
+struct IdEventConfig {
+  double iou_threshold{0.5};
+  int min_absence_frames{25};  // a re-appearance follows at least this many frames out of the ground truth (1 s at 25 fps)
+  int grace_frames{50};        // the first tracker id within this many frames after a re-appearance is the one judged
+};
+
+enum class IdEventKind { kIdSwitch, kLost, kReappearance };
+
+struct IdEvent {
+  IdEventKind kind{IdEventKind::kIdSwitch};
+  int frame{0};              // 1-based
+  int gt_id{0};              // as in the gt file
+  int previous_tracker_id{-1};  // switch: the id before; lost: the id lost; re-appearance: the last id before the absence (-1: none)
+  int tracker_id{-1};        // switch: the new id; re-appearance: the first id within the grace frames (-1: none)
+  bool recovered{false};     // re-appearance: tracker_id == previous_tracker_id
+  int absent_frames{0};      // re-appearance: frames out of the ground truth before it
+};
+
+// Per gt person and frame: -2 not in the (considered) ground truth, -1 in it but unmatched, else
+// the matched tracker id (as in the tracker file).
+struct IdTimeline {
+  std::vector<int> gt_ids;                // as in the gt file, ascending
+  std::vector<std::vector<int>> assigned;  // [person][frame - 1]
+  std::vector<IdEvent> events;            // in frame order, then gt id
+  int reappearances{0};          // re-appearances of people who had a tracker id before
+  int reappearances_recovered{0};
+  int id_switches{0};
+  int lost{0};
+
+  // Share of re-appearances that got their earlier id back; NaN when there was none.
+  double ReappearSameIdShare() const;
+};
+
+IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& config = {});
+
+// "id_switch", "lost", "reappearance".
+std::string IdEventName(IdEventKind kind);
+
+}  // namespace tgrsim::metrics
