@@ -3,13 +3,16 @@
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(tgrsim_scenarios
+  criteria.cc
   dataset_plan.cc
   generate.cc
+  report_images.cc
+  run.cc
   scenario.cc
   sequence_files.cc
   tracking_config.cc)
 add_library(tgrsim::scenarios ALIAS tgrsim_scenarios)
 target_include_directories(tgrsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_scenarios
-  PUBLIC tgrsim::sim tgrsim::tracker tgrsim::dataset tgrsim::camera_model tgrsim::common
-  PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)
+  PUBLIC tgrsim::sim tgrsim::tracker tgrsim::metrics tgrsim::dataset tgrsim::camera_model tgrsim::common
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)

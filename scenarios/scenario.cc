@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/input_error.h"
+#include "scenarios/tracking_config.h"
 #include "scenarios/yaml_fields.h"
 #include "sim/person.h"
 
@@ -34,6 +35,8 @@ void VisitScenario(V& v, Scenario& s) {
   v.Value("name", s.name);
   v.Value("seed", w.seed);
   v.Value("duration_s", s.duration_s);
+  v.Value("long", s.long_run);
+  v.Value("timeout_s", s.timeout_s);
   v.Value("frame_rate_hz", w.frame_rate_hz);
   v.Value("crowd_substeps", w.crowd_substeps);
   v.Section("group", [&] {
@@ -168,6 +171,13 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("arm_ratio", g.arm_ratio);
     v.Value("standing_speed_mps", g.standing_speed_mps);
   });
+  VisitTracking(v, s.tracking);
+  v.Criteria("pass", s.pass);
+  v.Section("events", [&] {
+    v.Value("iou_threshold", s.events.iou_threshold);
+    v.Value("min_absence_s", s.events.min_absence_s);
+    v.Value("grace_s", s.events.grace_s);
+  });
 }
 
 }  // namespace
@@ -179,6 +189,24 @@ void OutputConfig::ValidateOrThrow() const {
   if (!(min_visibility >= 0.0 && min_visibility <= 1.0)) {
     throw InputError("output.min_visibility must lie in [0, 1], got " + ShortestText(min_visibility));
   }
+}
+
+void EventConfig::ValidateOrThrow() const {
+  if (!(iou_threshold > 0.0 && iou_threshold <= 1.0)) {
+    throw InputError("events.iou_threshold must lie in (0, 1], got " + ShortestText(iou_threshold));
+  }
+  if (!(min_absence_s > 0.0 && min_absence_s < 3600.0)) {
+    throw InputError("events.min_absence_s must lie in (0, 3600), got " + ShortestText(min_absence_s));
+  }
+  if (!(grace_s >= 0.0 && grace_s < 3600.0)) throw InputError("events.grace_s must lie in [0, 3600), got " + ShortestText(grace_s));
+}
+
+metrics::IdEventConfig EventConfig::InFrames(double frame_rate_hz) const {
+  metrics::IdEventConfig c;
+  c.iou_threshold = iou_threshold;
+  c.min_absence_frames = std::max(1, static_cast<int>(std::lround(min_absence_s * frame_rate_hz)));
+  c.grace_frames = static_cast<int>(std::lround(grace_s * frame_rate_hz));
+  return c;
 }
 
 void Scenario::ValidateOrThrow() const {
@@ -197,6 +225,9 @@ void Scenario::ValidateOrThrow() const {
   renderer.ValidateOrThrow();
   ground_truth.ValidateOrThrow();
   output.ValidateOrThrow();
+  tracking.ValidateOrThrow();
+  events.ValidateOrThrow();
+  if (timeout_s < 1) throw InputError("timeout_s must be at least 1, got " + std::to_string(timeout_s));
 }
 
 Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {
@@ -211,7 +242,11 @@ Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {
 }
 
 Scenario ReadScenarioFile(const std::filesystem::path& path) {
-  return ParseScenarioYaml(ReadTextFile(path), path.string());
+  Scenario scenario = ParseScenarioYaml(ReadTextFile(path), path.string());
+  // a model named relative to the scenario file
+  tracker::OnnxEmbedderConfig& onnx = scenario.tracking.onnx;
+  if (!onnx.model.empty() && onnx.model.is_relative()) onnx.model = path.parent_path() / onnx.model;
+  return scenario;
 }
 
 std::string FormatScenarioYaml(const Scenario& scenario) {

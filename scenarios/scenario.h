@@ -4,10 +4,15 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
 #include "camera_model/camera_intrinsics.h"
+#include "metrics/id_events.h"
+#include "scenarios/criteria.h"
 #include "sim/fisheye_renderer.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
+#include "tracker/sequence_tracking.h"
 
 namespace tgrsim::scenarios {
 
@@ -26,7 +31,20 @@ struct OutputConfig {
   void ValidateOrThrow() const;
 };
 
-// One scenario: the world of one tour round, the camera and renderer, and what is written.
+// How a run's identity events are found (metrics/id_events.h), in seconds.
+struct EventConfig {
+  double iou_threshold{0.5};
+  double min_absence_s{1.0};  // a re-appearance follows at least this long out of the ground truth
+  double grace_s{2.0};        // the first tracker id within this long after it is judged
+
+  // Throws InputError naming a bad value.
+  void ValidateOrThrow() const;
+  // In frames at the given rate.
+  metrics::IdEventConfig InFrames(double frame_rate_hz) const;
+};
+
+// One scenario: the world of one tour round, the camera and renderer, what is written, and (for
+// `tgrsim run`) the tracker under test, its detections and the criteria it must pass.
 struct Scenario {
   std::string name{"tour"};
   double duration_s{0.0};  // 0: the whole tour; otherwise the sequence stops after this long
@@ -35,6 +53,11 @@ struct Scenario {
   sim::RendererConfig renderer;
   sim::GroundTruthConfig ground_truth;
   OutputConfig output;
+  tracker::TrackingOptions tracking;  // sections detector, embedder, tracker
+  std::vector<Criterion> pass;        // all must hold for the run to pass
+  EventConfig events;
+  bool long_run{false};               // key `long`: a full-length run, ctest label `full` as well
+  int timeout_s{900};                 // ctest's timeout for the scenario's test
 
   // Throws InputError naming the first bad value (dotted key names, as in the YAML file).
   void ValidateOrThrow() const;

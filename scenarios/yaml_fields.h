@@ -19,6 +19,7 @@
 
 #include "camera_model/camera_intrinsics.h"
 #include "common/input_error.h"
+#include "scenarios/criteria.h"
 
 namespace tgrsim::scenarios {
 
@@ -119,6 +120,25 @@ class YamlReader {
     c.fy_px = d.fy_px;
     c.cx_px = d.cx_px;
     c.cy_px = d.cy_px;
+  }
+
+  // A list of criterion texts ("TGR_HOTA >= 0.6"), each parsed and checked.
+  void Criteria(const char* key, std::vector<Criterion>& criteria) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    if (!node.IsSequence()) throw Error(node, Path(key) + " must be a list of criteria such as 'TGR_HOTA >= 0.6'");
+    criteria.clear();
+    for (size_t k = 0; k < node.size(); ++k) {
+      const YAML::Node element = node[k];
+      const std::string path = Path(key) + "[" + std::to_string(k) + "]";
+      if (!element.IsScalar()) throw Error(element, path + " must be a criterion such as 'TGR_HOTA >= 0.6'");
+      try {
+        criteria.push_back(ParseCriterion(element.Scalar()));
+      } catch (const InputError& error) {
+        throw Error(element, path + ": " + error.what());
+      }
+    }
   }
 
   // Runs `apply` while reading (presets: a tracker type sets the defaults its other keys change).
@@ -296,6 +316,11 @@ class YamlWriter {
   }
   void CameraDefaults(const camera_model::CameraIntrinsics&) {}
   void OnRead(const std::function<void()>&) {}
+  void Criteria(const char* key, const std::vector<Criterion>& criteria) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (const Criterion& c : criteria) out_ << YAML::DoubleQuoted << c.Text();
+    out_ << YAML::EndSeq;
+  }
 
  private:
   // Numbers as their shortest round-trip text, so that a written scenario reads back exactly.

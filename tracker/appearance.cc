@@ -156,6 +156,21 @@ std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts
   return out;
 }
 
+FrameDetections KeepConfidentWholeBodies(const FrameDetections& frame, double min_wb_confidence) {
+  FrameDetections out;
+  out.hs = frame.hs;
+  out.hs_confidence = frame.hs_confidence;
+  out.hs_feature = frame.hs_feature;
+  const bool features = frame.wb_feature.size() == frame.wb.size();
+  for (size_t k = 0; k < frame.wb.size(); ++k) {
+    if (!(frame.wb_confidence[k] >= min_wb_confidence)) continue;
+    out.wb.push_back(frame.wb[k]);
+    out.wb_confidence.push_back(frame.wb_confidence[k]);
+    if (features) out.wb_feature.push_back(frame.wb_feature[k]);
+  }
+  return out;
+}
+
 std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder,
                                       FeatureParts parts, bool normalise_parts) {
   EmbedCrops(bgr, embedder, parts, &frame);

@@ -47,6 +47,12 @@ void EmbedCrops(const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts
 // std::invalid_argument when a feature is missing or the dimensions differ.
 std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts);
 
+// The frame without the whole-body boxes (and their features) below min_wb_confidence: the authors'
+// pipeline drops them before pairing (deep_sort_app's create_detections filters each file by its
+// own threshold, wb 0.8, hs 0), so that a weak wb box cannot take a head-shoulder box from a
+// confident one.
+FrameDetections KeepConfidentWholeBodies(const FrameDetections& frame, double min_wb_confidence);
+
 // EmbedCrops then FuseDetections.
 std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder,
                                       FeatureParts parts, bool normalise_parts);

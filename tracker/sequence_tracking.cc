@@ -113,7 +113,9 @@ std::vector<dataset::MotRow> SequenceTracker::Step(int frame, const std::vector<
   std::vector<Detection> dets;
   if (options_.UsesAppearance()) {
     if (!detections.wb.empty() && !has_features) throw std::logic_error("SequenceTracker: appearance without features");
-    dets = FuseDetections(detections, options_.parts, options_.normalise_parts);
+    // low-confidence wb boxes leave before pairing, as in the authors' pipeline
+    dets = FuseDetections(KeepConfidentWholeBodies(detections, options_.tracker.min_confidence), options_.parts,
+                          options_.normalise_parts);
   } else {
     for (size_t k = 0; k < detections.wb.size(); ++k) dets.push_back({detections.wb[k], detections.wb_confidence[k], {}});
   }

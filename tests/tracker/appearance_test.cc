@@ -86,6 +86,25 @@ TEST(FuseDetectionsTest, GivenFeaturesAreFusedAsThePaperSays) {
   EXPECT_THROW(FuseDetections(d, FeatureParts::kBoth, true), std::invalid_argument);
 }
 
+// The authors' frame that told the two pipelines apart: one hs box inside a confident large wb box
+// and a weak smaller one; the weak box leaves first, so the hs box pairs with the confident one
+// (pairing first would give it to the smaller box, which the confidence filter then drops).
+TEST(FuseDetectionsTest, WeakWholeBodiesLeaveBeforePairing) {
+  FrameDetections d;
+  d.wb = {{413, 281, 243, 636}, {574, 397, 108, 352}};
+  d.wb_confidence = {0.876, 0.788};
+  d.hs = {{594, 400, 82, 97}};
+  d.hs_confidence = {0.9};
+  d.wb_feature = {Eigen::Vector2f(1, 0), Eigen::Vector2f(0, 1)};
+  d.hs_feature = {Eigen::Vector2f(1, 1)};
+  const std::vector<Detection> paired_first = FuseDetections(d, FeatureParts::kBoth, false);
+  EXPECT_EQ(paired_first[0].feature.tail(2).norm(), 0.0f);  // the smaller wb box took the hs box
+  const std::vector<Detection> dets = FuseDetections(KeepConfidentWholeBodies(d, 0.8), FeatureParts::kBoth, false);
+  ASSERT_EQ(dets.size(), 1u);
+  EXPECT_EQ(dets[0].confidence, 0.876);
+  EXPECT_TRUE(dets[0].feature.isApprox(Eigen::Vector4f(1, 0, 1, 1)));
+}
+
 TEST(BuiltinEmbedderTest, ABatchGivesWhatOneCropAtATimeGives) {
   const BuiltinEmbedder embedder;
   std::vector<cv::Mat> crops;

@@ -1,0 +1,186 @@
+#include "scenarios/report_images.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <opencv2/imgproc.hpp>
+
+#include "scenarios/generate.h"
+
+namespace tgrsim::scenarios {
+namespace {
+
+void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale, const cv::Scalar& colour, int thickness = 1) {
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
+}
+
+void OutlinedText(cv::Mat& image, const std::string& text, cv::Point at, double scale, const cv::Scalar& colour, int thickness) {
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), thickness + 2, cv::LINE_AA);
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
+}
+
+cv::Rect PixelRect(const sim::PixelBox& box) {
+  return cv::Rect(cv::Point(static_cast<int>(std::floor(box.left_px)), static_cast<int>(std::floor(box.top_px))),
+                  cv::Point(static_cast<int>(std::ceil(box.right_px)) - 1, static_cast<int>(std::ceil(box.bottom_px)) - 1));
+}
+
+// Phase kinds and their colours in the timeline header (BGR).
+cv::Scalar PhaseColour(const std::string& phase) {
+  if (phase.rfind("dwell", 0) == 0) return {170, 225, 170};
+  if (phase.rfind("transit", 0) == 0) return {120, 190, 245};
+  if (phase == "greeting") return {235, 200, 150};
+  return {210, 210, 210};
+}
+
+std::string PhaseShort(const std::string& phase) {
+  if (phase.rfind("dwell_", 0) == 0) return phase.substr(6);
+  if (phase.rfind("transit_", 0) == 0) return "to " + phase.substr(8);
+  if (phase == "greeting") return "greeting";
+  return phase;
+}
+
+}  // namespace
+
+void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks,
+                    double min_visibility) {
+  const double scale = bgr.cols / 1024.0;
+  const int thin = std::max(1, static_cast<int>(std::lround(1.0 * scale)));
+  const int thick = std::max(2, static_cast<int>(std::lround(3.0 * scale)));
+  for (const sim::PersonTruth& person : frame.people) {
+    if (!person.in_view) continue;
+    const bool considered = person.visibility >= min_visibility;
+    const cv::Scalar colour = considered ? cv::Scalar(255, 255, 255) : cv::Scalar(150, 150, 150);
+    cv::rectangle(bgr, PixelRect(person.wb_amodal), colour, thin);
+    char label[48];
+    std::snprintf(label, sizeof(label), "P%d %.0f%%", person.id, 100.0 * person.visibility);
+    OutlinedText(bgr, label,
+                 cv::Point(static_cast<int>(person.wb_amodal.left_px) + 2, std::max(14, static_cast<int>(person.wb_amodal.top_px) - 5)),
+                 0.5 * scale, colour, thin);
+  }
+  for (const dataset::MotRow& t : tracks) {
+    const cv::Scalar colour = IdColour(t.id);
+    const cv::Rect r(cv::Point(static_cast<int>(std::lround(t.x - 1.0)), static_cast<int>(std::lround(t.y - 1.0))),
+                     cv::Size(static_cast<int>(std::lround(t.width)), static_cast<int>(std::lround(t.height))));
+    cv::rectangle(bgr, r, colour, thick);
+    OutlinedText(bgr, "T" + std::to_string(t.id), cv::Point(r.x + thick + 1, r.y + r.height - thick - 2), 0.6 * scale, colour, thin + 1);
+  }
+  char text[96];
+  std::snprintf(text, sizeof(text), "frame %d  t %.1f s  %s", frame.frame, frame.time_s, frame.phase.c_str());
+  OutlinedText(bgr, text, cv::Point(static_cast<int>(10 * scale), static_cast<int>(30 * scale)), 0.7 * scale, cv::Scalar(255, 255, 255), thin + 1);
+  OutlinedText(bgr, "white: ground truth P<id>   colour: tracker T<id>",
+               cv::Point(static_cast<int>(10 * scale), bgr.rows - static_cast<int>(14 * scale)), 0.55 * scale,
+               cv::Scalar(255, 255, 255), thin);
+}
+
+cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
+                       const std::string& title) {
+  const int frames = timeline.assigned.empty() ? static_cast<int>(phases.size())
+                                               : static_cast<int>(timeline.assigned.front().size());
+  const int people = static_cast<int>(timeline.gt_ids.size());
+  const int left = 80;
+  const int right = 20;
+  const int plot_w = std::clamp(frames, 600, 1600);
+  const int title_h = 34;
+  const int phase_h = 24;
+  const int row_h = 26;
+  const int gap = 6;
+  const int axis_h = 34;
+  const int legend_h = 44;
+  const int top = title_h + phase_h + gap;
+  const int height = top + people * row_h + axis_h + legend_h;
+  cv::Mat image(height, left + plot_w + right, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto x_of = [&](double frame_index) {  // 0-based frame -> column
+    return left + static_cast<int>(std::floor(frame_index * plot_w / std::max(1, frames)));
+  };
+  Text(image, title, cv::Point(left, 24), 0.6, cv::Scalar(0, 0, 0), 1);
+  // phases: one band per run of equal labels
+  for (int f = 0; f < frames && f < static_cast<int>(phases.size());) {
+    int end = f;
+    while (end < static_cast<int>(phases.size()) && end < frames && phases[static_cast<size_t>(end)] == phases[static_cast<size_t>(f)]) ++end;
+    const cv::Rect band(cv::Point(x_of(f), title_h), cv::Point(std::max(x_of(f) + 1, x_of(end)), title_h + phase_h));
+    cv::rectangle(image, band, PhaseColour(phases[static_cast<size_t>(f)]), cv::FILLED);
+    cv::line(image, band.tl(), cv::Point(band.x, top + people * row_h), cv::Scalar(200, 200, 200), 1);
+    const std::string label = PhaseShort(phases[static_cast<size_t>(f)]);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
+    if (size.width + 4 < band.width) Text(image, label, cv::Point(band.x + (band.width - size.width) / 2, title_h + 16), 0.4, cv::Scalar(40, 40, 40));
+    f = end;
+  }
+  Text(image, "phase", cv::Point(8, title_h + 16), 0.45, cv::Scalar(0, 0, 0));
+  // one row per person: the state at each column's first frame
+  for (int p = 0; p < people; ++p) {
+    const int y0 = top + p * row_h;
+    Text(image, "person " + std::to_string(timeline.gt_ids[static_cast<size_t>(p)]), cv::Point(8, y0 + 17), 0.45, cv::Scalar(0, 0, 0));
+    const std::vector<int>& row = timeline.assigned[static_cast<size_t>(p)];
+    for (int x = 0; x < plot_w; ++x) {
+      const auto f0 = static_cast<int>(static_cast<long long>(x) * frames / plot_w);
+      const int f1 = std::max(f0 + 1, static_cast<int>(static_cast<long long>(x + 1) * frames / plot_w));
+      // a column shows a track if any of its frames has one (the first), else grey if in view
+      int state = -2;
+      for (int f = f0; f < f1 && f < frames; ++f) {
+        const int s = row[static_cast<size_t>(f)];
+        if (s >= 0) {
+          state = s;
+          break;
+        }
+        state = std::max(state, s);
+      }
+      const cv::Scalar colour = state >= 0 ? IdColour(state) : state == -1 ? cv::Scalar(170, 170, 170) : cv::Scalar(250, 250, 250);
+      cv::line(image, cv::Point(left + x, y0 + 3), cv::Point(left + x, y0 + row_h - 4), colour, 1);
+    }
+    cv::rectangle(image, cv::Rect(left, y0 + 2, plot_w, row_h - 5), cv::Scalar(210, 210, 210), 1);
+  }
+  // events
+  for (const metrics::IdEvent& e : timeline.events) {
+    const auto it = std::find(timeline.gt_ids.begin(), timeline.gt_ids.end(), e.gt_id);
+    if (it == timeline.gt_ids.end()) continue;
+    const int y0 = top + static_cast<int>(it - timeline.gt_ids.begin()) * row_h;
+    const int x = x_of(e.frame - 1);
+    if (e.kind == metrics::IdEventKind::kIdSwitch) {
+      cv::line(image, cv::Point(x, y0 + 1), cv::Point(x, y0 + row_h - 2), cv::Scalar(0, 0, 0), 2);
+    } else if (e.kind == metrics::IdEventKind::kReappearance) {
+      const cv::Scalar colour = e.recovered ? cv::Scalar(40, 160, 40) : cv::Scalar(30, 30, 220);
+      const std::vector<cv::Point> triangle = {{x - 6, y0 + 1}, {x + 6, y0 + 1}, {x, y0 + 11}};
+      cv::fillConvexPoly(image, triangle, colour, cv::LINE_AA);
+      cv::polylines(image, std::vector<std::vector<cv::Point>>{triangle}, true, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    }
+  }
+  // time axis
+  const int axis_y = top + people * row_h + 4;
+  const double seconds = frames / frame_rate_hz;
+  const double step_s = seconds > 600 ? 60 : seconds > 240 ? 30 : seconds > 60 ? 10 : seconds > 20 ? 5 : 1;
+  for (double s = 0.0; s <= seconds + 1e-9; s += step_s) {
+    const int x = x_of(s * frame_rate_hz);
+    cv::line(image, cv::Point(x, axis_y), cv::Point(x, axis_y + 5), cv::Scalar(0, 0, 0), 1);
+    char label[32];
+    std::snprintf(label, sizeof(label), "%.0f", s);
+    Text(image, label, cv::Point(x - 8, axis_y + 20), 0.4, cv::Scalar(0, 0, 0));
+  }
+  Text(image, "time (s)", cv::Point(8, axis_y + 20), 0.45, cv::Scalar(0, 0, 0));
+  // legend
+  int lx = left;
+  const int ly = axis_y + axis_h + 4;
+  auto swatch = [&](const cv::Scalar& colour, const std::string& label) {
+    cv::rectangle(image, cv::Rect(lx, ly - 10, 14, 12), colour, cv::FILLED);
+    cv::rectangle(image, cv::Rect(lx, ly - 10, 14, 12), cv::Scalar(120, 120, 120), 1);
+    Text(image, label, cv::Point(lx + 18, ly), 0.42, cv::Scalar(0, 0, 0));
+    lx += 26 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
+  };
+  swatch(cv::Scalar(250, 250, 250), "not in view");
+  swatch(cv::Scalar(170, 170, 170), "in view, no track");
+  swatch(IdColour(1), "colour: tracker id");
+  cv::line(image, cv::Point(lx + 5, ly - 11), cv::Point(lx + 5, ly + 2), cv::Scalar(0, 0, 0), 2);
+  Text(image, "id switch", cv::Point(lx + 14, ly), 0.42, cv::Scalar(0, 0, 0));
+  lx += 100;
+  for (const bool recovered : {true, false}) {
+    const std::vector<cv::Point> triangle = {{lx, ly - 10}, {lx + 12, ly - 10}, {lx + 6, ly}};
+    cv::fillConvexPoly(image, triangle, recovered ? cv::Scalar(40, 160, 40) : cv::Scalar(30, 30, 220), cv::LINE_AA);
+    const std::string label = recovered ? "back with its old id" : "back with another id";
+    Text(image, label, cv::Point(lx + 16, ly), 0.42, cv::Scalar(0, 0, 0));
+    lx += 28 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
+  }
+  return image;
+}
+
+}  // namespace tgrsim::scenarios

@@ -1,0 +1,456 @@
+#include "scenarios/run.h"
+
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/input_error.h"
+#include "common/staged_folder.h"
+#include "dataset/seqinfo.h"
+#include "metrics/evaluator.h"
+#include "metrics/report.h"
+#include "scenarios/generate.h"
+#include "scenarios/report_images.h"
+#include "scenarios/sequence_files.h"
+#include "scenarios/tracking_config.h"
+
+namespace tgrsim::scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+constexpr const char* kBenchmark = "TGRSIM";
+constexpr const char* kSplit = "test";
+
+// Runs tasks in order on a thread of its own (video encoding, JPEG writing) so they overlap the
+// next frame's simulation; at most kCapacity wait. Rethrows a task's error on Push or Finish.
+class OrderedWorker {
+ public:
+  OrderedWorker() : thread_([this] { Run(); }) {}
+  ~OrderedWorker() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    changed_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  OrderedWorker(const OrderedWorker&) = delete;
+  OrderedWorker& operator=(const OrderedWorker&) = delete;
+
+  void Push(std::function<void()> task) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return tasks_.size() < kCapacity || error_; });
+    if (error_) std::rethrow_exception(error_);
+    tasks_.push_back(std::move(task));
+    changed_.notify_all();
+  }
+
+  void Finish() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    changed_.notify_all();
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  static constexpr size_t kCapacity = 4;
+  void Run() {
+    for (;;) {
+      std::function<void()> task;
+      {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return !tasks_.empty() || done_; });
+        if (tasks_.empty()) return;
+        task = std::move(tasks_.front());
+        tasks_.pop_front();
+      }
+      changed_.notify_all();
+      try {
+        task();
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+        tasks_.clear();
+        done_ = true;
+        changed_.notify_all();
+        return;
+      }
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::function<void()>> tasks_;
+  bool done_{false};
+  std::exception_ptr error_;
+  std::thread thread_;  // last: starts once everything it uses exists
+};
+
+// An MPEG-4 writer opened on the first frame.
+class Mp4 {
+ public:
+  Mp4(fs::path path, double fps) : path_(std::move(path)), fps_(fps) {}
+  void Write(const cv::Mat& bgr) {
+    if (!writer_.isOpened()) {
+      writer_.open(path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, bgr.size());
+      if (!writer_.isOpened()) throw InputError(path_.string() + ": OpenCV cannot open an MPEG-4 video writer");
+    }
+    writer_.write(bgr);
+  }
+  void Close() { writer_.release(); }
+
+ private:
+  fs::path path_;
+  double fps_;
+  cv::VideoWriter writer_;
+};
+
+// The ground truth of one frame as the simulated detector sees it: the rows gt.txt and gt_hs.txt
+// would hold (so a run and `tgrsim generate` + `tgrsim track` see the same numbers).
+std::vector<tracker::TruthBox> TruthOf(const FrameRecord& record, double min_visibility) {
+  const std::vector<FrameRecord> one = {record};
+  std::vector<tracker::TruthBox> truth;
+  for (const dataset::MotRow& row : GroundTruthRows(one, GtBox::kWholeBody, min_visibility)) {
+    truth.push_back({row.id, {row.x - 1.0, row.y - 1.0, row.width, row.height}, {}, std::max(0.0, row.visibility), 0.0});
+  }
+  for (const dataset::MotRow& row : GroundTruthRows(one, GtBox::kHeadShoulder, min_visibility)) {
+    for (tracker::TruthBox& t : truth) {
+      if (t.id == row.id) {
+        t.hs = {row.x - 1.0, row.y - 1.0, row.width, row.height};
+        t.hs_visibility = std::max(0.0, row.visibility);
+      }
+    }
+  }
+  return truth;
+}
+
+std::string TrackerName(const tracker::TrackingOptions& t) {
+  switch (t.type) {
+    case tracker::TrackerType::kTgrmpt: return "tgrmpt";
+    case tracker::TrackerType::kDeepSort: return "deepsort";
+    case tracker::TrackerType::kSort: return "sort";
+    case tracker::TrackerType::kByteTrack: return "bytetrack";
+  }
+  return "tracker";
+}
+
+// Refuses a report folder that exists and is neither empty nor an earlier report.
+void CheckReportTarget(const fs::path& out) {
+  std::error_code error;
+  if (!fs::exists(out, error)) return;
+  if (!fs::is_directory(out, error)) throw InputError(out.string() + ": exists and is not a folder");
+  if (fs::is_empty(out, error)) return;
+  if (!fs::exists(out / "metrics.json", error) || !fs::exists(out / "scenario.yaml", error)) {
+    throw InputError(out.string() + ": exists and is not a tgrsim run report (no metrics.json and scenario.yaml); "
+                     "remove it or pick another --out");
+  }
+}
+
+std::string Quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs the external tracker: COMMAND SEQUENCE_DIR OUTPUT_FILE through /bin/sh; throws InputError
+// when it cannot start, exits non-zero or dies.
+void RunTrackerCommand(const std::string& command, const fs::path& sequence, const fs::path& output) {
+  const std::string line = command + " " + Quoted(sequence.string()) + " " + Quoted(output.string()) + " </dev/null";
+  std::fflush(nullptr);
+  const int status = std::system(line.c_str());
+  if (status == -1) throw InputError("tracker command '" + command + "': cannot be started");
+  if (WIFSIGNALED(status)) {
+    throw InputError("tracker command '" + command + "' was killed by signal " + std::to_string(WTERMSIG(status)));
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    throw InputError("tracker command '" + command + "' exited with status " + std::to_string(WEXITSTATUS(status)) +
+                     (WEXITSTATUS(status) == 127 ? " (command not found?)" : ""));
+  }
+  if (!fs::is_regular_file(output)) {
+    throw InputError("tracker command '" + command + "' wrote no output file " + output.string());
+  }
+}
+
+nlohmann::json NumberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vector<FrameRecord>& frames) {
+  std::string out = "frame,time_s,phase,event,gt_id,previous_tracker_id,tracker_id,recovered,absent_frames\n";
+  for (const metrics::IdEvent& e : timeline.events) {
+    const FrameRecord& f = frames[static_cast<size_t>(e.frame - 1)];
+    char line[256];
+    std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,%d,%d,%d,%d\n", e.frame, f.time_s, f.phase.c_str(),
+                  metrics::IdEventName(e.kind).c_str(), e.gt_id, e.previous_tracker_id, e.tracker_id,
+                  e.kind == metrics::IdEventKind::kReappearance ? (e.recovered ? 1 : 0) : 0, e.absent_frames);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const Clock::time_point start = Clock::now();
+  scenario.ValidateOrThrow();
+  if (!options.tracker_output.empty() && !options.tracker_command.empty()) {
+    throw InputError("run: give a tracker output or a tracker command, not both");
+  }
+  if (!options.tracker_output.empty() && !fs::is_regular_file(options.tracker_output)) {
+    throw InputError(options.tracker_output.string() + ": no such tracker output file");
+  }
+  CheckReportTarget(options.report_dir);
+  const bool external = !options.tracker_output.empty() || !options.tracker_command.empty();
+  const double fps = scenario.world.frame_rate_hz;
+  const double min_visibility = scenario.output.min_visibility;
+  const int width = scenario.camera.width_px;
+  const int height = scenario.camera.height_px;
+
+  StagedFolder folder(options.report_dir);
+  const fs::path& dir = folder.path();
+  const fs::path sequence_dir = dir / "gt" / (std::string(kBenchmark) + "-" + kSplit) / scenario.name;
+  std::error_code error;
+  fs::create_directories(sequence_dir / "gt", error);
+  if (error) throw InputError(options.report_dir.string() + ": cannot create folders (" + error.message() + ")");
+  // external trackers read frames and detections from a sequence folder of their own
+  const fs::path input_dir = dir / "tracker_input" / scenario.name;
+  if (external) fs::create_directories(input_dir / "img1", error);
+  if (external) fs::create_directories(input_dir / "det", error);
+
+  RunResult result;
+  result.tracker_name = options.tracker_command.empty() && options.tracker_output.empty() ? TrackerName(scenario.tracking) : "external";
+  std::unique_ptr<tracker::SequenceTracker> tracker;
+  if (!external) tracker = std::make_unique<tracker::SequenceTracker>(scenario.tracking, width, height, fps);
+  // an external tracker gets the scenario's simulated detections
+  tracker::SimulatedDetector detector(scenario.tracking.detector, width, height);
+  const bool colour = external || options.video || (tracker && tracker->NeedsImage());
+  SequenceGenerator generator(scenario, colour);
+  std::vector<FrameRecord> frames;
+  std::vector<dataset::MotRow> tracks;
+  std::vector<dataset::MotRow> det_wb;
+  std::vector<dataset::MotRow> det_hs;
+  {
+    OrderedWorker worker;
+    Mp4 overlay(dir / "overlay.mp4", fps);
+    double report_s = 0.0;
+    while (generator.Next()) {
+      const FrameRecord& record = generator.frame();
+      frames.push_back(record);
+      const std::vector<tracker::TruthBox> truth = TruthOf(record, min_visibility);
+      cv::Mat bgr;
+      if (colour) cv::cvtColor(generator.images().color_rgb, bgr, cv::COLOR_RGB2BGR);
+      if (tracker) {
+        std::vector<dataset::MotRow> rows = tracker->Step(record.frame, truth, {}, bgr);
+        if (options.video) {
+          const Clock::time_point draw = Clock::now();
+          cv::Mat canvas = bgr.clone();
+          worker.Push([&overlay, canvas, record, rows, min_visibility]() mutable {
+            DrawRunOverlay(canvas, record, rows, min_visibility);
+            overlay.Write(canvas);
+          });
+          report_s += SecondsSince(draw);
+        }
+        tracks.insert(tracks.end(), rows.begin(), rows.end());
+      } else {
+        const Clock::time_point write = Clock::now();
+        const tracker::FrameDetections d = detector.Detect(truth);
+        for (size_t k = 0; k < d.wb.size(); ++k) {
+          dataset::MotRow row;
+          row.frame_index = record.frame;
+          row.id = -1;
+          row.x = d.wb[k].left + 1.0;
+          row.y = d.wb[k].top + 1.0;
+          row.width = d.wb[k].width;
+          row.height = d.wb[k].height;
+          row.confidence = d.wb_confidence[k];
+          det_wb.push_back(row);
+        }
+        for (size_t k = 0; k < d.hs.size(); ++k) {
+          dataset::MotRow row;
+          row.frame_index = record.frame;
+          row.id = -1;
+          row.x = d.hs[k].left + 1.0;
+          row.y = d.hs[k].top + 1.0;
+          row.width = d.hs[k].width;
+          row.height = d.hs[k].height;
+          row.confidence = d.hs_confidence[k];
+          det_hs.push_back(row);
+        }
+        char name[32];
+        std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
+        worker.Push([path = input_dir / "img1" / name, bgr]() {
+          if (!cv::imwrite(path.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 95})) throw InputError(path.string() + ": cannot be written");
+        });
+        result.timings.external_s += SecondsSince(write);
+      }
+      if (options.progress) options.progress(static_cast<int>(frames.size()), record.time_s, record.phase);
+    }
+    const Clock::time_point wait = Clock::now();
+    worker.Finish();
+    overlay.Close();
+    report_s += SecondsSince(wait);
+    result.timings.report_s += report_s;
+  }
+  if (frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
+  const int seq_length = static_cast<int>(frames.size());
+
+  // the ground truth in TrackEval's layout
+  const std::vector<dataset::MotRow> gt = GroundTruthRows(frames, GtBox::kWholeBody, min_visibility);
+  const std::string gt_text = dataset::FormatMotText(gt, dataset::MotFileKind::kGroundTruth);
+  const std::string gt_hs_text =
+      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth);
+  WriteFileAtomically(sequence_dir / "gt" / "gt.txt", gt_text);
+  WriteFileAtomically(sequence_dir / "gt" / "gt_hs.txt", gt_hs_text);
+  dataset::SeqInfo info;
+  info.name = scenario.name;
+  info.seq_length = seq_length;
+  info.frame_rate = fps;
+  info.image_width_px = width;
+  info.image_height_px = height;
+  info.image_ext = ".jpg";
+  WriteFileAtomically(sequence_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+  fs::create_directories(dir / "gt" / "seqmaps", error);
+  WriteFileAtomically(dir / "gt" / "seqmaps" / (std::string(kBenchmark) + "-" + kSplit + ".txt"), "name\n" + scenario.name + "\n");
+
+  // an external tracker's output
+  if (external) {
+    const Clock::time_point run = Clock::now();
+    fs::path output = options.tracker_output;
+    if (!options.tracker_command.empty()) {
+      WriteFileAtomically(input_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+      WriteFileAtomically(input_dir / "det" / "det_wb.txt", dataset::FormatMotText(det_wb, dataset::MotFileKind::kDetection));
+      WriteFileAtomically(input_dir / "det" / "det_hs.txt", dataset::FormatMotText(det_hs, dataset::MotFileKind::kDetection));
+      output = dir / "tracker_input" / (scenario.name + ".txt");
+      RunTrackerCommand(options.tracker_command, input_dir, output);
+    }
+    tracks = dataset::ReadMotFile(output, dataset::MotFileKind::kTracker, seq_length);
+    result.timings.external_s += SecondsSince(run);
+    if (options.video) {
+      const Clock::time_point draw = Clock::now();
+      std::vector<std::vector<dataset::MotRow>> by_frame(static_cast<size_t>(seq_length) + 1);
+      for (const dataset::MotRow& row : tracks) by_frame[static_cast<size_t>(row.frame_index)].push_back(row);
+      Mp4 overlay(dir / "overlay.mp4", fps);
+      for (const FrameRecord& record : frames) {
+        char name[32];
+        std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
+        cv::Mat bgr = cv::imread((input_dir / "img1" / name).string(), cv::IMREAD_COLOR);
+        DrawRunOverlay(bgr, record, by_frame[static_cast<size_t>(record.frame)], min_visibility);
+        overlay.Write(bgr);
+      }
+      overlay.Close();
+      result.timings.report_s += SecondsSince(draw);
+    }
+    fs::remove_all(dir / "tracker_input", error);  // the frames are large; the report keeps the tracker's rows
+  }
+  const fs::path tracker_data = dir / "trackers" / (std::string(kBenchmark) + "-" + kSplit) / result.tracker_name / "data";
+  fs::create_directories(tracker_data, error);
+  WriteFileAtomically(tracker_data / (scenario.name + ".txt"), dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
+
+  // scores, events, criteria
+  const Clock::time_point score = Clock::now();
+  const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", result.tracker_name);
+  const metrics::SequenceScores scores = metrics::ScoreSequence(prepared, {});
+  for (const metrics::FieldGroup& group : metrics::SummaryFields(scores)) {
+    for (const metrics::NamedValue& field : group.fields) result.figures[field.name] = field.value;
+  }
+  result.timeline = metrics::ComputeIdTimeline(prepared, scenario.events.InFrames(fps));
+  result.figures["REAPPEARANCES"] = result.timeline.reappearances;
+  result.figures["REAPPEAR_SAME_ID"] = result.timeline.ReappearSameIdShare();
+  result.figures["LOST_TRACKS"] = result.timeline.lost;
+  result.figures["EVENT_IDSW"] = result.timeline.id_switches;
+  result.verdicts = Judge(scenario.pass, result.figures);
+  result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
+  result.timings.score_s = SecondsSince(score);
+
+  // the report's files
+  const Clock::time_point files = Clock::now();
+  std::vector<std::string> phases;
+  for (const FrameRecord& f : frames) phases.push_back(f.phase);
+  const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, fps,
+                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person");
+  if (!cv::imwrite((dir / "id_timeline.png").string(), timeline)) throw InputError((dir / "id_timeline.png").string() + ": cannot be written");
+  WriteFileAtomically(dir / "events.csv", FormatEventsCsv(result.timeline, frames));
+  WriteFileAtomically(dir / "scenario.yaml", FormatScenarioYaml(scenario));
+  if (tracker) {
+    const tracker::TrackingReport& r = tracker->Report();
+    result.timings.detect_s = r.detect_s;
+    result.timings.embed_s = r.embed_s;
+    result.timings.track_s = r.track_s;
+  }
+  result.timings.frames = seq_length;
+  result.timings.simulate_s = generator.simulate_s();
+  result.timings.render_s = generator.render_s();
+  result.timings.ground_truth_s = generator.ground_truth_s();
+  result.timings.report_s += SecondsSince(files);
+  result.timings.total_s = SecondsSince(start);
+
+  nlohmann::json json;
+  json["scenario"] = scenario.name;
+  json["tracker"] = result.tracker_name;
+  json["passed"] = result.passed;
+  json["frames"] = seq_length;
+  nlohmann::json criteria = nlohmann::json::array();
+  for (const Verdict& v : result.verdicts) {
+    criteria.push_back({{"criterion", v.criterion.Text()}, {"value", NumberOrNull(v.value)}, {"passed", v.passed}});
+  }
+  json["criteria"] = criteria;
+  nlohmann::json figures;
+  for (const auto& [name, value] : result.figures) figures[name] = NumberOrNull(value);
+  json["metrics"] = figures;
+  const RunTimings& t = result.timings;
+  json["timings_s"] = {{"total", t.total_s},     {"simulate", t.simulate_s}, {"render", t.render_s},
+                       {"ground_truth", t.ground_truth_s}, {"detect", t.detect_s},   {"embed", t.embed_s},
+                       {"track", t.track_s},     {"external_tracker", t.external_s}, {"score", t.score_s},
+                       {"report", t.report_s}};
+  json["fps"] = seq_length / std::max(t.total_s, 1e-9);
+  WriteFileAtomically(dir / "metrics.json", json.dump(2) + "\n");
+  WriteFileAtomically(dir / "summary.txt", FormatRunSummary(scenario, result));
+  folder.Commit();
+  return result;
+}
+
+std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof(line), "Scenario %s, tracker %s, %d frames\n", scenario.name.c_str(), result.tracker_name.c_str(),
+                result.timings.frames);
+  out += line;
+  auto figure = [&](const char* name) {
+    const auto it = result.figures.find(name);
+    return it == result.figures.end() ? std::nan("") : it->second;
+  };
+  std::snprintf(line, sizeof(line), "  %-9s %-9s %-9s %-9s %-9s %-6s %-6s %-13s %-6s\n", "HOTA", "TGR_HOTA", "MOTA", "IDF1",
+                "AssA", "IDSW", "Frag", "re-id back", "lost");
+  out += line;
+  std::snprintf(line, sizeof(line), "  %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-6.0f %-6.0f %3.0f of %-6.0f %-6.0f\n", figure("HOTA"),
+                figure("TGR_HOTA"), figure("MOTA"), figure("IDF1"), figure("AssA"), figure("IDSW"), figure("Frag"),
+                static_cast<double>(result.timeline.reappearances_recovered), figure("REAPPEARANCES"), figure("LOST_TRACKS"));
+  out += line;
+  for (const Verdict& v : result.verdicts) {
+    std::snprintf(line, sizeof(line), "  %s  %-28s measured %s\n", v.passed ? "PASS" : "FAIL", v.criterion.Text().c_str(),
+                  std::isnan(v.value) ? "n/a" : ShortestText(std::round(v.value * 1e4) / 1e4).c_str());
+    out += line;
+  }
+  std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(),
+                result.verdicts.empty() ? "no criteria (passes)" : result.passed ? "PASSED" : "FAILED");
+  out += line;
+  return out;
+}
+
+}  // namespace tgrsim::scenarios
