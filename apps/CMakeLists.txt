@@ -4,8 +4,10 @@ add_executable(tgrsim
   eval_command.cc
   generate_command.cc
   render_command.cc
+  run_command.cc
   tgrsim_main.cc
-  track_command.cc)
+  track_command.cc
+  tracking_flags.cc)
 target_include_directories(tgrsim PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(tgrsim PRIVATE tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset tgrsim::sim tgrsim::camera_model

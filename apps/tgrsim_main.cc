@@ -8,11 +8,13 @@
 #include "apps/eval_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
+#include "apps/run_command.h"
 #include "apps/track_command.h"
 #include "common/input_error.h"
 #include "sim/mujoco_guard.h"
 
 namespace {
+constexpr int kExitFailed = 1;       // a scenario ran and a pass criterion failed
 constexpr int kExitBadInput = 2;     // bad input: a file, a flag
 constexpr int kExitInternal = 3;     // a bug: an invariant broke
 }  // namespace
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
   tgrsim::apps::AddDatasetCommand(app);
   tgrsim::apps::AddDrawCommand(app);
   tgrsim::apps::AddTrackCommand(app);
+  tgrsim::apps::AddRunCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
@@ -37,6 +40,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;
+  } catch (const tgrsim::apps::ScenarioFailed& failed) {
+    std::cerr << "tgrsim: " << failed.what() << "\n";
+    return kExitFailed;
   } catch (const tgrsim::InputError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;

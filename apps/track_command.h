@@ -4,10 +4,9 @@
 
 namespace tgrsim::apps {
 
-// Adds `tgrsim track SEQUENCE_DIR --out FILE [--tracker tgrmpt|deepsort|sort] [--features
-// both|wb|hs] [--detector default|perfect] [--detector-seed N] [--tau X] [--gallery N]
-// [--distance mean|min] [--max-age N]`: simulated detections, built-in appearance, one tracker,
-// a MOTChallenge tracker file.
+// Adds `tgrsim track SEQUENCE_DIR --out FILE [tracking flags: apps/tracking_flags.h]
+// [--export-detections DIR] [--export-features DIR]`: one tracker over a sequence folder (or a
+// folder of them), MOTChallenge tracker files.
 void AddTrackCommand(CLI::App& app);
 
 }  // namespace tgrsim::apps

@@ -80,7 +80,7 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   const int people = static_cast<int>(timeline.gt_ids.size());
   const int left = 80;
   const int right = 20;
-  const int plot_w = std::clamp(frames, 600, 1600);
+  const int plot_w = std::clamp(frames, 960, 1600);  // wide enough for the legend
   const int title_h = 34;
   const int phase_h = 24;
   const int row_h = 26;

@@ -1,0 +1,112 @@
+#include "apps/run_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/tracking_flags.h"
+#include "common/input_error.h"
+#include "scenarios/run.h"
+#include "scenarios/scenario.h"
+
+namespace tgrsim::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunArguments {
+  std::string scenario;
+  std::string out;
+  std::string tracker_output;
+  std::string tracker_command;
+  bool no_video{false};
+  std::optional<uint64_t> seed;
+  std::optional<double> duration_s;
+  TrackingFlags flags;
+};
+
+// A progress line on stderr (rewritten on a terminal, every 500 frames otherwise): frames done,
+// frames per second, tour time and phase, and the time left when the length is known.
+std::function<void(int, double, const std::string&)> Progress(const scenarios::Scenario& scenario) {
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  const int expected = scenario.duration_s > 0.0 ? static_cast<int>(scenario.duration_s * scenario.world.frame_rate_hz) : 0;
+  const std::string name = scenario.name;
+  return [=](int frames, double time_s, const std::string& phase) {
+    if (!(terminal ? frames % 10 == 0 : frames % 500 == 0)) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double fps = frames / std::max(elapsed, 1e-9);
+    char line[200];
+    if (expected > 0) {
+      const int width = 24;
+      const int filled = std::min(width, frames * width / expected);
+      std::snprintf(line, sizeof(line), "%s [%s%s] %d/%d frames, %.1f fps, %.0f s left (%s)", name.c_str(),
+                    std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(width - filled), '.').c_str(),
+                    frames, expected, fps, std::max(0, expected - frames) / std::max(fps, 1e-9), phase.c_str());
+    } else {
+      std::snprintf(line, sizeof(line), "%s: %d frames, %.1f fps, tour time %.0f s (%s; the whole tour)", name.c_str(), frames, fps,
+                    time_s, phase.c_str());
+    }
+    std::fprintf(stderr, terminal ? "\r%-110s" : "%s\n", line);
+  };
+}
+
+void RunRun(const RunArguments& args) {
+  scenarios::Scenario scenario = scenarios::ReadScenarioFile(args.scenario);
+  if (args.seed) scenario.world.seed = *args.seed;
+  if (args.duration_s) {
+    if (!(*args.duration_s > 0.0)) throw InputError("run: --duration must be positive, got " + ShortestText(*args.duration_s));
+    scenario.duration_s = *args.duration_s;
+  }
+  scenario.tracking = args.flags.Apply(scenario.tracking);
+  scenarios::RunOptions options;
+  options.report_dir = args.out.empty() ? fs::path("tgrsim-runs") / scenario.name : fs::path(args.out);
+  options.video = !args.no_video;
+  options.tracker_output = args.tracker_output;
+  options.tracker_command = args.tracker_command;
+  options.progress = Progress(scenario);
+  const scenarios::RunResult result = scenarios::RunScenario(scenario, options);
+  if (isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\n");
+  std::cout << scenarios::FormatRunSummary(scenario, result);
+  const scenarios::RunTimings& t = result.timings;
+  char line[400];
+  std::snprintf(line, sizeof(line),
+                "%d frames in %.1f s (%.1f fps): simulate %.1f s, render %.1f s, ground truth %.1f s, detect %.1f s, "
+                "appearance %.1f s, track %.1f s, external tracker %.1f s, score %.1f s, report %.1f s\n",
+                t.frames, t.total_s, t.frames / std::max(t.total_s, 1e-9), t.simulate_s, t.render_s, t.ground_truth_s,
+                t.detect_s, t.embed_s, t.track_s, t.external_s, t.score_s, t.report_s);
+  std::cout << line << "Report: " << options.report_dir.string() << " (metrics.json, summary.txt, events.csv, id_timeline.png"
+            << (options.video ? ", overlay.mp4" : "") << ")\n";
+  if (!result.passed) throw ScenarioFailed(scenario.name + ": a pass criterion failed");
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run a scenario: generate the sequence, track it, score it, judge its pass criteria, write a report "
+             "(exit 0: passed, 1: a criterion failed, 2: bad input)");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML (docs/scenarios.md)")->required();
+  cmd->add_option("--out", args->out, "Report folder (default: tgrsim-runs/<scenario name>)");
+  cmd->add_option("--tracker-output", args->tracker_output,
+                  "Score this MOTChallenge tracker file (another tracker's output for the generated sequence) "
+                  "instead of running the built-in tracker");
+  cmd->add_option("--tracker-command", args->tracker_command,
+                  "Run this tracker instead: called as COMMAND SEQUENCE_DIR OUTPUT_FILE, it reads img1/, seqinfo.ini "
+                  "and det/det_wb.txt, det/det_hs.txt and writes MOTChallenge tracks (docs/scenarios.md)");
+  cmd->add_flag("--no-video", args->no_video, "Leave out overlay.mp4");
+  cmd->add_option("--seed", args->seed, "Seed of the round (the scenario's seed otherwise)");
+  cmd->add_option("--duration", args->duration_s, "Stop after this many seconds of the tour");
+  args->flags.AddTo(cmd, "YAML with detector, embedder and tracker sections that replace the scenario's; flags override it");
+  cmd->get_option("--tracker-output")->excludes(cmd->get_option("--tracker-command"));
+  cmd->callback([args] { RunRun(*args); });
+}
+
+}  // namespace tgrsim::apps
