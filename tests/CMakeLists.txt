@@ -115,9 +115,10 @@ target_compile_definitions(sim_render_test PRIVATE
   TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 tgrsim_add_test(apps_render_test
-  SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/track_command_test.cc
-  LIBS tgrsim::common tgrsim::dataset
+  SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/run_command_test.cc apps/track_command_test.cc
+  LIBS tgrsim::common tgrsim::dataset nlohmann_json::nlohmann_json opencv_imgcodecs
   LABEL render)
 target_compile_definitions(apps_render_test PRIVATE
-  TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  TGRSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(apps_render_test tgrsim)

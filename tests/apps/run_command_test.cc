@@ -1,0 +1,148 @@
+// Runs `tgrsim run` as users do on a tiny scenario: the verdict is the exit code, the report is a
+// folder whose TrackEval layout `tgrsim eval` re-scores to the same figures; external trackers
+// (an output file, a command) plug in; bad input leaves no report.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/apps/cli_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using tgrsim::testing::Slurp;
+
+class RunCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // ctest runs each case in its own process, possibly at the same time: one folder per process
+    root_ = fs::temp_directory_path() / ("tgrsim_run_cli_" + std::to_string(getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // A 4-second round at 256 x 256 with the given pass criteria (YAML list lines).
+  fs::path Scenario(const std::string& name, const std::string& pass) const {
+    const fs::path path = root_ / (name + ".yaml");
+    std::ofstream(path) << "name: " << name << "\nseed: 3\nduration_s: 4\ngroup: {seed: 2, size: 5}\n"
+                        << "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n"
+                        << "pass:\n" << pass;
+    return path;
+  }
+
+  int Run(const std::string& args, std::string* err) const { return tgrsim::testing::RunTgrsim(args, root_, err); }
+
+  static nlohmann::json Json(const fs::path& path) { return nlohmann::json::parse(Slurp(path)); }
+
+  fs::path root_;
+};
+
+TEST_F(RunCommandTest, APassingRunWritesAReportThatTrackEvalsLayoutRescoresTheSame) {
+  std::string err;
+  const fs::path report = root_ / "report";
+  ASSERT_EQ(Run("run " + Scenario("tiny", "  - HOTA >= 0.2\n  - IDSW <= 1000\n").string() + " --out " + report.string(), &err), 0)
+      << err;
+  for (const char* file : {"metrics.json", "summary.txt", "events.csv", "id_timeline.png", "overlay.mp4", "scenario.yaml",
+                           "gt/seqmaps/TGRSIM-test.txt", "gt/TGRSIM-test/tiny/gt/gt.txt", "gt/TGRSIM-test/tiny/gt/gt_hs.txt",
+                           "gt/TGRSIM-test/tiny/seqinfo.ini", "trackers/TGRSIM-test/tgrmpt/data/tiny.txt"}) {
+    EXPECT_TRUE(fs::exists(report / file)) << file;
+  }
+  EXPECT_THAT(Slurp(root_ / "out.txt"), HasSubstr("tiny: PASSED"));
+  const nlohmann::json metrics = Json(report / "metrics.json");
+  EXPECT_TRUE(metrics["passed"].get<bool>());
+  EXPECT_EQ(metrics["frames"].get<int>(), 100);
+  ASSERT_EQ(metrics["criteria"].size(), 2u);
+  EXPECT_EQ(metrics["criteria"][0]["criterion"], "HOTA >= 0.2");
+  // an independent re-score of the report's files through TrackEval's layout
+  ASSERT_EQ(Run("eval --gt-folder " + (report / "gt").string() + " --trackers-folder " + (report / "trackers").string() +
+                    " --benchmark TGRSIM --split test --json " + (root_ / "rescore.json").string(),
+                &err),
+            0)
+      << err;
+  const nlohmann::json rescore = Json(root_ / "rescore.json");
+  for (const char* field : {"HOTA", "MOTA", "IDF1", "IDSW", "TGR_HOTA"}) {
+    EXPECT_EQ(rescore["tgrmpt"]["tiny"][field].get<double>(), metrics["metrics"][field].get<double>()) << field;
+  }
+  EXPECT_EQ(metrics["metrics"]["EVENT_IDSW"].get<double>(), metrics["metrics"]["IDSW"].get<double>());
+  const cv::Mat timeline = cv::imread((report / "id_timeline.png").string());
+  EXPECT_GT(timeline.rows, 5 * 26);  // a row per person at least
+  EXPECT_THAT(Slurp(report / "events.csv"), HasSubstr("frame,time_s,phase,event,gt_id"));
+}
+
+TEST_F(RunCommandTest, AFailingCriterionExitsWithOneAndStillReports) {
+  std::string err;
+  const fs::path report = root_ / "report";
+  EXPECT_EQ(Run("run " + Scenario("strict", "  - HOTA >= 0.999\n").string() + " --out " + report.string() + " --no-video", &err), 1)
+      << err;
+  const nlohmann::json metrics = Json(report / "metrics.json");
+  EXPECT_FALSE(metrics["passed"].get<bool>());
+  EXPECT_FALSE(metrics["criteria"][0]["passed"].get<bool>());
+  EXPECT_FALSE(fs::exists(report / "overlay.mp4"));
+  EXPECT_THAT(Slurp(root_ / "out.txt"), HasSubstr("FAIL  HOTA >= 0.999"));
+}
+
+// The same detections through the external-command protocol give the built-in SORT's tracks.
+TEST_F(RunCommandTest, ExternalTrackersPlugInByOutputFileAndByCommand) {
+  std::string err;
+  const fs::path scenario = Scenario("ext", "  - HOTA >= 0.05\n");
+  ASSERT_EQ(Run("run " + scenario.string() + " --out " + (root_ / "builtin").string() + " --tracker sort --no-video", &err), 0) << err;
+  const fs::path sort_tracks = root_ / "builtin" / "trackers" / "TGRSIM-test" / "sort" / "data" / "ext.txt";
+  ASSERT_EQ(Run("run " + scenario.string() + " --out " + (root_ / "file").string() + " --tracker-output " + sort_tracks.string() +
+                    " --no-video",
+                &err),
+            0)
+      << err;
+  const std::string example = std::string(TGRSIM_EXAMPLES_DIR) + "/trackers/sort_tracker.sh";
+  setenv("TGRSIM", TGRSIM_BINARY, 1);  // the example calls tgrsim by this name
+  ASSERT_EQ(Run("run " + scenario.string() + " --out " + (root_ / "command").string() + " --tracker-command " + example, &err), 0)
+      << err;
+  const double builtin = Json(root_ / "builtin" / "metrics.json")["metrics"]["HOTA"].get<double>();
+  EXPECT_EQ(Json(root_ / "file" / "metrics.json")["metrics"]["HOTA"].get<double>(), builtin);
+  EXPECT_EQ(Json(root_ / "command" / "metrics.json")["metrics"]["HOTA"].get<double>(), builtin);
+  EXPECT_EQ(Slurp(root_ / "command" / "trackers" / "TGRSIM-test" / "external" / "data" / "ext.txt"), Slurp(sort_tracks));
+  EXPECT_TRUE(fs::exists(root_ / "command" / "overlay.mp4"));
+  EXPECT_FALSE(fs::exists(root_ / "command" / "tracker_input"));
+}
+
+TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
+  std::string err;
+  const fs::path report = root_ / "report";
+  const fs::path good = Scenario("bad", "  - HOTA >= 0.05\n");
+  EXPECT_EQ(Run("run " + Scenario("typo", "  - HOTTA >= 0.5\n").string() + " --out " + report.string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("typo.yaml:8: pass[0]: criterion 'HOTTA >= 0.5': unknown metric 'HOTTA'"));
+  EXPECT_EQ(Run("run " + Scenario("op", "  - HOTA => 0.5\n").string() + " --out " + report.string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("op.yaml:8: pass[0]: criterion 'HOTA => 0.5'"));
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --tracker-output " + (root_ / "none.txt").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("none.txt: no such tracker output file"));
+  std::ofstream(root_ / "garbage.txt") << "1,1,10,10,20,40,1,-1,-1,-1\n2,1,ten,10,20,40,1,-1,-1,-1\n";
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-output " + (root_ / "garbage.txt").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("garbage.txt:2:"));
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command false", &err), 2);
+  EXPECT_THAT(err, HasSubstr("tracker command 'false' exited with status 1"));
+  std::ofstream(root_ / "writes_garbage.sh") << "#!/bin/sh\necho 'frame id x' > \"$2\"\n";
+  fs::permissions(root_ / "writes_garbage.sh", fs::perms::owner_all);
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command " +
+                    (root_ / "writes_garbage.sh").string(),
+                &err),
+            2);
+  EXPECT_THAT(err, HasSubstr("bad.txt:1:"));
+  std::ofstream(root_ / "crashes.sh") << "#!/bin/sh\nkill -SEGV $$\n";
+  fs::permissions(root_ / "crashes.sh", fs::perms::owner_all);
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command " + (root_ / "crashes.sh").string(), &err),
+            2);
+  EXPECT_THAT(err, HasSubstr("tracker command"));
+  EXPECT_FALSE(fs::exists(report));
+  for (const auto& entry : fs::directory_iterator(root_)) EXPECT_THAT(entry.path().filename().string(), ::testing::Not(HasSubstr("report")));
+}
+
+}  // namespace
