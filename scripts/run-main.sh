@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The main job: sets up, builds, and scores the real TUD sequences (MOT15, a real tracker's output)
-# with `tgrsim eval`, printing TrackEval-style tables and writing build/release/tud-eval.json.
+# The main job: sets up, builds, and runs the default tour scenario (scenarios/tour_default.yaml:
+# the whole casual tour at 1024 x 1024, TGRMPT on simulated detections) with `tgrsim run`, which
+# prints the scores and the verdicts and writes its report to build/release/tour_default-report/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh release
-data=tests/data/mot/tud
-build/release/apps/tgrsim eval \
-  --gt-folder "${data}/gt" --trackers-folder "${data}/trackers" --benchmark TUD \
-  --json build/release/tud-eval.json
+status=0
+build/release/apps/tgrsim run scenarios/tour_default.yaml --out build/release/tour_default-report || status=$?
+echo "Report: build/release/tour_default-report/ (summary.txt, metrics.json, events.csv, id_timeline.png, overlay.mp4)"
+exit "${status}"

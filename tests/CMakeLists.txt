@@ -122,3 +122,23 @@ target_compile_definitions(apps_render_test PRIVATE
   TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   TGRSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(apps_render_test tgrsim)
+
+# The scenario suite: every scenarios/*.yaml is a ctest test that runs `tgrsim run` (exit 0 when
+# every pass criterion holds), labelled `scenario`; files with `long: true` are labelled `full`
+# too (left out of the default run). `timeout_s:` in the file sets the test's timeout.
+file(GLOB TGRSIM_SCENARIO_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
+foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
+  get_filename_component(scenario_name "${scenario_file}" NAME_WE)
+  file(READ "${scenario_file}" scenario_text)
+  set(scenario_labels scenario)
+  if(scenario_text MATCHES "(^|\n)long: *true")
+    list(APPEND scenario_labels full)
+  endif()
+  set(scenario_timeout 900)
+  if(scenario_text MATCHES "(^|\n)timeout_s: *([0-9]+)")
+    set(scenario_timeout "${CMAKE_MATCH_2}")
+  endif()
+  add_test(NAME "scenario.${scenario_name}"
+    COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
+  set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}")
+endforeach()

@@ -1,0 +1,14 @@
+# The default tour's first 80 s at CI size (512 x 512): the greeting, the stop at E1, the transit
+# out of view and the group's return at E2. Casual clothes: appearance tells people apart easily.
+name: casual_first_stops
+seed: 17
+duration_s: 80
+group: {seed: 5, size: 6, same_cloth: false}
+camera: {width_px: 512, height_px: 512}
+renderer: {face_size_px: 256}
+tour: {greeting_s: 10, dwell_s: 22, dwell_jitter_s: 3, speed_mps: 0.6}
+tracker: {type: tgrmpt}
+pass:
+  - "HOTA >= 0.45"
+  - "IDF1 >= 0.5"
+  - "REAPPEAR_SAME_ID >= 0.5"

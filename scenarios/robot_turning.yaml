@@ -1,0 +1,13 @@
+# The robot turns in place slowly at the end of the greeting and of the first stop (15 deg/s), so
+# the group slides across the whole fisheye image, toward its border, before the transit.
+name: robot_turning
+seed: 26
+duration_s: 55
+group: {seed: 17, size: 6, same_cloth: false}
+camera: {width_px: 512, height_px: 512}
+renderer: {face_size_px: 256}
+tour: {greeting_s: 8, dwell_s: 20, dwell_jitter_s: 0, turn_rate_dps: 15}
+tracker: {type: tgrmpt}
+pass:
+  - "HOTA >= 0.4"
+  - "IDF1 >= 0.4"
