@@ -142,6 +142,22 @@ std::vector<tracker::TruthBox> TruthOf(const FrameRecord& record, double min_vis
   return truth;
 }
 
+// MOTChallenge detection rows (id -1, 1-based boxes) of one frame's boxes.
+void AppendDetectionRows(int frame, const std::vector<tracker::Tlwh>& boxes, const std::vector<double>& confidences,
+                         std::vector<dataset::MotRow>* rows) {
+  for (size_t k = 0; k < boxes.size(); ++k) {
+    dataset::MotRow row;
+    row.frame_index = frame;
+    row.id = -1;
+    row.x = boxes[k].left + 1.0;
+    row.y = boxes[k].top + 1.0;
+    row.width = boxes[k].width;
+    row.height = boxes[k].height;
+    row.confidence = confidences[k];
+    rows->push_back(row);
+  }
+}
+
 std::string TrackerName(const tracker::TrackingOptions& t) {
   switch (t.type) {
     case tracker::TrackerType::kTgrmpt: return "tgrmpt";
@@ -215,6 +231,10 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (!options.tracker_output.empty() && !fs::is_regular_file(options.tracker_output)) {
     throw InputError(options.tracker_output.string() + ": no such tracker output file");
   }
+  if (scenario.tracking.source == tracker::DetectionSource::kFiles ||
+      scenario.tracking.source == tracker::DetectionSource::kFeatures) {
+    throw InputError("run: detector.source must be sim or hog (a generated sequence has no detection files)");
+  }
   CheckReportTarget(options.report_dir);
   const bool external = !options.tracker_output.empty() || !options.tracker_command.empty();
   const double fps = scenario.world.frame_rate_hz;
@@ -270,28 +290,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       } else {
         const Clock::time_point write = Clock::now();
         const tracker::FrameDetections d = detector.Detect(truth);
-        for (size_t k = 0; k < d.wb.size(); ++k) {
-          dataset::MotRow row;
-          row.frame_index = record.frame;
-          row.id = -1;
-          row.x = d.wb[k].left + 1.0;
-          row.y = d.wb[k].top + 1.0;
-          row.width = d.wb[k].width;
-          row.height = d.wb[k].height;
-          row.confidence = d.wb_confidence[k];
-          det_wb.push_back(row);
-        }
-        for (size_t k = 0; k < d.hs.size(); ++k) {
-          dataset::MotRow row;
-          row.frame_index = record.frame;
-          row.id = -1;
-          row.x = d.hs[k].left + 1.0;
-          row.y = d.hs[k].top + 1.0;
-          row.width = d.hs[k].width;
-          row.height = d.hs[k].height;
-          row.confidence = d.hs_confidence[k];
-          det_hs.push_back(row);
-        }
+        AppendDetectionRows(record.frame, d.wb, d.wb_confidence, &det_wb);
+        AppendDetectionRows(record.frame, d.hs, d.hs_confidence, &det_hs);
         char name[32];
         std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
         worker.Push([path = input_dir / "img1" / name, bgr]() {

@@ -22,3 +22,7 @@ tour:
   dwell_s: 22        # paper: about 22 s at each exhibit
   dwell_jitter_s: 3
   speed_mps: 0.6     # a guided group's slow walk
+long: true          # the whole tour: ctest label `full`, left out of the default test run
+timeout_s: 1800
+tracker:
+  type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance

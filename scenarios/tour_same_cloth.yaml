@@ -21,3 +21,7 @@ tour:
   dwell_s: 22
   dwell_jitter_s: 3
   speed_mps: 0.6
+long: true          # the whole tour: ctest label `full`, left out of the default test run
+timeout_s: 1800
+tracker:
+  type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance
