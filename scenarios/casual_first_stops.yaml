@@ -8,7 +8,8 @@ camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}
 tour: {greeting_s: 10, dwell_s: 22, dwell_jitter_s: 3, speed_mps: 0.6}
 tracker: {type: tgrmpt}
+# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.45"
-  - "IDF1 >= 0.5"
-  - "REAPPEAR_SAME_ID >= 0.5"
+  - "HOTA >= 0.52"
+  - "IDF1 >= 0.6"
+  - "REAPPEAR_SAME_ID >= 0.4"

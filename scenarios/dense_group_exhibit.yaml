@@ -9,6 +9,7 @@ renderer: {face_size_px: 256}
 tour: {greeting_s: 6, dwell_s: 30, dwell_jitter_s: 0}
 crowd: {wander_min_m: 0.9, wander_max_m: 1.6, pause_min_s: 4.0, pause_max_s: 10.0, stray_share: 0.0, group_attraction: 4.0}
 tracker: {type: tgrmpt}
+# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.4"
-  - "IDF1 >= 0.4"
+  - "HOTA >= 0.5"
+  - "IDF1 >= 0.58"

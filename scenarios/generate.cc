@@ -206,9 +206,21 @@ bool SequenceGenerator::Next() {
 }
 
 cv::Scalar IdColour(int id) {
-  static const cv::Scalar colours[] = {{80, 80, 255},  {80, 200, 80},  {255, 140, 60}, {60, 200, 255},
-                                       {220, 90, 220}, {255, 230, 90}, {150, 150, 255}, {90, 255, 200}};
-  return colours[static_cast<size_t>(std::abs(id)) % std::size(colours)];
+  // hues a golden angle apart: consecutive ids differ strongly, and 20 ids stay apart
+  const double hue = std::fmod(std::abs(static_cast<double>(id)) * 137.50776, 360.0) / 60.0;
+  const double f = hue - std::floor(hue);
+  const double v = 255.0;
+  const double p = v * 0.25;
+  const double q = v * (1.0 - 0.75 * f);
+  const double t = v * (1.0 - 0.75 * (1.0 - f));
+  switch (static_cast<int>(hue) % 6) {
+    case 0: return {p, t, v};  // BGR
+    case 1: return {p, v, q};
+    case 2: return {t, v, p};
+    case 3: return {v, q, p};
+    case 4: return {v, p, t};
+    default: return {q, p, v};
+  }
 }
 
 void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility) {

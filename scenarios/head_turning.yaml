@@ -8,6 +8,7 @@ camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}
 tour: {greeting_s: 12, dwell_s: 25, head_random_share: 1.0, head_hold_min_s: 1.0, head_hold_max_s: 2.5, head_rate_dps: 90}
 tracker: {type: tgrmpt}
+# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.4"
-  - "IDF1 >= 0.4"
+  - "HOTA >= 0.64"
+  - "IDF1 >= 0.8"

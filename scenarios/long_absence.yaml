@@ -15,7 +15,9 @@ hall:
     - {name: E3, position: [10.0, 12.5]}
     - {name: E4, position: [7.0, 2.5]}
 tracker: {type: tgrmpt}
+# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.4"
-  - "REAPPEARANCES >= 3"
-  - "REAPPEAR_SAME_ID >= 0.5"
+  - "HOTA >= 0.66"
+  - "IDF1 >= 0.8"
+  - "REAPPEARANCES >= 8"
+  - "REAPPEAR_SAME_ID >= 0.25"

@@ -9,6 +9,8 @@ renderer: {face_size_px: 256}
 tour: {greeting_s: 45}
 crowd: {greet_distance_m: 2.5, wander_min_m: 1.5, wander_max_m: 4.0, pause_min_s: 0.5, pause_max_s: 1.5, stray_share: 0.0}
 tracker: {type: tgrmpt}
+# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.3"
-  - "IDF1 >= 0.3"
+  - "HOTA >= 0.74"
+  - "IDF1 >= 0.87"
+  - "IDSW <= 35"

@@ -8,6 +8,7 @@ camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}
 tour: {greeting_s: 10, dwell_s: 22, dwell_jitter_s: 3, speed_mps: 0.6}
 tracker: {type: tgrmpt}
+# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.3"
-  - "IDF1 >= 0.3"
+  - "HOTA >= 0.37"
+  - "IDF1 >= 0.47"

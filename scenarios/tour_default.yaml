@@ -26,3 +26,10 @@ long: true          # the whole tour: ctest label `full`, left out of the defaul
 timeout_s: 1800
 tracker:
   type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance
+# thresholds: TGRMPT's measured figures less a margin (HOTA 0.555, TGR_HOTA 0.601, IDF1 0.664,
+# 16 of 52 re-appearances with the old id; docs/scenarios.md)
+pass:
+  - "HOTA >= 0.5"
+  - "TGR_HOTA >= 0.54"
+  - "IDF1 >= 0.6"
+  - "REAPPEAR_SAME_ID >= 0.25"

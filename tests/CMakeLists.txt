@@ -130,6 +130,7 @@ file(GLOB TGRSIM_SCENARIO_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenari
 foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
   get_filename_component(scenario_name "${scenario_file}" NAME_WE)
   file(READ "${scenario_file}" scenario_text)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${scenario_file}")  # labels follow edits
   set(scenario_labels scenario)
   if(scenario_text MATCHES "(^|\n)long: *true")
     list(APPEND scenario_labels full)
