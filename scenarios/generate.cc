@@ -1,17 +1,13 @@
 #include "scenarios/generate.h"
 
 #include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "common/input_error.h"
+#include "common/ordered_worker.h"
 #include "common/staged_folder.h"
 #include "dataset/seqinfo.h"
 
@@ -32,7 +28,7 @@ const Scenario& Validated(const Scenario& scenario) {
 }
 
 // Encodes and writes frames (and videos) on a thread of its own, in order, so that JPEG encoding
-// overlaps the next frame's simulation and rendering. At most kCapacity frames wait.
+// overlaps the next frame's simulation and rendering.
 class FrameWriter {
  public:
   struct Job {
@@ -42,64 +38,21 @@ class FrameWriter {
   };
 
   FrameWriter(const fs::path& folder, const Scenario& scenario, const WriteOptions& options)
-      : folder_(folder), scenario_(scenario), options_(options), thread_([this] { Run(); }) {}
-
-  ~FrameWriter() {
-    {
-      std::lock_guard lock(mutex_);
-      done_ = true;
-    }
-    changed_.notify_all();
-    if (thread_.joinable()) thread_.join();
-  }
+      : folder_(folder), scenario_(scenario), options_(options) {}
 
   // Queues a frame; waits while the queue is full. Rethrows a writer error.
   void Push(Job job) {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return jobs_.size() < kCapacity || error_; });
-    if (error_) std::rethrow_exception(error_);
-    jobs_.push_back(std::move(job));
-    changed_.notify_all();
+    worker_.Push([this, job = std::move(job)] { Write(job); });
   }
 
   // Waits for every queued frame, closes the videos; rethrows a writer error.
   void Finish() {
-    {
-      std::lock_guard lock(mutex_);
-      done_ = true;
-    }
-    changed_.notify_all();
-    thread_.join();
-    if (error_) std::rethrow_exception(error_);
+    worker_.Finish();
+    video_.release();
+    overlay_.release();
   }
 
  private:
-  static constexpr size_t kCapacity = 4;
-
-  void Run() {
-    try {
-      for (;;) {
-        Job job;
-        {
-          std::unique_lock lock(mutex_);
-          changed_.wait(lock, [&] { return !jobs_.empty() || done_; });
-          if (jobs_.empty()) break;
-          job = std::move(jobs_.front());
-          jobs_.pop_front();
-        }
-        changed_.notify_all();
-        Write(job);
-      }
-      video_.release();
-      overlay_.release();
-    } catch (...) {
-      std::lock_guard lock(mutex_);
-      error_ = std::current_exception();
-      jobs_.clear();
-      changed_.notify_all();
-    }
-  }
-
   void Write(const Job& job) {
     cv::Mat bgr;
     cv::cvtColor(job.rgb, bgr, cv::COLOR_RGB2BGR);
@@ -129,14 +82,9 @@ class FrameWriter {
   fs::path folder_;
   const Scenario& scenario_;
   WriteOptions options_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<Job> jobs_;
-  bool done_{false};
-  std::exception_ptr error_;
   cv::VideoWriter video_;
   cv::VideoWriter overlay_;
-  std::thread thread_;  // last: starts once everything it uses exists
+  OrderedWorker worker_;  // last: its thread stops before the writers it uses go
 };
 
 // Refuses a target that exists and is neither empty nor a tgrsim sequence, or that holds the

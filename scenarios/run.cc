@@ -4,12 +4,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <deque>
 #include <fstream>
-#include <mutex>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -17,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/input_error.h"
+#include "common/ordered_worker.h"
 #include "common/staged_folder.h"
 #include "dataset/seqinfo.h"
 #include "metrics/evaluator.h"
@@ -36,73 +33,6 @@ double SecondsSince(Clock::time_point start) { return std::chrono::duration<doub
 
 constexpr const char* kBenchmark = "TGRSIM";
 constexpr const char* kSplit = "test";
-
-// Runs tasks in order on a thread of its own (video encoding, JPEG writing) so they overlap the
-// next frame's simulation; at most kCapacity wait. Rethrows a task's error on Push or Finish.
-class OrderedWorker {
- public:
-  OrderedWorker() : thread_([this] { Run(); }) {}
-  ~OrderedWorker() {
-    {
-      std::lock_guard lock(mutex_);
-      done_ = true;
-    }
-    changed_.notify_all();
-    if (thread_.joinable()) thread_.join();
-  }
-  OrderedWorker(const OrderedWorker&) = delete;
-  OrderedWorker& operator=(const OrderedWorker&) = delete;
-
-  void Push(std::function<void()> task) {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return tasks_.size() < kCapacity || error_; });
-    if (error_) std::rethrow_exception(error_);
-    tasks_.push_back(std::move(task));
-    changed_.notify_all();
-  }
-
-  void Finish() {
-    {
-      std::lock_guard lock(mutex_);
-      done_ = true;
-    }
-    changed_.notify_all();
-    if (thread_.joinable()) thread_.join();
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  static constexpr size_t kCapacity = 4;
-  void Run() {
-    for (;;) {
-      std::function<void()> task;
-      {
-        std::unique_lock lock(mutex_);
-        changed_.wait(lock, [&] { return !tasks_.empty() || done_; });
-        if (tasks_.empty()) return;
-        task = std::move(tasks_.front());
-        tasks_.pop_front();
-      }
-      changed_.notify_all();
-      try {
-        task();
-      } catch (...) {
-        std::lock_guard lock(mutex_);
-        error_ = std::current_exception();
-        tasks_.clear();
-        done_ = true;
-        changed_.notify_all();
-        return;
-      }
-    }
-  }
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<std::function<void()>> tasks_;
-  bool done_{false};
-  std::exception_ptr error_;
-  std::thread thread_;  // last: starts once everything it uses exists
-};
 
 // An MPEG-4 writer opened on the first frame.
 class Mp4 {
@@ -266,8 +196,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   std::vector<dataset::MotRow> det_wb;
   std::vector<dataset::MotRow> det_hs;
   {
-    OrderedWorker worker;
     Mp4 overlay(dir / "overlay.mp4", fps);
+    OrderedWorker worker;  // after what its tasks use: it stops first
     double report_s = 0.0;
     while (generator.Next()) {
       const FrameRecord& record = generator.frame();
@@ -279,8 +209,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
         std::vector<dataset::MotRow> rows = tracker->Step(record.frame, truth, {}, bgr);
         if (options.video) {
           const Clock::time_point draw = Clock::now();
-          cv::Mat canvas = bgr.clone();
-          worker.Push([&overlay, canvas, record, rows, min_visibility]() mutable {
+          worker.Push([&overlay, canvas = bgr, record, rows, min_visibility]() mutable {  // bgr is this frame's own
             DrawRunOverlay(canvas, record, rows, min_visibility);
             overlay.Write(canvas);
           });
