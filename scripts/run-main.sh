@@ -5,7 +5,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh release
-status=0
-build/release/apps/tgrsim run scenarios/tour_default.yaml --out build/release/tour_default-report || status=$?
-echo "Report: build/release/tour_default-report/ (summary.txt, metrics.json, events.csv, id_timeline.png, overlay.mp4)"
-exit "${status}"
+exec build/release/apps/tgrsim run scenarios/tour_default.yaml --out build/release/tour_default-report
