@@ -75,17 +75,7 @@ std::vector<tracker::TruthBox> TruthOf(const FrameRecord& record, double min_vis
 // MOTChallenge detection rows (id -1, 1-based boxes) of one frame's boxes.
 void AppendDetectionRows(int frame, const std::vector<tracker::Tlwh>& boxes, const std::vector<double>& confidences,
                          std::vector<dataset::MotRow>* rows) {
-  for (size_t k = 0; k < boxes.size(); ++k) {
-    dataset::MotRow row;
-    row.frame_index = frame;
-    row.id = -1;
-    row.x = boxes[k].left + 1.0;
-    row.y = boxes[k].top + 1.0;
-    row.width = boxes[k].width;
-    row.height = boxes[k].height;
-    row.confidence = confidences[k];
-    rows->push_back(row);
-  }
+  for (size_t k = 0; k < boxes.size(); ++k) rows->push_back(tracker::ToMotRow(frame, boxes[k], confidences[k]));
 }
 
 std::string TrackerName(const tracker::TrackingOptions& t) {

@@ -20,7 +20,14 @@ double SecondsSince(Clock::time_point start) { return std::chrono::duration<doub
 // MOTChallenge boxes are 1-based; image pixels 0-based.
 Tlwh FromMot(const dataset::MotRow& row) { return {row.x - 1.0, row.y - 1.0, row.width, row.height}; }
 
-dataset::MotRow DetectionRow(int frame, const Tlwh& box, double confidence) {
+
+Eigen::VectorXf ToEigen(const std::vector<float>& values) {
+  return Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+}  // namespace
+
+dataset::MotRow ToMotRow(int frame, const Tlwh& box, double confidence) {
   dataset::MotRow row;
   row.frame_index = frame;
   row.id = -1;
@@ -31,12 +38,6 @@ dataset::MotRow DetectionRow(int frame, const Tlwh& box, double confidence) {
   row.confidence = confidence;
   return row;
 }
-
-Eigen::VectorXf ToEigen(const std::vector<float>& values) {
-  return Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
-}  // namespace
 
 void TrackingOptions::ValidateOrThrow() const {
   detector.ValidateOrThrow();
@@ -122,12 +123,12 @@ std::vector<dataset::MotRow> SequenceTracker::Step(int frame, const std::vector<
   report_.embed_s += SecondsSince(start);
   if (!options_.export_detections.empty() || !options_.export_features.empty()) {
     for (size_t k = 0; k < detections.wb.size(); ++k) {
-      dataset::FeatureDetection d{DetectionRow(frame, detections.wb[k], detections.wb_confidence[k]), {}};
+      dataset::FeatureDetection d{ToMotRow(frame, detections.wb[k], detections.wb_confidence[k]), {}};
       if (k < detections.wb_feature.size()) d.feature.assign(detections.wb_feature[k].data(), detections.wb_feature[k].data() + detections.wb_feature[k].size());
       parts_->used_wb.push_back(std::move(d));
     }
     for (size_t k = 0; k < detections.hs.size(); ++k) {
-      dataset::FeatureDetection d{DetectionRow(frame, detections.hs[k], detections.hs_confidence[k]), {}};
+      dataset::FeatureDetection d{ToMotRow(frame, detections.hs[k], detections.hs_confidence[k]), {}};
       if (k < detections.hs_feature.size()) d.feature.assign(detections.hs_feature[k].data(), detections.hs_feature[k].data() + detections.hs_feature[k].size());
       parts_->used_hs.push_back(std::move(d));
     }
@@ -141,7 +142,7 @@ std::vector<dataset::MotRow> SequenceTracker::Step(int frame, const std::vector<
       ++report_.degenerate_boxes;
       continue;
     }
-    dataset::MotRow row = DetectionRow(frame, t.box, 1.0);
+    dataset::MotRow row = ToMotRow(frame, t.box, 1.0);
     row.id = t.id;
     out.push_back(row);
   }

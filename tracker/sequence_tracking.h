@@ -97,6 +97,9 @@ class SequenceTracker {
   TrackingReport report_;
 };
 
+// A MOTChallenge row (1-based box, id -1 as detection files have it) of a 0-based image box.
+dataset::MotRow ToMotRow(int frame, const Tlwh& box, double confidence);
+
 // Tracks a MOTChallenge / TGRDB sequence folder (seqinfo.ini, img1/, gt/gt.txt and gt/gt_hs.txt, or
 // det/det_wb.txt and det/det_hs.txt, or deep_sort feature files). Returns the tracker's rows
 // (MOTChallenge, 1-based boxes; boxes the Kalman filter made degenerate are left out and counted);
