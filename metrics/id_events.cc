@@ -8,10 +8,32 @@
 #include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
+namespace {
+
+// Whether frame f of a person's row lies within `window` frames after an entry into the ground truth
+// or before an exit from it (see IdTimeline).
+bool NearEntryOrExit(const std::vector<int>& row, int f, int window) {
+  const int frames = static_cast<int>(row.size());
+  const auto out = [&](int k) { return row[static_cast<size_t>(k)] == -2; };
+  // the start of this run of frames in the ground truth
+  int start = f;
+  while (start > 0 && !out(start - 1)) --start;
+  if (start > 0 && f - start <= window) return true;
+  int end = f;
+  while (end + 1 < frames && !out(end + 1)) ++end;
+  return end + 1 < frames && end - f <= window;
+}
+
+}  // namespace
 
 double IdTimeline::ReappearSameIdShare() const {
   if (reappearances == 0) return std::numeric_limits<double>::quiet_NaN();
   return static_cast<double>(reappearances_recovered) / reappearances;
+}
+
+double IdTimeline::ReappearSettledSameIdShare() const {
+  if (reappearances == 0) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(reappearances_settled_recovered) / reappearances;
 }
 
 std::string IdEventName(IdEventKind kind) {
@@ -98,16 +120,29 @@ IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& 
           }
         }
         e.recovered = e.tracker_id == last_id;
+        for (int k = f; k < std::min(frames, f + config.settle_frames + 1); ++k) {
+          if (row[static_cast<size_t>(k)] >= 0) e.settled_tracker_id = row[static_cast<size_t>(k)];
+        }
+        e.settled_recovered = e.settled_tracker_id == last_id;
         ++out.reappearances;
         if (e.recovered) ++out.reappearances_recovered;
+        if (e.settled_recovered) ++out.reappearances_settled_recovered;
         out.events.push_back(e);
       }
       seen = true;
       absent_run = 0;
       if (state >= 0) {
         if (last_id >= 0 && state != last_id) {
-          out.events.push_back({IdEventKind::kIdSwitch, f + 1, gt_id, last_id, state, false, 0});
+          IdEvent e;
+          e.kind = IdEventKind::kIdSwitch;
+          e.frame = f + 1;
+          e.gt_id = gt_id;
+          e.previous_tracker_id = last_id;
+          e.tracker_id = state;
+          e.near_entry_exit = NearEntryOrExit(row, f, config.entry_exit_frames);
+          out.events.push_back(e);
           ++out.id_switches;
+          if (e.near_entry_exit) ++out.id_switches_near_entry_exit;
         }
         last_id = state;
       } else if (previous_state >= 0) {

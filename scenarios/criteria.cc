@@ -30,8 +30,11 @@ const std::map<std::string, std::string>& HarnessFigureNames() {
   static const std::map<std::string, std::string> names = {
       {"REAPPEARANCES", "re-appearances (a person back in view after >= events.min_absence_s) of people who had a tracker id"},
       {"REAPPEAR_SAME_ID", "share of re-appearances whose first tracker id within events.grace_s is the id from before"},
+      {"REAPPEAR_SAME_ID_1S", "share of re-appearances that hold the id from before events.settle_s after they began"},
       {"LOST_TRACKS", "times a person in view lost its tracker box"},
       {"EVENT_IDSW", "id switches on the id timeline (CLEAR's IDSW)"},
+      {"ENTRY_EXIT_IDSW", "id switches within events.entry_exit_s after a person entered the ground truth or before it left"},
+      {"SETTLED_IDSW", "the other id switches (EVENT_IDSW - ENTRY_EXIT_IDSW): identities lost while in view"},
   };
   return names;
 }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -38,6 +41,26 @@ std::string PhaseShort(const std::string& phase) {
   if (phase.rfind("transit_", 0) == 0) return "to " + phase.substr(8);
   if (phase == "greeting") return "greeting";
   return phase;
+}
+
+// Id switches close to an entry or exit (BGR orange): transients at the border of the view.
+const cv::Scalar kBorderSwitchColour(0, 140, 255);
+
+// A re-appearance's marker: green when the first id and the id held 1 s later are the old one,
+// yellow when only the later one is (a transient), orange when only the first one is, red otherwise.
+cv::Scalar ReappearanceColour(const metrics::IdEvent& e) {
+  if (e.recovered && e.settled_recovered) return {40, 160, 40};
+  if (e.settled_recovered) return {0, 200, 230};
+  if (e.recovered) return {0, 120, 250};
+  return {30, 30, 220};
+}
+
+metrics::IdEvent Reappearance(bool recovered, bool settled_recovered) {
+  metrics::IdEvent e;
+  e.kind = metrics::IdEventKind::kReappearance;
+  e.recovered = recovered;
+  e.settled_recovered = settled_recovered;
+  return e;
 }
 
 }  // namespace
@@ -86,7 +109,7 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   const int row_h = 26;
   const int gap = 6;
   const int axis_h = 34;
-  const int legend_h = 44;
+  const int legend_h = 64;
   const int top = title_h + phase_h + gap;
   const int height = top + people * row_h + axis_h + legend_h;
   cv::Mat image(height, left + plot_w + right, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -138,9 +161,9 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
     const int y0 = top + static_cast<int>(it - timeline.gt_ids.begin()) * row_h;
     const int x = x_of(e.frame - 1);
     if (e.kind == metrics::IdEventKind::kIdSwitch) {
-      cv::line(image, cv::Point(x, y0 + 1), cv::Point(x, y0 + row_h - 2), cv::Scalar(0, 0, 0), 2);
+      cv::line(image, cv::Point(x, y0 + 1), cv::Point(x, y0 + row_h - 2), e.near_entry_exit ? kBorderSwitchColour : cv::Scalar(0, 0, 0), 2);
     } else if (e.kind == metrics::IdEventKind::kReappearance) {
-      const cv::Scalar colour = e.recovered ? cv::Scalar(40, 160, 40) : cv::Scalar(30, 30, 220);
+      const cv::Scalar colour = ReappearanceColour(e);
       const std::vector<cv::Point> triangle = {{x - 6, y0 + 1}, {x + 6, y0 + 1}, {x, y0 + 11}};
       cv::fillConvexPoly(image, triangle, colour, cv::LINE_AA);
       cv::polylines(image, std::vector<std::vector<cv::Point>>{triangle}, true, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
@@ -170,14 +193,23 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   swatch(cv::Scalar(250, 250, 250), "not in view");
   swatch(cv::Scalar(170, 170, 170), "in view, no track");
   swatch(IdColour(1), "colour: tracker id");
-  cv::line(image, cv::Point(lx + 5, ly - 11), cv::Point(lx + 5, ly + 2), cv::Scalar(0, 0, 0), 2);
-  Text(image, "id switch", cv::Point(lx + 14, ly), 0.42, cv::Scalar(0, 0, 0));
-  lx += 100;
-  for (const bool recovered : {true, false}) {
-    const std::vector<cv::Point> triangle = {{lx, ly - 10}, {lx + 12, ly - 10}, {lx + 6, ly}};
-    cv::fillConvexPoly(image, triangle, recovered ? cv::Scalar(40, 160, 40) : cv::Scalar(30, 30, 220), cv::LINE_AA);
-    const std::string label = recovered ? "back with its old id" : "back with another id";
-    Text(image, label, cv::Point(lx + 16, ly), 0.42, cv::Scalar(0, 0, 0));
+  for (const bool border : {false, true}) {
+    cv::line(image, cv::Point(lx + 5, ly - 11), cv::Point(lx + 5, ly + 2), border ? kBorderSwitchColour : cv::Scalar(0, 0, 0), 2);
+    const std::string label = border ? "id switch within 1 s of entry / exit" : "id switch";
+    Text(image, label, cv::Point(lx + 14, ly), 0.42, cv::Scalar(0, 0, 0));
+    lx += 24 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
+  }
+  lx = left;
+  const int ly2 = ly + 20;
+  const std::pair<metrics::IdEvent, std::string> kinds[] = {
+      {Reappearance(true, true), "back with its old id"},
+      {Reappearance(false, true), "old id only after a transient"},
+      {Reappearance(true, false), "old id lost again"},
+      {Reappearance(false, false), "another id"}};
+  for (const auto& [event, label] : kinds) {
+    const std::vector<cv::Point> triangle = {{lx, ly2 - 10}, {lx + 12, ly2 - 10}, {lx + 6, ly2}};
+    cv::fillConvexPoly(image, triangle, ReappearanceColour(event), cv::LINE_AA);
+    Text(image, label, cv::Point(lx + 16, ly2), 0.42, cv::Scalar(0, 0, 0));
     lx += 28 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
   }
   return image;

@@ -128,13 +128,17 @@ void RunTrackerCommand(const std::string& command, const fs::path& sequence, con
 nlohmann::json NumberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
 std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vector<FrameRecord>& frames) {
-  std::string out = "frame,time_s,phase,event,gt_id,previous_tracker_id,tracker_id,recovered,absent_frames\n";
+  std::string out =
+      "frame,time_s,phase,event,gt_id,previous_tracker_id,tracker_id,recovered,absent_frames,settled_tracker_id,"
+      "settled_recovered,near_entry_exit\n";
   for (const metrics::IdEvent& e : timeline.events) {
     const FrameRecord& f = frames[static_cast<size_t>(e.frame - 1)];
+    const bool reappearance = e.kind == metrics::IdEventKind::kReappearance;
     char line[256];
-    std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,%d,%d,%d,%d\n", e.frame, f.time_s, f.phase.c_str(),
+    std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d\n", e.frame, f.time_s, f.phase.c_str(),
                   metrics::IdEventName(e.kind).c_str(), e.gt_id, e.previous_tracker_id, e.tracker_id,
-                  e.kind == metrics::IdEventKind::kReappearance ? (e.recovered ? 1 : 0) : 0, e.absent_frames);
+                  reappearance && e.recovered ? 1 : 0, e.absent_frames, reappearance ? e.settled_tracker_id : -1,
+                  reappearance && e.settled_recovered ? 1 : 0, e.near_entry_exit ? 1 : 0);
     out += line;
   }
   return out;
@@ -293,6 +297,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   result.figures["REAPPEAR_SAME_ID"] = result.timeline.ReappearSameIdShare();
   result.figures["LOST_TRACKS"] = result.timeline.lost;
   result.figures["EVENT_IDSW"] = result.timeline.id_switches;
+  result.figures["REAPPEAR_SAME_ID_1S"] = result.timeline.ReappearSettledSameIdShare();
+  result.figures["ENTRY_EXIT_IDSW"] = result.timeline.id_switches_near_entry_exit;
+  result.figures["SETTLED_IDSW"] = result.timeline.id_switches - result.timeline.id_switches_near_entry_exit;
   result.verdicts = Judge(scenario.pass, result.figures);
   result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
   result.timings.score_s = SecondsSince(score);
@@ -354,12 +361,14 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
     const auto it = result.figures.find(name);
     return it == result.figures.end() ? std::nan("") : it->second;
   };
-  std::snprintf(line, sizeof(line), "  %-9s %-9s %-9s %-9s %-9s %-6s %-6s %-13s %-6s\n", "HOTA", "TGR_HOTA", "MOTA", "IDF1",
-                "AssA", "IDSW", "Frag", "re-id back", "lost");
+  std::snprintf(line, sizeof(line), "  %-9s %-9s %-9s %-9s %-9s %-6s %-6s %-13s %-13s %-9s %-6s\n", "HOTA", "TGR_HOTA", "MOTA",
+                "IDF1", "AssA", "IDSW", "Frag", "re-id back", "held at 1 s", "IDSW e/x", "lost");
   out += line;
-  std::snprintf(line, sizeof(line), "  %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-6.0f %-6.0f %3.0f of %-6.0f %-6.0f\n", figure("HOTA"),
-                figure("TGR_HOTA"), figure("MOTA"), figure("IDF1"), figure("AssA"), figure("IDSW"), figure("Frag"),
-                static_cast<double>(result.timeline.reappearances_recovered), figure("REAPPEARANCES"), figure("LOST_TRACKS"));
+  std::snprintf(line, sizeof(line), "  %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-6.0f %-6.0f %3.0f of %-6.0f %3.0f of %-6.0f %-9.0f %-6.0f\n",
+                figure("HOTA"), figure("TGR_HOTA"), figure("MOTA"), figure("IDF1"), figure("AssA"), figure("IDSW"), figure("Frag"),
+                static_cast<double>(result.timeline.reappearances_recovered), figure("REAPPEARANCES"),
+                static_cast<double>(result.timeline.reappearances_settled_recovered), figure("REAPPEARANCES"),
+                figure("ENTRY_EXIT_IDSW"), figure("LOST_TRACKS"));
   out += line;
   for (const Verdict& v : result.verdicts) {
     std::snprintf(line, sizeof(line), "  %s  %-28s measured %s\n", v.passed ? "PASS" : "FAIL", v.criterion.Text().c_str(),

@@ -177,6 +177,8 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("iou_threshold", s.events.iou_threshold);
     v.Value("min_absence_s", s.events.min_absence_s);
     v.Value("grace_s", s.events.grace_s);
+    v.Value("settle_s", s.events.settle_s);
+    v.Value("entry_exit_s", s.events.entry_exit_s);
   });
 }
 
@@ -199,6 +201,10 @@ void EventConfig::ValidateOrThrow() const {
     throw InputError("events.min_absence_s must lie in (0, 3600), got " + ShortestText(min_absence_s));
   }
   if (!(grace_s >= 0.0 && grace_s < 3600.0)) throw InputError("events.grace_s must lie in [0, 3600), got " + ShortestText(grace_s));
+  if (!(settle_s >= 0.0 && settle_s < 3600.0)) throw InputError("events.settle_s must lie in [0, 3600), got " + ShortestText(settle_s));
+  if (!(entry_exit_s >= 0.0 && entry_exit_s < 3600.0)) {
+    throw InputError("events.entry_exit_s must lie in [0, 3600), got " + ShortestText(entry_exit_s));
+  }
 }
 
 metrics::IdEventConfig EventConfig::InFrames(double frame_rate_hz) const {
@@ -206,6 +212,8 @@ metrics::IdEventConfig EventConfig::InFrames(double frame_rate_hz) const {
   c.iou_threshold = iou_threshold;
   c.min_absence_frames = std::max(1, static_cast<int>(std::lround(min_absence_s * frame_rate_hz)));
   c.grace_frames = static_cast<int>(std::lround(grace_s * frame_rate_hz));
+  c.settle_frames = static_cast<int>(std::lround(settle_s * frame_rate_hz));
+  c.entry_exit_frames = static_cast<int>(std::lround(entry_exit_s * frame_rate_hz));
   return c;
 }
 
