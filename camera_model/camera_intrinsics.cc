@@ -131,6 +131,40 @@ void CameraIntrinsics::ValidateOrThrow() const {
   }
 }
 
+CameraIntrinsics WidestFieldOfView(const CameraIntrinsics& intrinsics) {
+  intrinsics.ValidateOrThrow();
+  CameraIntrinsics wide = intrinsics;
+  switch (intrinsics.model) {
+    case ModelType::kPinhole:
+      wide.fov_deg = 178.0;
+      break;
+    case ModelType::kEquidistant:
+      wide.fov_deg = 350.0;
+      break;
+    case ModelType::kKannalaBrandt: {
+      // the first theta (up to 175 degrees) where r'(theta) stops being positive, less a margin
+      constexpr double kLimitDeg = 175.0;
+      const auto& k = intrinsics.kb;
+      double last_good_deg = 0.0;
+      for (int i = 0; i <= kMonotonicSamples; ++i) {
+        const double theta_deg = kLimitDeg * i / kMonotonicSamples;
+        const double t2 = std::pow(theta_deg * kDegToRad, 2);
+        const double derivative = 1.0 + t2 * (3.0 * k[0] + t2 * (5.0 * k[1] + t2 * (7.0 * k[2] + t2 * 9.0 * k[3])));
+        if (!(derivative > 0.0)) break;
+        last_good_deg = theta_deg;
+      }
+      wide.fov_deg = 2.0 * (last_good_deg - kLimitDeg / kMonotonicSamples);
+      break;
+    }
+    case ModelType::kDoubleSphere:
+      wide.fov_deg = 2.0 * DoubleSphereMaxTheta(intrinsics.xi, intrinsics.alpha) / kDegToRad - 2.0;
+      break;
+  }
+  wide.fov_deg = std::max(wide.fov_deg, intrinsics.fov_deg);
+  wide.ValidateOrThrow();
+  return wide;
+}
+
 CameraIntrinsics DefaultFisheye(int width_px, int height_px, double fov_deg) {
   CameraIntrinsics intrinsics;
   intrinsics.model = ModelType::kEquidistant;

@@ -48,6 +48,13 @@ struct CameraIntrinsics {
 // inscribed (f = min(width, height) / 2 / (pi / 2)), principal point at the image centre.
 CameraIntrinsics DefaultFisheye(int width_px = 1024, int height_px = 1024, double fov_deg = 180.0);
 
+// Returns the same camera with its field of view opened as wide as its model stays one-to-one
+// (pinhole 178 degrees, equidistant 350, Kannala-Brandt up to where r(theta) stops growing, at most
+// 350, double sphere 1 degree inside its valid cone), never narrower than the camera's own. This is
+// the "extended image plane" on which the ground truth measures the part of a person that the
+// field of view or the image cuts off (sim/ground_truth.h): the model's own projection, continued.
+CameraIntrinsics WidestFieldOfView(const CameraIntrinsics& intrinsics);
+
 // Reads intrinsics from YAML (keys as FormatCameraYaml writes them); throws InputError naming the
 // file, line and value for a missing, unknown or repeated key, a wrong type, an unknown model, more
 // than one document, or invalid intrinsics.

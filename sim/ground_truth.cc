@@ -165,6 +165,10 @@ std::vector<std::pair<int, int>> NeighbourEdges(const std::vector<Eigen::Vector3
 
 Eigen::Vector3d Vec3(const mjtNum* v) { return {v[0], v[1], v[2]}; }
 
+// The truncated part of a silhouette is sampled on at most about this many grid points per person
+// (a coarser lattice, each point weighted by the cells it stands for, when the part is larger).
+constexpr double kMaxTruncationRays = 16384.0;
+
 Eigen::Matrix3d Mat3(const mjtNum* m) {
   Eigen::Matrix3d r;
   r << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
@@ -196,7 +200,10 @@ bool PixelBox::Contains(const Eigen::Vector2d& point_px) const {
 
 GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_model::CameraModel& camera,
                                            const GroundTruthConfig& config)
-    : model_(model), camera_(camera), config_(config) {
+    : model_(model),
+      camera_(camera),
+      extended_camera_(camera_model::WidestFieldOfView(camera.intrinsics())),
+      config_(config) {
   config_.ValidateOrThrow();
   person_of_geom_.assign(static_cast<size_t>(model.ngeom), -1);
   hs_of_geom_.assign(static_cast<size_t>(model.ngeom), 0);
@@ -244,6 +251,27 @@ GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_mo
   }
 }
 
+GroundTruthExtractor::RayHit GroundTruthExtractor::CastRay(const mjData& data, const PersonGeoms& person,
+                                                          const Eigen::Vector3d& p_WC,
+                                                          const Eigen::Vector3d& ray_W) const {
+  RayHit hit{std::numeric_limits<double>::infinity(), false};
+  for (const BodyGeom& geom : person.geoms) {
+    // bounding sphere first: most rays miss most geoms
+    const Eigen::Vector3d to_geom = Vec3(data.geom_xpos + 3 * geom.geom) - p_WC;
+    const double along = to_geom.dot(ray_W);
+    const double radius = model_.geom_rbound[geom.geom];
+    if (along < -radius || to_geom.squaredNorm() - along * along > radius * radius) continue;
+    const mjtNum distance = mju_rayGeom(data.geom_xpos + 3 * geom.geom, data.geom_xmat + 9 * geom.geom,
+                                        model_.geom_size + 3 * geom.geom, p_WC.data(), ray_W.data(),
+                                        model_.geom_type[geom.geom]);
+    if (distance >= 0.0 && distance < hit.distance_m) {
+      hit.distance_m = distance;
+      hit.head_shoulder = geom.head_shoulder;
+    }
+  }
+  return hit;
+}
+
 std::vector<int> GroundTruthExtractor::PersonIds() const {
   std::vector<int> ids;
   for (const PersonGeoms& person : people_) ids.push_back(person.id);
@@ -267,6 +295,8 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
 
   std::vector<PersonTruth> truths(n);
   std::vector<BoxAccumulator> wb_amodal(n), hs_amodal(n), wb_tight(n), hs_tight(n);
+  std::vector<BoxAccumulator> extended(n);  // the body's samples in the extended image plane
+  std::vector<char> cut_off(n, 0);          // some sample lies outside the image or the field of view
   std::vector<double> far_m(n, 0.0);
 
   // amodal boxes: every surface sample through the camera model
@@ -285,22 +315,30 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
       const Eigen::Matrix3d R_CG = X_CW.linear() * Mat3(data.geom_xmat + 9 * geom.geom);
       const Eigen::Vector3d p_CG = X_CW * p_WG;
       far_m[k] = std::max(far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
+      // returns whether the projection lies inside the image
       auto add = [&](const camera_model::Projection& projection) {
         // pixel centre i is at u = i: edge coordinates are u + 0.5
         const double x = projection.uv_px.x() + 0.5;
         const double y = projection.uv_px.y() + 0.5;
-        if (x < 0.0 || y < 0.0 || x > width || y > height) return;
+        if (x < 0.0 || y < 0.0 || x > width || y > height) return false;
         wb_amodal[k].AddPoint(x, y);
         if (geom.head_shoulder) hs_amodal[k].AddPoint(x, y);
+        return true;
       };
       valid.assign(geom.samples_G.size(), 0);
       size_t valid_count = 0;
       for (size_t i = 0; i < geom.samples_G.size(); ++i) {
-        const camera_model::Projection projection = camera_.Project(p_CG + R_CG * geom.samples_G[i]);
-        if (!projection.valid) continue;
+        const Eigen::Vector3d p_CQ = p_CG + R_CG * geom.samples_G[i];
+        const camera_model::Projection projection = camera_.Project(p_CQ);
+        const camera_model::Projection wide = projection.valid ? projection : extended_camera_.Project(p_CQ);
+        if (wide.valid) extended[k].AddPoint(wide.uv_px.x() + 0.5, wide.uv_px.y() + 0.5);
+        if (!projection.valid) {
+          cut_off[k] = 1;
+          continue;
+        }
         valid[i] = 1;
         ++valid_count;
-        add(projection);
+        if (!add(projection)) cut_off[k] = 1;
       }
       if (valid_count == 0 || valid_count == geom.samples_G.size()) continue;
       // the geom crosses the border of the field of view: add the border points between
@@ -384,28 +422,46 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
         if (!(range[i] > 0.0f) || range[i] >= far_m[k]) continue;  // what is seen lies beyond the body
         const Eigen::Vector3f& ray_C = grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)];
         if (ray_C.isZero()) continue;
-        const Eigen::Vector3d ray_W = R_WC * ray_C.cast<double>().normalized();
-        double nearest = std::numeric_limits<double>::infinity();
-        bool nearest_hs = false;
-        for (const BodyGeom& geom : person.geoms) {
-          const mjtNum distance = mju_rayGeom(data.geom_xpos + 3 * geom.geom, data.geom_xmat + 9 * geom.geom,
-                                              model_.geom_size + 3 * geom.geom, p_WC.data(), ray_W.data(),
-                                              model_.geom_type[geom.geom]);
-          if (distance >= 0.0 && distance < nearest) {
-            nearest = distance;
-            nearest_hs = geom.head_shoulder;
-          }
-        }
-        if (std::isfinite(nearest) && nearest > range[i]) {
+        const RayHit hit = CastRay(data, person, p_WC, R_WC * ray_C.cast<double>().normalized());
+        if (std::isfinite(hit.distance_m) && hit.distance_m > range[i]) {
           ++wb_occluded;
-          if (nearest_hs) ++hs_occluded;
+          if (hit.head_shoulder) ++hs_occluded;
         }
       }
     }
-    const int wb_total = wb_grid_visible[k] + wb_occluded;
-    const int hs_total = hs_grid_visible[k] + hs_occluded;
-    truth.visibility = wb_total > 0 ? static_cast<double>(wb_grid_visible[k]) / wb_total : 0.0;
-    truth.hs_visibility = hs_total > 0 ? static_cast<double>(hs_grid_visible[k]) / hs_total : 0.0;
+
+    // truncated grid pixels: the same lattice continued over the extended image plane, where a
+    // pixel outside the image or the field of view shows the body (a ray in the extended model)
+    double wb_truncated = 0.0;
+    double hs_truncated = 0.0;
+    if (cut_off[k] && !extended[k].Empty()) {
+      const BoxAccumulator& box = extended[k];
+      const int e_c0 = static_cast<int>(std::floor((box.left - s / 2) / s));
+      const int e_c1 = static_cast<int>(std::ceil((box.right - s / 2) / s));
+      const int e_r0 = static_cast<int>(std::floor((box.top - s / 2) / s));
+      const int e_r1 = static_cast<int>(std::ceil((box.bottom - s / 2) / s));
+      const double points = (e_c1 - e_c0 + 1.0) * (e_r1 - e_r0 + 1.0);
+      const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(points / kMaxTruncationRays))));
+      const double weight = static_cast<double>(step) * step;
+      for (int r = e_r0; r <= e_r1; r += step) {
+        for (int c = e_c0; c <= e_c1; c += step) {
+          if (c >= 0 && c < grid_cols_ && r >= 0 && r < grid_rows_ &&
+              !grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)].isZero()) {
+            continue;  // inside the image and the field of view: visible or occluded, counted above
+          }
+          const auto ray_C = extended_camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
+          if (!ray_C) continue;
+          const RayHit hit = CastRay(data, person, p_WC, R_WC * *ray_C);
+          if (!std::isfinite(hit.distance_m)) continue;
+          wb_truncated += weight;
+          if (hit.head_shoulder) hs_truncated += weight;
+        }
+      }
+    }
+    const double wb_total = wb_grid_visible[k] + wb_occluded + wb_truncated;
+    const double hs_total = hs_grid_visible[k] + hs_occluded + hs_truncated;
+    truth.visibility = wb_total > 0.0 ? wb_grid_visible[k] / wb_total : 0.0;
+    truth.hs_visibility = hs_total > 0.0 ? hs_grid_visible[k] / hs_total : 0.0;
   }
   return truths;
 }

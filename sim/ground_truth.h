@@ -53,7 +53,7 @@ struct PersonTruth {
   PixelBox hs_amodal;
   int wb_pixels{0};      // visible whole-body pixels (all of them)
   int hs_pixels{0};
-  double visibility{0.0};     // visible share of the body's pixels (see GroundTruthExtractor)
+  double visibility{0.0};     // visible share of the body's projected silhouette (see GroundTruthExtractor)
   double hs_visibility{0.0};  // the same for the head-shoulder region
   Eigen::Vector3d p_W{0.0, 0.0, 0.0};       // root on the floor, world frame (m)
   Eigen::Vector3d p_C{0.0, 0.0, 0.0};       // the same point in the camera's optical frame
@@ -66,11 +66,15 @@ struct PersonTruth {
 // - amodal boxes from surface samples of every geom of the body (spheres, capsules, ellipsoids,
 //   boxes, cylinders) projected through the camera model; samples outside the field of view are
 //   dropped, the box is clipped to the image and includes the tight box;
-// - visibility = visible / (visible + occluded) pixels on a grid of visibility_stride_px, where a
-//   grid pixel inside the amodal box is occluded when the instance image shows something else
-//   nearer than the body's far bound and a ray through the pixel hits one of the body's geoms
-//   (mju_rayGeom). Self-occlusion is not occlusion. Accuracy is measured in the tests against
-//   renders with the occluder removed.
+// - visibility = visible / (visible + occluded + truncated) pixels of the body's projected
+//   silhouette, counted on a grid of visibility_stride_px: a grid pixel inside the amodal box is
+//   occluded when the instance image shows something else nearer than the body's far bound and a
+//   ray through the pixel hits one of the body's geoms (mju_rayGeom); it is truncated when it lies
+//   outside the image or outside the field of view and the ray through it, in the camera model
+//   continued beyond its field of view (camera_model::WidestFieldOfView), hits the body. So a
+//   person half outside the image reads about 0.5, a sliver at the border close to 0.
+//   Self-occlusion is not occlusion. Accuracy is measured in the tests against renders with the
+//   occluder removed and against a person walking out of the field of view.
 class GroundTruthExtractor {
  public:
   GroundTruthExtractor(const mjModel& model, const camera_model::CameraModel& camera, const GroundTruthConfig& config);
@@ -97,8 +101,18 @@ class GroundTruthExtractor {
     std::vector<BodyGeom> geoms;
   };
 
+  // The nearest hit of a ray (world frame, from the camera centre) on the person's geoms, or an
+  // infinite distance; `head_shoulder` tells whether the nearest geom is a head-shoulder part.
+  struct RayHit {
+    double distance_m{0.0};
+    bool head_shoulder{false};
+  };
+  RayHit CastRay(const mjData& data, const PersonGeoms& person, const Eigen::Vector3d& p_WC,
+                 const Eigen::Vector3d& ray_W) const;
+
   const mjModel& model_;
   const camera_model::CameraModel& camera_;
+  camera_model::CameraModel extended_camera_;  // the same model, continued beyond the field of view
   GroundTruthConfig config_;
   std::vector<PersonGeoms> people_;
   std::vector<int> person_of_geom_;     // index into people_, -1 for geoms of no person

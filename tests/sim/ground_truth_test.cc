@@ -1,6 +1,11 @@
 #include "sim/ground_truth.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -188,6 +193,167 @@ TEST_F(PillarWalkTest, PersonWalkingBehindAPillar) {
     SCOPED_TRACE("HeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody");
     CheckHeadShoulderBoxHoldsTheHeadAtTheTopOfTheBody(*samples_);
   }
+}
+
+// A person walking on a circle of 3 m around the camera, from 50 to 110 degrees off its optical
+// axis and facing it, out of the 180-degree field of view (512 px equidistant fisheye). The body is
+// symmetric about the border plane when its centre line stands at 90 degrees, so half of it is
+// inside the field of view there.
+struct BorderSample {
+  double angle_deg{0.0};
+  PersonTruth truth;
+  double reference_visibility{-1.0};  // brute force, when computed
+  PixelBox reference_box;             // brute force: the pixels inside the field of view whose ray meets the body
+};
+
+void PlacePersonAtAngle(PillarWorld& world, double angle_deg) {
+  const double a = angle_deg * std::numbers::pi / 180.0;
+  const double radius_m = 3.0;
+  world.data->mocap_pos[3 * world.mocap + 0] = radius_m * std::cos(a);
+  world.data->mocap_pos[3 * world.mocap + 1] = radius_m * std::sin(a);
+  const double yaw = a + std::numbers::pi;  // the person's +x (its front) towards the camera
+  world.data->mocap_quat[4 * world.mocap + 0] = std::cos(0.5 * yaw);
+  world.data->mocap_quat[4 * world.mocap + 1] = 0.0;
+  world.data->mocap_quat[4 * world.mocap + 2] = 0.0;
+  world.data->mocap_quat[4 * world.mocap + 3] = std::sin(0.5 * yaw);
+  mj_forward(world.model.get(), world.data.get());
+}
+
+// Independent of the extractor: every pixel of the equidistant image plane continued to 120 degrees
+// (theta = r / f, written out here), a ray through it against every geom of the person. Pixels inside
+// the image and the field of view are the silhouette's in-view part; the others its cut-off part.
+// Returns visible pixels / (visible + cut-off) with the rendered visible pixel count, and the box of the
+// in-view part.
+std::pair<double, PixelBox> BruteForceVisibility(const PillarWorld& world, const camera_model::CameraIntrinsics& in,
+                                                 int visible_pixels) {
+  std::vector<int> geoms;
+  for (int g = 0; g < world.model->ngeom; ++g) {
+    const char* name = mj_id2name(world.model.get(), mjOBJ_GEOM, g);
+    if (name != nullptr && ParsePersonGeomName(name)) geoms.push_back(g);
+  }
+  const Eigen::Isometry3d X_WC = CameraPose();
+  const Eigen::Vector3d p_WC = X_WC.translation();
+  const double max_theta = 120.0 * std::numbers::pi / 180.0;
+  const int reach = static_cast<int>(std::ceil(in.fx_px * max_theta)) + 1;
+  long cut_off = 0;
+  double left = 1e9, top = 1e9, right = -1e9, bottom = -1e9;
+  for (int j = static_cast<int>(in.cy_px) - reach; j <= static_cast<int>(in.cy_px) + reach; ++j) {
+    for (int i = static_cast<int>(in.cx_px) - reach; i <= static_cast<int>(in.cx_px) + reach; ++i) {
+      const double mx = (i - in.cx_px) / in.fx_px;
+      const double my = (j - in.cy_px) / in.fy_px;
+      const double r = std::hypot(mx, my);
+      const double theta = r;
+      if (theta > max_theta) continue;
+      const double scale = r > 0.0 ? std::sin(theta) / r : 0.0;
+      const Eigen::Vector3d ray_W = X_WC.linear() * Eigen::Vector3d(scale * mx, scale * my, std::cos(theta));
+      bool hit = false;
+      for (const int g : geoms) {
+        if (mju_rayGeom(world.data->geom_xpos + 3 * g, world.data->geom_xmat + 9 * g, world.model->geom_size + 3 * g,
+                        p_WC.data(), ray_W.data(), world.model->geom_type[g]) >= 0.0) {
+          hit = true;
+          break;
+        }
+      }
+      if (!hit) continue;
+      const bool in_view = theta <= 0.5 * std::numbers::pi && i >= 0 && j >= 0 && i < in.width_px && j < in.height_px;
+      if (in_view) {
+        left = std::min(left, static_cast<double>(i));
+        right = std::max(right, i + 1.0);
+        top = std::min(top, static_cast<double>(j));
+        bottom = std::max(bottom, j + 1.0);
+      } else {
+        ++cut_off;
+      }
+    }
+  }
+  const double visibility = static_cast<double>(visible_pixels) / (visible_pixels + static_cast<double>(cut_off));
+  return {visibility, PixelBox{left, top, right, bottom}};
+}
+
+class FovBorderWalkTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    intrinsics_ = camera_model::DefaultFisheye(512, 512);
+    const camera_model::CameraModel camera(intrinsics_);
+    RendererConfig renderer_config;
+    renderer_config.face_size_px = 256;
+    PillarWorld world = MakePillarWorld(false);
+    FisheyeRenderer renderer(*world.model, intrinsics_, renderer_config);
+    GroundTruthConfig config;
+    config.visibility_stride_px = 1;  // the brute force counts every pixel
+    const GroundTruthExtractor extractor(*world.model, camera, config);
+    samples_ = new std::vector<BorderSample>();
+    for (double angle = 50.0; angle <= 110.0 + 1e-9; angle += 2.0) {
+      PlacePersonAtAngle(world, angle);
+      const FisheyeImages images = renderer.Render(*world.data, CameraPose(), {false, true, true});
+      BorderSample sample;
+      sample.angle_deg = angle;
+      sample.truth = extractor.Extract(*world.data, CameraPose(), images.geom_id, images.range_m).at(0);
+      if (std::abs(angle - 60.0) < 1e-9 || (angle >= 84.0 - 1e-9 && angle <= 96.0 + 1e-9)) {
+        const auto [visibility, box] = BruteForceVisibility(world, intrinsics_, sample.truth.wb_pixels);
+        sample.reference_visibility = visibility;
+        sample.reference_box = box;
+      }
+      samples_->push_back(sample);
+    }
+  }
+  static void TearDownTestSuite() {
+    delete samples_;
+    samples_ = nullptr;
+  }
+  static camera_model::CameraIntrinsics intrinsics_;
+  static std::vector<BorderSample>* samples_;
+};
+
+camera_model::CameraIntrinsics FovBorderWalkTest::intrinsics_;
+std::vector<BorderSample>* FovBorderWalkTest::samples_ = nullptr;
+
+TEST_F(FovBorderWalkTest, VisibilityFallsFromOneThroughAHalfToZeroAndTheFlagFlipsOnce) {
+  const std::vector<BorderSample>& samples = *samples_;
+  EXPECT_GT(samples.front().truth.visibility, 0.97);
+  EXPECT_FALSE(samples.back().truth.in_view);
+  constexpr double kMinVisibility = 0.1;  // output.min_visibility's default
+  int flips = 0;
+  bool left_view = false;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const BorderSample& s = samples[i];
+    SCOPED_TRACE("angle " + std::to_string(s.angle_deg));
+    if (std::abs(s.angle_deg - 90.0) < 1e-9) {
+      EXPECT_NEAR(s.truth.visibility, 0.5, 0.08);
+      EXPECT_NEAR(s.truth.hs_visibility, 0.5, 0.12);
+    }
+    if (!s.truth.in_view) left_view = true;
+    EXPECT_FALSE(left_view && s.truth.in_view) << "back in view";
+    if (i == 0) continue;
+    const BorderSample& previous = samples[i - 1];
+    EXPECT_LE(s.truth.visibility, previous.truth.visibility + 0.02);
+    flips += (s.truth.visibility >= kMinVisibility) != (previous.truth.visibility >= kMinVisibility) ? 1 : 0;
+  }
+  EXPECT_EQ(flips, 1);
+  // the last positions in view are slivers: in the image, but not considered
+  int slivers = 0;
+  for (const BorderSample& s : samples) slivers += s.truth.in_view && s.truth.visibility < kMinVisibility ? 1 : 0;
+  EXPECT_GE(slivers, 1);
+}
+
+TEST_F(FovBorderWalkTest, VisibilityAndBoxAgreeWithABruteForceRayCastOfTheSilhouette) {
+  int checked = 0;
+  for (const BorderSample& s : *samples_) {
+    if (s.reference_visibility < 0.0 || !s.truth.in_view) continue;
+    SCOPED_TRACE("angle " + std::to_string(s.angle_deg));
+    ++checked;
+    EXPECT_NEAR(s.truth.visibility, s.reference_visibility, 0.03);
+    // no considered row whose visible part is under the threshold of its projected silhouette
+    if (s.truth.visibility >= 0.1) {
+      EXPECT_GE(s.reference_visibility, 0.1 - 0.03);
+    }
+    // the amodal box is the silhouette clipped to the field of view: it ends at the image circle
+    EXPECT_NEAR(s.truth.wb_amodal.left_px, s.reference_box.left_px, 2.0);
+    EXPECT_NEAR(s.truth.wb_amodal.right_px, s.reference_box.right_px, 2.0);
+    EXPECT_NEAR(s.truth.wb_amodal.top_px, s.reference_box.top_px, 2.0);
+    EXPECT_NEAR(s.truth.wb_amodal.bottom_px, s.reference_box.bottom_px, 2.0);
+  }
+  EXPECT_GE(checked, 5);
 }
 
 TEST(GroundTruthConfigTest, NamesBadValues) {
