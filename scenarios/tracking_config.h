@@ -39,10 +39,13 @@ void VisitTracking(V& v, tracker::TrackingOptions& t) {
     v.Value("visibility_full", d.visibility_full);
     v.Value("height_zero_px", d.height_zero_px);
     v.Value("height_full_px", d.height_full_px);
+    v.Value("width_zero_px", d.width_zero_px);
+    v.Value("width_full_px", d.width_full_px);
     v.Value("jitter", d.jitter);
     v.Value("false_positives", d.false_positives);
     v.Value("hs_miss", d.hs_miss);
     v.Value("confidence_mean", d.confidence_mean);
+    v.Value("confidence_floor", d.confidence_floor);
     v.Value("confidence_std", d.confidence_std);
     v.Section("hog", [&] {
       tracker::HogDetectorConfig& h = t.hog;

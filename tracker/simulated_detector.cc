@@ -28,12 +28,15 @@ void SimulatedDetectorConfig::ValidateOrThrow() const {
                                                  {"detector.visibility_zero", visibility_zero},
                                                  {"detector.visibility_full", visibility_full},
                                                  {"detector.hs_miss", hs_miss},
-                                                 {"detector.confidence_mean", confidence_mean}};
+                                                 {"detector.confidence_mean", confidence_mean},
+                                                 {"detector.confidence_floor", confidence_floor}};
   for (const auto& [name, value] : unit) {
     if (!(value >= 0.0 && value <= 1.0)) throw InputError(std::string(name) + " must lie in [0, 1], got " + ShortestText(value));
   }
   const std::pair<const char*, double> non_negative[] = {{"detector.height_zero_px", height_zero_px},
                                                          {"detector.height_full_px", height_full_px},
+                                                         {"detector.width_zero_px", width_zero_px},
+                                                         {"detector.width_full_px", width_full_px},
                                                          {"detector.jitter", jitter},
                                                          {"detector.false_positives", false_positives},
                                                          {"detector.confidence_std", confidence_std}};
@@ -44,6 +47,7 @@ void SimulatedDetectorConfig::ValidateOrThrow() const {
   }
   if (visibility_full < visibility_zero) throw InputError("detector.visibility_full must be >= detector.visibility_zero");
   if (height_full_px < height_zero_px) throw InputError("detector.height_full_px must be >= detector.height_zero_px");
+  if (width_full_px < width_zero_px) throw InputError("detector.width_full_px must be >= detector.width_zero_px");
 }
 
 SimulatedDetectorConfig SimulatedDetectorConfig::Perfect() {
@@ -53,10 +57,13 @@ SimulatedDetectorConfig SimulatedDetectorConfig::Perfect() {
   c.visibility_full = 0.0;
   c.height_zero_px = 0.0;
   c.height_full_px = 0.0;
+  c.width_zero_px = 0.0;
+  c.width_full_px = 0.0;
   c.jitter = 0.0;
   c.false_positives = 0.0;
   c.hs_miss = 0.0;
   c.confidence_mean = 1.0;
+  c.confidence_floor = 1.0;
   c.confidence_std = 0.0;
   return c;
 }
@@ -66,10 +73,16 @@ SimulatedDetector::SimulatedDetector(const SimulatedDetectorConfig& config, int 
   config_.ValidateOrThrow();
 }
 
-double SimulatedDetector::Recall(double visibility, double height_px) const {
-  if (!(visibility > 0.0)) return 0.0;
-  return config_.recall * Ramp(visibility, config_.visibility_zero, config_.visibility_full) *
-         Ramp(height_px, config_.height_zero_px, config_.height_full_px);
+double SimulatedDetector::Quality(double visibility, double height_px, double width_px) const {
+  if (!(visibility > 0.0) || !(height_px > 0.0) || !(width_px > 0.0)) return 0.0;
+  return Ramp(visibility, config_.visibility_zero, config_.visibility_full) *
+         Ramp(height_px, config_.height_zero_px, config_.height_full_px) *
+         Ramp(width_px, config_.width_zero_px, config_.width_full_px);
+}
+
+double SimulatedDetector::Confidence(double quality, double noise) const {
+  const double floor = config_.confidence_floor;
+  return std::clamp(config_.confidence_mean * (floor + (1.0 - floor) * quality) + noise, 0.0, 1.0);
 }
 
 Tlwh SimulatedDetector::Jitter(const Tlwh& box) {
@@ -92,13 +105,15 @@ FrameDetections SimulatedDetector::Detect(const std::vector<TruthBox>& truth) {
     const double u_hs = unit(rng_);
     const double c_wb = confidence_noise(rng_);
     const double c_hs = confidence_noise(rng_);
-    if (u_wb >= Recall(t.visibility, t.wb.height)) continue;
-    const double confidence = std::clamp(config_.confidence_mean * (0.85 + 0.15 * t.visibility) + c_wb, 0.0, 1.0);
+    const double wb_quality = Quality(t.visibility, t.wb.height, t.wb.width);
+    if (u_wb >= config_.recall * wb_quality) continue;
     out.wb.push_back(Jitter(t.wb));
-    out.wb_confidence.push_back(config_.confidence_std == 0.0 && config_.confidence_mean == 1.0 ? 1.0 : confidence);
-    if (t.hs.width <= 0.0 || u_hs >= (1.0 - config_.hs_miss) * Recall(t.hs_visibility, 4.0 * t.hs.height)) continue;
+    out.wb_confidence.push_back(Confidence(wb_quality, c_wb));
+    // a head-shoulder box is about a quarter of the body's height and as wide as it
+    const double hs_quality = t.hs.width > 0.0 ? Quality(t.hs_visibility, 4.0 * t.hs.height, t.hs.width) : 0.0;
+    if (u_hs >= (1.0 - config_.hs_miss) * config_.recall * hs_quality) continue;
     out.hs.push_back(Jitter(t.hs));
-    out.hs_confidence.push_back(std::clamp(config_.confidence_mean + c_hs, 0.0, 1.0));
+    out.hs_confidence.push_back(Confidence(hs_quality, c_hs));
   }
   std::poisson_distribution<int> false_count(config_.false_positives);
   const int n = config_.false_positives > 0.0 ? false_count(rng_) : 0;

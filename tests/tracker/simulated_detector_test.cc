@@ -41,11 +41,69 @@ TEST(SimulatedDetectorTest, RecallFallsWithVisibilityAndIsSeeded) {
     for (int t = 0; t < 500; ++t) n += detector.Detect(Crowd(visibility)).wb.size();
     return static_cast<double>(n) / 3000.0;
   };
-  // linear ramp between visibility 0.15 and 0.6, recall 0.95
+  // linear ramp between visibility 0.15 and 0.65, recall 0.95
   EXPECT_NEAR(found(1.0, 1), 0.95, 0.02);
-  EXPECT_NEAR(found(0.375, 1), 0.95 * 0.5, 0.03);
+  EXPECT_NEAR(found(0.4, 1), 0.95 * 0.5, 0.03);
   EXPECT_EQ(found(0.1, 1), 0.0);
   EXPECT_EQ(found(0.5, 7), found(0.5, 7));
+}
+
+// One person per frame, many frames: detection rate and mean confidence.
+struct Rates {
+  double recall{0.0};
+  double mean_confidence{0.0};
+  double above_08{0.0};  // share of detections TGRMPT's wb threshold keeps
+};
+
+Rates Measure(const TruthBox& person, uint64_t seed = 3) {
+  SimulatedDetectorConfig config;
+  config.false_positives = 0.0;
+  config.jitter = 0.0;
+  config.seed = seed;
+  SimulatedDetector detector(config, 1024, 1024);
+  constexpr int kFrames = 4000;
+  Rates r;
+  int n = 0;
+  for (int t = 0; t < kFrames; ++t) {
+    const FrameDetections d = detector.Detect({person});
+    for (const double c : d.wb_confidence) {
+      ++n;
+      r.mean_confidence += c;
+      r.above_08 += c >= 0.8 ? 1.0 : 0.0;
+    }
+  }
+  r.recall = static_cast<double>(n) / kFrames;
+  if (n > 0) {
+    r.mean_confidence /= n;
+    r.above_08 /= n;
+  }
+  return r;
+}
+
+TEST(SimulatedDetectorTest, RecallAndConfidenceFallWithTruncationOcclusionAndSize) {
+  // quality q = ramp(visibility; 0.15, 0.65) x ramp(height; 16, 48) x ramp(width; 4, 16);
+  // recall 0.95 q, confidence 0.9 (0.6 + 0.4 q) + N(0, 0.05)
+  const Rates whole = Measure({1, {500.0, 300.0, 60.0, 180.0}, {}, 1.0, 1.0});
+  EXPECT_NEAR(whole.recall, 0.95, 0.015);
+  EXPECT_NEAR(whole.mean_confidence, 0.9, 0.005);
+  EXPECT_GT(whole.above_08, 0.95);
+  // half cut off by the image border: the box covers the part inside, visibility 0.5, q = 0.7
+  const Rates half = Measure({1, {0.0, 300.0, 30.0, 180.0}, {}, 0.5, 0.5});
+  EXPECT_NEAR(half.recall, 0.95 * 0.7, 0.025);
+  EXPECT_NEAR(half.mean_confidence, 0.9 * (0.6 + 0.4 * 0.7), 0.005);
+  // a narrow box, fully visible: width 10 px, q = 0.5
+  const Rates narrow = Measure({1, {500.0, 300.0, 10.0, 180.0}, {}, 1.0, 1.0});
+  EXPECT_NEAR(narrow.recall, 0.95 * 0.5, 0.025);
+  EXPECT_NEAR(narrow.mean_confidence, 0.9 * 0.8, 0.005);
+  // a small (far) person: 32 px high, q = 0.5
+  const Rates small = Measure({1, {500.0, 300.0, 16.0, 32.0}, {}, 1.0, 1.0});
+  EXPECT_NEAR(small.recall, 0.95 * 0.5, 0.025);
+  // a sliver at the border (visibility under visibility_zero, 6 px wide): never found
+  EXPECT_EQ(Measure({1, {1018.0, 300.0, 6.0, 120.0}, {}, 0.08, 0.0}).recall, 0.0);
+  // mostly cut off (visibility 0.3, q = 0.3): found now and then, and almost never above 0.8
+  const Rates cut = Measure({1, {0.0, 300.0, 18.0, 180.0}, {}, 0.3, 0.3});
+  EXPECT_NEAR(cut.recall, 0.95 * 0.3, 0.025);
+  EXPECT_LT(cut.above_08, 0.01);
 }
 
 TEST(SimulatedDetectorTest, JitterIsProportionalToTheBoxSize) {
