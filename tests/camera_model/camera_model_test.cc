@@ -223,5 +223,53 @@ TEST(CameraModelTest, KannalaBrandtBeyondNinetyDegreesStaysInvertible) {
   EXPECT_LT(AngleBetween(*back, behind_side), 1e-9);
 }
 
+// The widest field of view continues the model's own projection past the camera's field of view.
+TEST(CameraModelTest, WidestFieldOfViewContinuesTheProjection) {
+  const CameraIntrinsics narrow = Equidistant(180.0);
+  const CameraIntrinsics wide = WidestFieldOfView(narrow);
+  EXPECT_DOUBLE_EQ(wide.fov_deg, 350.0);
+  const CameraModel camera(narrow);
+  const CameraModel extended(wide);
+  // 100 degrees off the axis, to the right: r = f theta, beyond the image circle (radius f pi / 2)
+  const double theta = 100.0 * kPi / 180.0;
+  const Eigen::Vector3d ray(std::sin(theta), 0.0, std::cos(theta));
+  EXPECT_FALSE(camera.Project(ray).valid);
+  const Projection p = extended.Project(ray);
+  ASSERT_TRUE(p.valid);
+  EXPECT_NEAR(p.uv_px.x(), narrow.cx_px + narrow.fx_px * theta, 1e-9);
+  EXPECT_NEAR(p.uv_px.y(), narrow.cy_px, 1e-9);
+  const auto back = extended.Unproject(p.uv_px);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR((*back - ray).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(camera.Unproject(p.uv_px).has_value());
+  // inside the field of view both agree
+  const Eigen::Vector3d inside(0.3, -0.2, 0.9);
+  EXPECT_NEAR((camera.Project(inside).uv_px - extended.Project(inside).uv_px).norm(), 0.0, 1e-12);
+}
+
+TEST(CameraModelTest, WidestFieldOfViewStopsWhereTheModelStopsBeingOneToOne) {
+  // Kannala-Brandt with k1 = -0.1: r'(theta) = 1 - 0.3 theta^2 vanishes at theta = 1 / sqrt(0.3)
+  CameraIntrinsics kb = DefaultFisheye(1024, 1024, 120.0);
+  kb.model = ModelType::kKannalaBrandt;
+  kb.kb = {-0.1, 0.0, 0.0, 0.0};
+  const double limit_deg = 180.0 / kPi / std::sqrt(0.3);  // 104.6 degrees
+  const CameraIntrinsics wide = WidestFieldOfView(kb);
+  EXPECT_LT(wide.fov_deg / 2.0, limit_deg);
+  EXPECT_GT(wide.fov_deg / 2.0, limit_deg - 0.2);
+  // pinhole: up to 89 degrees off the axis; never narrower than the camera's own field of view
+  CameraIntrinsics pinhole = DefaultFisheye(640, 480, 90.0);
+  pinhole.model = ModelType::kPinhole;
+  pinhole.fx_px = pinhole.fy_px = 320.0;
+  EXPECT_DOUBLE_EQ(WidestFieldOfView(pinhole).fov_deg, 178.0);
+  CameraIntrinsics ds = DefaultFisheye(1024, 1024, 180.0);
+  ds.model = ModelType::kDoubleSphere;
+  ds.xi = -0.2;
+  ds.alpha = 0.6;
+  ds.fx_px = ds.fy_px = 300.0;
+  const CameraIntrinsics ds_wide = WidestFieldOfView(ds);
+  EXPECT_GE(ds_wide.fov_deg, 180.0);
+  EXPECT_NO_THROW(ds_wide.ValidateOrThrow());
+}
+
 }  // namespace
 }  // namespace tgrsim::camera_model
