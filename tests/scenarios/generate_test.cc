@@ -43,6 +43,11 @@ struct TourFigures {
   double worst_tight_excess_px{0.0};
   double worst_border_excess_px{0.0};
   double duration_s{0.0};
+  // the field-of-view border: the head centre beyond it (projected through the camera model)
+  int head_beyond_fov{0};
+  double worst_hs_visibility_head_beyond_fov{0.0};
+  int considered_narrower_than_10px{0};
+  int considered{0};
 };
 
 class TourGroundTruthTest : public ::testing::Test {
@@ -69,6 +74,18 @@ class TourGroundTruthTest : public ::testing::Test {
           t.transit_in_view += p.in_view ? 1 : 0;
         }
         if (dwell && p.in_view && p.visibility >= 0.1) t.seen_in_dwell[frame.phase][k] = true;
+        if (p.in_view && p.visibility >= 0.1) {
+          ++t.considered;
+          if (p.wb_amodal.Width() < 10.0) ++t.considered_narrower_than_10px;
+        }
+        // a head whose centre lies 2 degrees or more beyond the border shows less than half of
+        // itself, and the shoulders below it are no nearer the axis: the head-shoulder part is
+        // mostly cut off
+        const double head_angle = camera_model::AngleFromAxis(frame.X_WC.inverse() * p.head_W);
+        if (p.in_view && head_angle > camera.intrinsics().MaxTheta() + 2.0 * 3.14159265358979323846 / 180.0) {
+          ++t.head_beyond_fov;
+          t.worst_hs_visibility_head_beyond_fov = std::max(t.worst_hs_visibility_head_beyond_fov, p.hs_visibility);
+        }
         if (!p.in_view || p.wb_pixels == 0) continue;
         ++t.checked_people;
         // tight boxes inside the projected geometry's box
@@ -145,6 +162,16 @@ void CheckTightBoxesLieInsideTheProjectedGeometry(const TourFigures& t_in) {
   EXPECT_LE(t_in.worst_tight_excess_px, 1.5);
 }
 
+void CheckPeopleCutOffByTheFieldOfViewReadLowVisibility(const TourFigures& t) {
+  std::printf("heads beyond the fov border: %d, their largest hs visibility %.3f; considered rows narrower than 10 px: %d of %d\n",
+              t.head_beyond_fov, t.worst_hs_visibility_head_beyond_fov, t.considered_narrower_than_10px, t.considered);
+  ::testing::Test::RecordProperty("head_beyond_fov", std::to_string(t.head_beyond_fov));
+  ::testing::Test::RecordProperty("considered_narrower_than_10px", std::to_string(t.considered_narrower_than_10px));
+  EXPECT_GT(t.head_beyond_fov, 20);  // the tour does bring people to the border
+  EXPECT_LT(t.worst_hs_visibility_head_beyond_fov, 0.5);
+  EXPECT_LT(t.considered_narrower_than_10px, t.considered / 500 + 1);
+}
+
 // One test, one pass over the world: each gtest case runs in its own process under ctest.
 TEST_F(TourGroundTruthTest, WholeDefaultTour) {
   {
@@ -162,6 +189,10 @@ TEST_F(TourGroundTruthTest, WholeDefaultTour) {
   {
     SCOPED_TRACE("TightBoxesLieInsideTheProjectedGeometry");
     CheckTightBoxesLieInsideTheProjectedGeometry(*figures_);
+  }
+  {
+    SCOPED_TRACE("PeopleCutOffByTheFieldOfViewReadLowVisibility");
+    CheckPeopleCutOffByTheFieldOfViewReadLowVisibility(*figures_);
   }
 }
 
