@@ -11,6 +11,7 @@
 #include "common/input_error.h"
 #include "scenarios/dataset_plan.h"
 #include "scenarios/generate.h"
+#include "scenarios/reid_data.h"
 #include "scenarios/scenario.h"
 
 namespace tgrsim::apps {
@@ -37,6 +38,39 @@ struct DatasetArguments {
   std::optional<double> duration_s;
   bool no_images{false};
 };
+
+struct ReidDataArguments {
+  std::string scenario;
+  std::string out;
+  int groups{18};
+  uint64_t seed{1};
+  std::string shard{"1/1"};
+  std::optional<double> duration_s;
+  scenarios::ReidDataConfig config;
+};
+
+// Parses "i/N" into the dataset config; `command` names the command in the message.
+void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config) {
+  int index = 0;
+  int count = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2) {
+    throw InputError(std::string(command) + ": --shard must be i/N (for example 2/4), got '" + text + "'");
+  }
+  config->shard_index = index;
+  config->shard_count = count;
+}
+
+// The plan of a dataset command, with every tour cut to --duration when given.
+std::vector<scenarios::DatasetEntry> Plan(const scenarios::Scenario& base, const scenarios::DatasetConfig& config,
+                                          const std::optional<double>& duration_s, const char* command) {
+  std::vector<scenarios::DatasetEntry> plan = scenarios::PlanDataset(base, config);
+  if (duration_s) {
+    if (!(*duration_s > 0.0)) throw InputError(std::string(command) + ": --duration must be positive, got " + ShortestText(*duration_s));
+    for (scenarios::DatasetEntry& entry : plan) entry.scenario.duration_s = *duration_s;
+  }
+  return plan;
+}
 
 // Prints progress on stderr: one rewritten line on a terminal, a line every 1000 frames otherwise.
 std::function<void(int, double)> Progress(const std::string& what) {
@@ -88,21 +122,8 @@ void RunDataset(const DatasetArguments& args) {
   scenarios::DatasetConfig config;
   config.groups = args.groups;
   config.seed = args.seed;
-  int index = 0;
-  int count = 0;
-  char tail = 0;
-  if (std::sscanf(args.shard.c_str(), "%d/%d%c", &index, &count, &tail) != 2) {
-    throw InputError("dataset: --shard must be i/N (for example 2/4), got '" + args.shard + "'");
-  }
-  config.shard_index = index;
-  config.shard_count = count;
-  std::vector<scenarios::DatasetEntry> plan = scenarios::PlanDataset(base, config);
-  if (args.duration_s) {
-    if (!(*args.duration_s > 0.0)) {
-      throw InputError("dataset: --duration must be positive, got " + ShortestText(*args.duration_s));
-    }
-    for (scenarios::DatasetEntry& entry : plan) entry.scenario.duration_s = *args.duration_s;
-  }
+  ParseShard(args.shard, "dataset", &config);
+  const std::vector<scenarios::DatasetEntry> plan = Plan(base, config, args.duration_s, "dataset");
   const fs::path out = args.out;
   // TrackEval's layout: <out>/TGRSIM-<split>/<sequence>/, <out>/seqmaps/TGRSIM-<split>.txt (all
   // sequences of the dataset, whichever shard this is, so that merged shards agree)
@@ -131,6 +152,26 @@ void RunDataset(const DatasetArguments& args) {
             << plan.size() << " sequences written into " << out.string() << "\n";
 }
 
+void RunReidData(const ReidDataArguments& args) {
+  const scenarios::Scenario base = scenarios::ReadScenarioFile(args.scenario);
+  scenarios::DatasetConfig config;
+  config.groups = args.groups;
+  config.seed = args.seed;
+  ParseShard(args.shard, "reid-data", &config);
+  args.config.ValidateOrThrow();
+  const std::vector<scenarios::DatasetEntry> plan = Plan(base, config, args.duration_s, "reid-data");
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  const scenarios::ReidDataReport report =
+      scenarios::WriteReidData(plan, config, args.config, args.out, [terminal](const std::string& name, int frame) {
+        if (terminal && frame % 50 == 0) std::fprintf(stderr, "\rreid-data %s: frame %d   ", name.c_str(), frame);
+      });
+  EndProgress();
+  std::printf("reid-data shard %d/%d: %d sequences, %d of %d frames rendered, %ld train / %ld query / %ld gallery crops "
+              "(wb + hs) in %.1f s; wrote %s\n",
+              config.shard_index, config.shard_count, report.sequences, report.frames_rendered, report.frames_simulated,
+              report.train_crops, report.query_crops, report.gallery_crops, report.total_s, args.out.c_str());
+}
+
 }  // namespace
 
 void AddGenerateCommand(CLI::App& app) {
@@ -157,6 +198,21 @@ void AddDatasetCommand(CLI::App& app) {
   cmd->add_option("--duration", args->duration_s, "Cut every tour to this many seconds");
   cmd->add_flag("--no-images", args->no_images, "Ground truth only");
   cmd->callback([args] { RunDataset(*args); });
+}
+
+void AddReidDataCommand(CLI::App& app) {
+  auto args = std::make_shared<ReidDataArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "reid-data", "Re-identification crops of a TGRDB-like dataset (Market-1501 layout, wb/ and hs/), from the simulated detector's boxes");
+  cmd->add_option("scenario", args->scenario, "Base scenario YAML file (world, camera, detector)")->required();
+  cmd->add_option("--out", args->out, "Output folder (wb/ and hs/, each with bounding_box_train, query, bounding_box_test)")->required();
+  cmd->add_option("--groups", args->groups, "Number of groups (TGRDB: 18; more give more identities)");
+  cmd->add_option("--seed", args->seed, "Seed of the whole dataset");
+  cmd->add_option("--shard", args->shard, "Write shard i of N (1-based), e.g. 2/4");
+  cmd->add_option("--duration", args->duration_s, "Cut every tour to this many seconds");
+  cmd->add_option("--every", args->config.every_frames, "Render and crop every K-th frame");
+  cmd->add_option("--min-visibility", args->config.min_visibility, "Crops of people at least this visible");
+  cmd->callback([args] { RunReidData(*args); });
 }
 
 }  // namespace tgrsim::apps

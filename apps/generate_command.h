@@ -12,4 +12,8 @@ void AddGenerateCommand(CLI::App& app);
 // [--no-images]`: many groups x 5 rounds in TrackEval's layout with a train/test split.
 void AddDatasetCommand(CLI::App& app);
 
+// Adds `tgrsim reid-data SCENARIO --out DIR [--groups N] [--seed N] [--shard i/N] [--duration S]
+// [--every K] [--min-visibility V]`: re-identification crops in the Market-1501 layout.
+void AddReidDataCommand(CLI::App& app);
+
 }  // namespace tgrsim::apps

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   tgrsim::apps::AddRenderCommand(app);
   tgrsim::apps::AddGenerateCommand(app);
   tgrsim::apps::AddDatasetCommand(app);
+  tgrsim::apps::AddReidDataCommand(app);
   tgrsim::apps::AddDrawCommand(app);
   tgrsim::apps::AddTrackCommand(app);
   tgrsim::apps::AddRunCommand(app);

@@ -6,6 +6,7 @@ add_library(tgrsim_scenarios
   criteria.cc
   dataset_plan.cc
   generate.cc
+  reid_data.cc
   report_images.cc
   run.cc
   scenario.cc

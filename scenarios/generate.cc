@@ -121,7 +121,7 @@ SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
       renderer_(world_.model(), scenario_.camera, scenario_.renderer),
       extractor_(world_.model(), camera_, scenario_.ground_truth) {}
 
-bool SequenceGenerator::Next() {
+bool SequenceGenerator::Next(bool measure) {
   if (frames_done_ > 0) {
     if (world_.Finished()) return false;
     const Clock::time_point start = Clock::now();
@@ -137,7 +137,7 @@ bool SequenceGenerator::Next() {
   }
   const Eigen::Isometry3d X_WC = world_.CameraPose();
   Clock::time_point start = Clock::now();
-  renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false}, images_);
+  if (measure) renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false}, images_);
   render_s_ += SecondsSince(start);
   start = Clock::now();
   frame_.frame = ++frames_done_;
@@ -148,7 +148,11 @@ bool SequenceGenerator::Next() {
   frame_.base_heading_rad = tour.heading_rad;
   frame_.pan_rad = tour.pan_rad;
   frame_.tilt_rad = tour.tilt_rad;
-  frame_.people = extractor_.Extract(world_.data(), X_WC, images_.geom_id, images_.range_m);
+  if (measure) {
+    frame_.people = extractor_.Extract(world_.data(), X_WC, images_.geom_id, images_.range_m);
+  } else {
+    frame_.people.clear();
+  }
   ground_truth_s_ += SecondsSince(start);
   return true;
 }

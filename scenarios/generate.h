@@ -21,8 +21,10 @@ class SequenceGenerator {
   SequenceGenerator(const Scenario& scenario, bool colour);
 
   // Produces the next frame (the first call: frame 1 at time 0); false when the tour is over or
-  // the scenario's duration is reached. Throws InputError when a tour runs past an hour.
-  bool Next();
+  // the scenario's duration is reached. Throws InputError when a tour runs past an hour. With
+  // measure false the frame is only simulated: nothing is rendered, frame().people is empty and
+  // images() keeps the last rendered frame's images.
+  bool Next(bool measure = true);
 
   // The current frame's record and images (after Next() returned true).
   const FrameRecord& frame() const { return frame_; }

@@ -53,25 +53,6 @@ class Mp4 {
   cv::VideoWriter writer_;
 };
 
-// The ground truth of one frame as the simulated detector sees it: the rows gt.txt and gt_hs.txt
-// would hold (so a run and `tgrsim generate` + `tgrsim track` see the same numbers).
-std::vector<tracker::TruthBox> TruthOf(const FrameRecord& record, double min_visibility) {
-  const std::vector<FrameRecord> one = {record};
-  std::vector<tracker::TruthBox> truth;
-  for (const dataset::MotRow& row : GroundTruthRows(one, GtBox::kWholeBody, min_visibility)) {
-    truth.push_back({row.id, {row.x - 1.0, row.y - 1.0, row.width, row.height}, {}, std::max(0.0, row.visibility), 0.0});
-  }
-  for (const dataset::MotRow& row : GroundTruthRows(one, GtBox::kHeadShoulder, min_visibility)) {
-    for (tracker::TruthBox& t : truth) {
-      if (t.id == row.id) {
-        t.hs = {row.x - 1.0, row.y - 1.0, row.width, row.height};
-        t.hs_visibility = std::max(0.0, row.visibility);
-      }
-    }
-  }
-  return truth;
-}
-
 // MOTChallenge detection rows (id -1, 1-based boxes) of one frame's boxes.
 void AppendDetectionRows(int frame, const std::vector<tracker::Tlwh>& boxes, const std::vector<double>& confidences,
                          std::vector<dataset::MotRow>* rows) {
@@ -196,7 +177,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     while (generator.Next()) {
       const FrameRecord& record = generator.frame();
       frames.push_back(record);
-      const std::vector<tracker::TruthBox> truth = TruthOf(record, min_visibility);
+      const std::vector<tracker::TruthBox> truth = DetectorTruth(record, min_visibility);
       cv::Mat bgr;
       if (colour) cv::cvtColor(generator.images().color_rgb, bgr, cv::COLOR_RGB2BGR);
       if (tracker) {

@@ -1,5 +1,6 @@
 #include "scenarios/sequence_files.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -64,6 +65,23 @@ std::vector<dataset::MotRow> GroundTruthRows(const std::vector<FrameRecord>& fra
     }
   }
   return rows;
+}
+
+std::vector<tracker::TruthBox> DetectorTruth(const FrameRecord& record, double min_visibility) {
+  const std::vector<FrameRecord> one = {record};
+  std::vector<tracker::TruthBox> truth;
+  for (const dataset::MotRow& row : GroundTruthRows(one, GtBox::kWholeBody, min_visibility)) {
+    truth.push_back({row.id, {row.x - 1.0, row.y - 1.0, row.width, row.height}, {}, std::max(0.0, row.visibility), 0.0});
+  }
+  for (const dataset::MotRow& row : GroundTruthRows(one, GtBox::kHeadShoulder, min_visibility)) {
+    for (tracker::TruthBox& t : truth) {
+      if (t.id == row.id) {
+        t.hs = {row.x - 1.0, row.y - 1.0, row.width, row.height};
+        t.hs_visibility = std::max(0.0, row.visibility);
+      }
+    }
+  }
+  return truth;
 }
 
 std::string FormatTruthCsv(const std::vector<FrameRecord>& frames) {

@@ -7,6 +7,7 @@
 
 #include "dataset/mot_file.h"
 #include "sim/ground_truth.h"
+#include "tracker/simulated_detector.h"
 
 namespace tgrsim::scenarios {
 
@@ -31,6 +32,10 @@ enum class GtBox { kWholeBody, kHeadShoulder };
 // (pixel-edge left + 1), coordinates rounded to 0.01 px, visibility to 1e-4; the consider flag is 1
 // when visibility >= min_visibility. Rows ordered by frame, then id.
 std::vector<dataset::MotRow> GroundTruthRows(const std::vector<FrameRecord>& frames, GtBox box, double min_visibility);
+
+// Returns the ground truth of one frame as the simulated detector sees it: the rows gt.txt and
+// gt_hs.txt would hold (so a run and `tgrsim generate` + `tgrsim track` see the same numbers).
+std::vector<tracker::TruthBox> DetectorTruth(const FrameRecord& record, double min_visibility);
 
 // Returns the CSV of every person's ground truth in every frame (header line first): tight and
 // amodal boxes of both kinds (MOTChallenge's 1-based left/top), pixel counts, visibilities, the

@@ -103,7 +103,7 @@ tgrsim_add_test(scenarios_test
   LIBS tgrsim::scenarios)
 
 tgrsim_add_test(scenarios_render_test
-  SOURCES scenarios/generate_test.cc
+  SOURCES scenarios/generate_test.cc scenarios/reid_data_test.cc
   LIBS tgrsim::scenarios
   LABEL slow)
 

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenarios/dataset_plan.h"
+
+namespace tgrsim::scenarios {
+
+// How `tgrsim reid-data` samples re-identification crops from a dataset plan.
+struct ReidDataConfig {
+  int every_frames{10};          // render and crop every K-th frame (the others are only simulated)
+  double min_visibility{0.3};    // crops of people at least this visible (wb: visibility, hs: hs_visibility)
+  double min_height_px{24.0};    // ... whose detected wb box is at least this high (hs: a quarter of it)
+  double chunk_s{20.0};          // sequence id S of the file names: the tour time in chunks of this length
+  int wb_width_px{64};           // crops are stored resized to these sizes (the embedder's input)
+  int wb_height_px{128};
+  int hs_width_px{64};
+  int hs_height_px{64};
+  int queries_per_camera{2};     // test groups: query crops per identity, round and part (one chunk)
+  int jpeg_quality{95};
+
+  // Throws InputError naming a bad value.
+  void ValidateOrThrow() const;
+};
+
+// What WriteReidData wrote.
+struct ReidDataReport {
+  int sequences{0};
+  int frames_rendered{0};
+  int frames_simulated{0};
+  long train_crops{0};  // both parts
+  long query_crops{0};
+  long gallery_crops{0};
+  double total_s{0.0};
+};
+
+// The identity of a person in the crop file names: group * 10 + id (group 12, person 3 -> 123).
+int ReidIdentity(int group, int person_id);
+
+// The Market-1501 file name of a crop: PPPP_cCsS_FFFFFF_KK.jpg with identity P (4 digits), camera
+// C = round + 1, sequence S = 1 + tour time / chunk_s, the frame F (6 digits) and the box's index K
+// among the frame's detections (2 digits).
+std::string ReidCropName(int identity, int round, int chunk, int frame, int box_index);
+
+// The parts of a crop file name; throws InputError naming the file when it is not in the form above.
+struct ReidCropKey {
+  int identity{0};
+  int camera{0};
+  int sequence{0};
+  int frame{0};
+  int box_index{0};
+};
+ReidCropKey ParseReidCropName(const std::string& file_name);
+
+// Writes re-identification crops for every sequence of the plan in the configured shard, in the
+// Market-1501 layout, one tree per part: OUT/wb/{bounding_box_train,query,bounding_box_test}/ and
+// OUT/hs/... Crops come from the simulated detector's boxes (the scenario's detector config), each
+// matched to the ground-truth person it covers (IoU >= 0.5); train groups go to
+// bounding_box_train, test groups to query (queries_per_camera crops of one chunk, drawn with the
+// dataset seed, per identity, round and part) and bounding_box_test (the rest). Every file is written
+// atomically; OUT/manifests/<sequence>.txt, listing the sequence's files, is written last, so a
+// sequence without a manifest is incomplete. Progress is called after every frame with
+// (sequence name, frames done). Throws InputError for a scenario without a camera image.
+ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const DatasetConfig& dataset,
+                             const ReidDataConfig& config, const std::filesystem::path& out,
+                             const std::function<void(const std::string&, int)>& progress = {});
+
+}  // namespace tgrsim::scenarios
