@@ -18,7 +18,7 @@ namespace tgrsim::scenarios {
 template <class V>
 void VisitTracking(V& v, tracker::TrackingOptions& t) {
   static const std::vector<std::string> kSources = {"sim", "files", "hog", "features"};
-  static const std::vector<std::string> kEmbedders = {"builtin", "onnx"};
+  static const std::vector<std::string> kEmbedders = {"builtin", "onnx", "learned"};
   static const std::vector<std::string> kTrackers = {"tgrmpt", "deepsort", "sort", "bytetrack"};
   static const std::vector<std::string> kParts = {"wb", "hs", "both"};
   static const std::vector<std::string> kDistances = {"min", "mean"};
@@ -71,6 +71,13 @@ void VisitTracking(V& v, tracker::TrackingOptions& t) {
     v.Value("output_dim", o.output_dim);
     v.Value("mean_rgb", o.mean_rgb);
     v.Value("std_rgb", o.std_rgb);
+    // learned: the shipped models unless named here
+    std::string wb_model = t.learned_wb.model.string();
+    std::string hs_model = t.learned_hs.model.string();
+    v.Value("wb_model", wb_model);
+    v.Value("hs_model", hs_model);
+    t.learned_wb.model = wb_model;
+    t.learned_hs.model = hs_model;
   });
   v.Section("tracker", [&] {
     int type = static_cast<int>(t.type);

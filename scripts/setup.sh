@@ -20,6 +20,10 @@ packages=(
   libmujoco-dev
   libqhull-dev           # makes find_package(mujoco) generate (its target names the qhull headers)
   libosmesa6-dev
+  python3-torch          # reid/train.py (offline tooling; its smoke test runs in the suite)
+  python3-onnx
+  python3-numpy
+  python3-pil
 )
 
 missing=()

@@ -143,3 +143,9 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
   set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}")
 endforeach()
+
+# reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
+add_test(NAME reid.train_smoke
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/reid/train_smoke_test.sh" "$<TARGET_FILE:tgrsim>" "$<TARGET_FILE:tracker_test>"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(reid.train_smoke PROPERTIES LABELS slow TIMEOUT 600)

@@ -15,6 +15,7 @@ add_library(tgrsim_tracker
   simulated_detector.cc)
 add_library(tgrsim::tracker ALIAS tgrsim_tracker)
 target_include_directories(tgrsim_tracker PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tgrsim_tracker PRIVATE TGRSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(tgrsim_tracker
   PUBLIC tgrsim::assignment tgrsim::dataset tgrsim::common Eigen3::Eigen opencv_core opencv_objdetect
   PRIVATE opencv_imgproc opencv_imgcodecs opencv_dnn tgrsim::options)

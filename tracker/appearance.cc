@@ -100,25 +100,45 @@ cv::Mat Crop(const cv::Mat& image, const Tlwh& box) {
 }
 
 void EmbedCrops(const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts, FrameDetections* frame) {
+  EmbedCrops(bgr, embedder, embedder, parts, frame);
+}
+
+void EmbedCrops(const cv::Mat& bgr, const Embedder& wb_embedder, const Embedder& hs_embedder, FeatureParts parts,
+                FrameDetections* frame) {
   const bool want_wb = parts != FeatureParts::kHeadShoulder;
   const bool want_hs = parts != FeatureParts::kWholeBody;
-  std::vector<cv::Mat> crops;
+  const bool one_embedder = &wb_embedder == &hs_embedder;
+  std::vector<cv::Mat> wb_crops;
+  std::vector<cv::Mat> hs_crops;
   if (want_wb) {
-    for (const Tlwh& box : frame->wb) crops.push_back(Crop(bgr, box));
+    for (const Tlwh& box : frame->wb) wb_crops.push_back(Crop(bgr, box));
   }
   if (want_hs) {
-    for (const Tlwh& box : frame->hs) crops.push_back(Crop(bgr, box));
+    for (const Tlwh& box : frame->hs) hs_crops.push_back(Crop(bgr, box));
   }
-  std::vector<Eigen::VectorXf> features = crops.empty() ? std::vector<Eigen::VectorXf>{} : embedder.EmbedBatch(crops);
-  const Eigen::VectorXf zero = Eigen::VectorXf::Zero(embedder.Dimension());
-  size_t next = 0;
+  std::vector<Eigen::VectorXf> wb_features;
+  std::vector<Eigen::VectorXf> hs_features;
+  if (one_embedder) {
+    // one batch for both parts
+    std::vector<cv::Mat> crops = wb_crops;
+    crops.insert(crops.end(), hs_crops.begin(), hs_crops.end());
+    std::vector<Eigen::VectorXf> features = crops.empty() ? std::vector<Eigen::VectorXf>{} : wb_embedder.EmbedBatch(crops);
+    wb_features.assign(std::make_move_iterator(features.begin()),
+                       std::make_move_iterator(features.begin() + static_cast<std::ptrdiff_t>(wb_crops.size())));
+    hs_features.assign(std::make_move_iterator(features.begin() + static_cast<std::ptrdiff_t>(wb_crops.size())),
+                       std::make_move_iterator(features.end()));
+  } else {
+    if (!wb_crops.empty()) wb_features = wb_embedder.EmbedBatch(wb_crops);
+    if (!hs_crops.empty()) hs_features = hs_embedder.EmbedBatch(hs_crops);
+  }
+  const Eigen::VectorXf zero = Eigen::VectorXf::Zero(wb_embedder.Dimension());
   frame->wb_feature.assign(frame->wb.size(), zero);
   frame->hs_feature.assign(frame->hs.size(), zero);
   if (want_wb) {
-    for (Eigen::VectorXf& f : frame->wb_feature) f = std::move(features[next++]);
+    for (size_t k = 0; k < frame->wb.size(); ++k) frame->wb_feature[k] = std::move(wb_features[k]);
   }
   if (want_hs) {
-    for (Eigen::VectorXf& f : frame->hs_feature) f = std::move(features[next++]);
+    for (size_t k = 0; k < frame->hs.size(); ++k) frame->hs_feature[k] = std::move(hs_features[k]);
   }
 }
 

@@ -39,6 +39,9 @@ enum class FeatureParts { kWholeBody, kHeadShoulder, kBoth };
 // frame image, for the parts the tracker uses (the other part's features are zero vectors, so that
 // exported files keep one dimension).
 void EmbedCrops(const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts, FrameDetections* frame);
+// The same with one embedder per part (they must give as many values).
+void EmbedCrops(const cv::Mat& bgr, const Embedder& wb_embedder, const Embedder& hs_embedder, FeatureParts parts,
+                FrameDetections* frame);
 
 // TGRMPT's detections for one frame from boxes that carry features: whole-body / head-shoulder
 // pairing (PairWholeBodyHeadShoulder), features fused as [f_wb, f_hs], [f_wb, 0] for a wb box with

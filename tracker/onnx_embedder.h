@@ -22,9 +22,16 @@ struct OnnxEmbedderConfig {
   void ValidateOrThrow() const;
 };
 
-// Embeds crops with an ONNX model: BGR crop -> RGB, resized to the input size, scaled to [0, 1],
-// (x - mean) / std per channel, one forward per crop (models with a fixed batch of 1 work too);
-// the output flattened to output_dim values. Not thread-safe (one cv::dnn::Net).
+// The re-identification models shipped in the project's models/ folder (made by reid/train.py on
+// `tgrsim reid-data` crops; model card in models/reid_card.json): whole-body crops 64 x 128 and
+// head-shoulder crops 64 x 64 (W x H), 128 values each, ImageNet normalisation.
+OnnxEmbedderConfig ShippedWholeBodyModel();
+OnnxEmbedderConfig ShippedHeadShoulderModel();
+
+// Embeds crops with an ONNX model: BGR crop -> RGB, resized to the input size (bilinear), scaled to
+// [0, 1], (x - mean) / std per channel; the output flattened to output_dim values per crop. A model
+// with a dynamic batch embeds all crops of a call in one forward; one with a fixed batch of 1 (found
+// out at load time) gets one forward per crop. Not thread-safe (one cv::dnn::Net).
 class OnnxEmbedder : public Embedder {
  public:
   // Loads the model and runs it once on a blank crop; throws InputError naming the model file when
@@ -34,10 +41,14 @@ class OnnxEmbedder : public Embedder {
 
   int Dimension() const override { return config_.output_dim; }
   std::vector<Eigen::VectorXf> EmbedBatch(const std::vector<cv::Mat>& bgr_crops) const override;
+  // Whether the model takes several crops in one forward.
+  bool Batched() const;
 
  private:
   struct Network;
-  Eigen::VectorXf Forward(const cv::Mat& bgr_crop) const;
+  // One forward of the given (non-empty) crops; their features are written to out[index[k]].
+  void Forward(const std::vector<const cv::Mat*>& crops, const std::vector<size_t>& index,
+               std::vector<Eigen::VectorXf>& out) const;
 
   OnnxEmbedderConfig config_;
   std::unique_ptr<Network> network_;

@@ -43,6 +43,14 @@ void TrackingOptions::ValidateOrThrow() const {
   detector.ValidateOrThrow();
   hog.ValidateOrThrow();
   if (embedder == EmbedderKind::kOnnx) onnx.ValidateOrThrow();
+  if (embedder == EmbedderKind::kLearned) {
+    learned_wb.ValidateOrThrow();
+    learned_hs.ValidateOrThrow();
+    if (learned_wb.output_dim != learned_hs.output_dim) {
+      throw InputError("embedder: the wb and hs models must give as many values (" + std::to_string(learned_wb.output_dim) +
+                       " and " + std::to_string(learned_hs.output_dim) + ")");
+    }
+  }
   if (source == DetectionSource::kFeatures && (features_wb.empty() || features_hs.empty())) {
     throw InputError("detections: features needs a wb and an hs file (features:WB,HS)");
   }
@@ -64,6 +72,7 @@ struct SequenceTracker::Parts {
   std::optional<SimulatedDetector> simulated;
   std::optional<HogDetector> hog;
   std::unique_ptr<Embedder> embedder;
+  std::unique_ptr<Embedder> hs_embedder;  // kLearned: the head-shoulder model (else `embedder` does both)
   std::optional<DeepSortTracker> deep_sort;
   std::optional<ByteTracker> byte_track;
   std::vector<dataset::FeatureDetection> used_wb;
@@ -80,6 +89,9 @@ SequenceTracker::SequenceTracker(const TrackingOptions& options, int image_width
   if (wants_features && options_.source != DetectionSource::kFeatures) {
     if (options_.embedder == EmbedderKind::kOnnx) {
       parts_->embedder = std::make_unique<OnnxEmbedder>(options_.onnx);
+    } else if (options_.embedder == EmbedderKind::kLearned) {
+      parts_->embedder = std::make_unique<OnnxEmbedder>(options_.learned_wb);
+      parts_->hs_embedder = std::make_unique<OnnxEmbedder>(options_.learned_hs);
     } else {
       parts_->embedder = std::make_unique<BuiltinEmbedder>();
     }
@@ -109,7 +121,10 @@ std::vector<dataset::MotRow> SequenceTracker::Step(int frame, const std::vector<
   }
   report_.detect_s += SecondsSince(start);
   start = Clock::now();
-  if (parts_->embedder != nullptr && !detections.wb.empty()) EmbedCrops(bgr, *parts_->embedder, options_.parts, &detections);
+  if (parts_->embedder != nullptr && !detections.wb.empty()) {
+    const Embedder& hs_embedder = parts_->hs_embedder != nullptr ? *parts_->hs_embedder : *parts_->embedder;
+    EmbedCrops(bgr, *parts_->embedder, hs_embedder, options_.parts, &detections);
+  }
   const bool has_features = !detections.wb.empty() && detections.wb_feature.size() == detections.wb.size();
   std::vector<Detection> dets;
   if (options_.UsesAppearance()) {

@@ -25,7 +25,8 @@ enum class DetectionSource {
 };
 
 // Which embedder turns crops into features (not used with kFeatures).
-enum class EmbedderKind { kBuiltin, kOnnx };
+// kLearned: the shipped whole-body and head-shoulder models, one per part (ShippedWholeBodyModel).
+enum class EmbedderKind { kBuiltin, kOnnx, kLearned };
 
 // Which tracker runs: the DeepSORT family's presets (DeepSortConfig) or ByteTrack.
 enum class TrackerType { kTgrmpt, kDeepSort, kSort, kByteTrack };
@@ -38,7 +39,9 @@ struct TrackingOptions {
   SimulatedDetectorConfig detector;  // kSimulated
   HogDetectorConfig hog;             // kHog
   EmbedderKind embedder{EmbedderKind::kBuiltin};
-  OnnxEmbedderConfig onnx;           // kOnnx
+  OnnxEmbedderConfig onnx;           // kOnnx: one model for both parts
+  OnnxEmbedderConfig learned_wb{ShippedWholeBodyModel()};      // kLearned: whole-body crops
+  OnnxEmbedderConfig learned_hs{ShippedHeadShoulderModel()};   // kLearned: head-shoulder crops
   FeatureParts parts{FeatureParts::kBoth};
   bool normalise_parts{true};
   TrackerType type{TrackerType::kTgrmpt};

@@ -1,7 +1,16 @@
 #include "tracker/onnx_embedder.h"
 
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "common/input_error.h"
 
@@ -68,6 +77,45 @@ TEST(OnnxEmbedderTest, AModelThatDoesNotFitTheConfigIsRejectedByName) {
   OnnxEmbedderConfig not_onnx = TinyModel();
   not_onnx.model = std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "onnx" / "make_tiny_reid.py";
   EXPECT_THAT(message(not_onnx), HasSubstr("make_tiny_reid.py: OpenCV cannot load this ONNX model"));
+}
+
+// The shipped models (models/reid_*.onnx) in OpenCV DNN against PyTorch: reid/train.py
+// --fixtures tests/data/reid wrote crops (PNG, the very pixels the network saw) and PyTorch's
+// embeddings of them when it trained the models.
+TEST(ShippedModelsTest, OpenCvGivesPyTorchsEmbeddingsAndBatchesEqualSingleCrops) {
+  // tests/reid/train_smoke_test.sh points these at a freshly trained model
+  const char* models_override = std::getenv("TGRSIM_REID_TEST_MODELS");
+  const char* fixtures_override = std::getenv("TGRSIM_REID_TEST_FIXTURES");
+  const std::filesystem::path fixtures =
+      fixtures_override != nullptr ? std::filesystem::path(fixtures_override) : std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "reid";
+  for (auto [part, config] : {std::pair{"wb", ShippedWholeBodyModel()}, std::pair{"hs", ShippedHeadShoulderModel()}}) {
+    SCOPED_TRACE(part);
+    if (models_override != nullptr) config.model = std::filesystem::path(models_override) / config.model.filename();
+    const OnnxEmbedder embedder(config);
+    EXPECT_TRUE(embedder.Batched());
+    std::ifstream lines(fixtures / (std::string(part) + "_embeddings.txt"));
+    std::vector<cv::Mat> crops;
+    std::vector<Eigen::VectorXf> expected;
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream fields(line);
+      std::string name;
+      fields >> name;
+      crops.push_back(cv::imread((fixtures / name).string()));
+      ASSERT_FALSE(crops.back().empty()) << name;
+      ASSERT_EQ(crops.back().cols, config.input_width_px);
+      ASSERT_EQ(crops.back().rows, config.input_height_px);
+      Eigen::VectorXf f(config.output_dim);
+      for (int k = 0; k < config.output_dim; ++k) fields >> f[k];
+      ASSERT_TRUE(fields) << name;
+      expected.push_back(f);
+    }
+    ASSERT_GE(crops.size(), 4u);
+    const std::vector<Eigen::VectorXf> batch = embedder.EmbedBatch(crops);
+    for (size_t i = 0; i < crops.size(); ++i) {
+      EXPECT_LT((batch[i] - expected[i]).cwiseAbs().maxCoeff(), 1e-4f) << "crop " << i;
+      EXPECT_LT((embedder.Embed(crops[i]) - batch[i]).cwiseAbs().maxCoeff(), 1e-5f) << "crop " << i;
+    }
+  }
 }
 
 }  // namespace
