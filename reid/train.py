@@ -317,7 +317,7 @@ def main():
     torch.use_deterministic_algorithms(True)
     os.makedirs(args.out, exist_ok=True)
     log = lambda text: print(text, flush=True)
-    card = {"command": " ".join(["reid/train.py"] + sys.argv[1:]), "seed": args.seed, "threads": args.threads,
+    card = {"command": " ".join(["reid/train.py"] + [portable(a) for a in sys.argv[1:]]), "seed": args.seed, "threads": args.threads,
             "torch": torch.__version__, "parts": {}}
     start = time.time()
     for index, part in enumerate(parts):
@@ -334,6 +334,15 @@ def main():
         f.write("\n")
     os.replace(tmp, os.path.join(args.out, "reid_card.json"))
     log(f"wrote {args.out}/reid_{{{','.join(parts)}}}.onnx and reid_card.json in {card['total_s']} s")
+
+
+def portable(argument):
+    """A command-line argument as the card records it: paths inside the working folder relative to
+    it, other paths by their last component only (the card must not name folders of one machine)."""
+    if os.sep not in argument:
+        return argument
+    relative = os.path.relpath(os.path.abspath(argument))
+    return relative if not relative.startswith("..") else os.path.basename(argument.rstrip(os.sep))
 
 
 def write_fixtures(net, part, args):
