@@ -11,4 +11,4 @@ tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
   - "HOTA >= 0.64"
-  - "IDF1 >= 0.8"
+  - "IDF1 >= 0.81"

@@ -18,6 +18,7 @@ tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
   - "HOTA >= 0.66"
-  - "IDF1 >= 0.8"
+  - "IDF1 >= 0.82"
   - "REAPPEARANCES >= 8"
-  - "REAPPEAR_SAME_ID >= 0.25"
+  - "REAPPEAR_SAME_ID >= 0.8"
+  - "REAPPEAR_SAME_ID_1S >= 0.65"

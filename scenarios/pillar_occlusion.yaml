@@ -16,7 +16,7 @@ crowd: {greet_distance_m: 2.8, pause_min_s: 1.0, pause_max_s: 4.0}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.65"
+  - "HOTA >= 0.66"
   - "IDF1 >= 0.72"
   - "IDSW <= 5"
   - "REAPPEARANCES >= 1"

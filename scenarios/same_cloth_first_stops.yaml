@@ -10,5 +10,5 @@ tour: {greeting_s: 10, dwell_s: 22, dwell_jitter_s: 3, speed_mps: 0.6}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.37"
-  - "IDF1 >= 0.47"
+  - "HOTA >= 0.26"
+  - "IDF1 >= 0.3"

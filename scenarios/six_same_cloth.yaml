@@ -10,5 +10,5 @@ tour: {greeting_s: 10, dwell_s: 22, speed_mps: 0.6}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.44"
-  - "IDF1 >= 0.52"
+  - "HOTA >= 0.49"
+  - "IDF1 >= 0.57"

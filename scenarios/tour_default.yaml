@@ -26,10 +26,11 @@ long: true          # the whole tour: ctest label `full`, left out of the defaul
 timeout_s: 1800
 tracker:
   type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance
-# thresholds: TGRMPT's measured figures less a margin (HOTA 0.555, TGR_HOTA 0.601, IDF1 0.664,
-# 16 of 52 re-appearances with the old id; docs/scenarios.md)
+# thresholds: TGRMPT's measured figures less a margin (HOTA 0.644, TGR_HOTA 0.659, IDF1 0.807,
+# 34 of 50 re-appearances with the old id, 36 of 50 with it 1 s later; docs/scenarios.md)
 pass:
-  - "HOTA >= 0.5"
-  - "TGR_HOTA >= 0.54"
-  - "IDF1 >= 0.6"
-  - "REAPPEAR_SAME_ID >= 0.25"
+  - "HOTA >= 0.58"
+  - "TGR_HOTA >= 0.59"
+  - "IDF1 >= 0.73"
+  - "REAPPEAR_SAME_ID >= 0.6"
+  - "REAPPEAR_SAME_ID_1S >= 0.65"

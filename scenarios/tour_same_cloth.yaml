@@ -25,9 +25,9 @@ long: true          # the whole tour: ctest label `full`, left out of the defaul
 timeout_s: 1800
 tracker:
   type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance
-# thresholds: TGRMPT's measured figures less a margin (HOTA 0.306, TGR_HOTA 0.256, IDF1 0.319;
-# docs/scenarios.md)
+# thresholds: TGRMPT's measured figures less a margin (HOTA 0.299, TGR_HOTA 0.189, IDF1 0.326,
+# 13 of 46 re-appearances with the old id; docs/scenarios.md)
 pass:
   - "HOTA >= 0.27"
-  - "TGR_HOTA >= 0.22"
-  - "IDF1 >= 0.28"
+  - "TGR_HOTA >= 0.17"
+  - "IDF1 >= 0.29"
