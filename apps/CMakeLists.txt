@@ -3,6 +3,7 @@ add_executable(tgrsim
   draw_command.cc
   eval_command.cc
   generate_command.cc
+  reid_eval_command.cc
   render_command.cc
   run_command.cc
   tgrsim_main.cc

@@ -7,6 +7,7 @@
 #include "apps/draw_command.h"
 #include "apps/eval_command.h"
 #include "apps/generate_command.h"
+#include "apps/reid_eval_command.h"
 #include "apps/render_command.h"
 #include "apps/run_command.h"
 #include "apps/track_command.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   tgrsim::apps::AddGenerateCommand(app);
   tgrsim::apps::AddDatasetCommand(app);
   tgrsim::apps::AddReidDataCommand(app);
+  tgrsim::apps::AddReidEvalCommand(app);
   tgrsim::apps::AddDrawCommand(app);
   tgrsim::apps::AddTrackCommand(app);
   tgrsim::apps::AddRunCommand(app);

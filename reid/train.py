@@ -285,6 +285,7 @@ def train_part(part, args, rng_seed, log):
                "train_s": round(seconds, 1), "input_hw": list(size_hw), "embedding_dim": EMBEDDING_DIM}
     query_dir = os.path.join(args.data, part, "query")
     gallery_dir = os.path.join(args.data, part, "bounding_box_test")
+    test = {}  # (identity, camera, sequence, frame) -> embedding, every test crop
     if os.path.isdir(query_dir) and os.path.isdir(gallery_dir):
         query_items, gallery_items = list_split(query_dir), list_split(gallery_dir)
         if query_items and gallery_items:
@@ -292,7 +293,51 @@ def train_part(part, args, rng_seed, log):
             gf = embed(net, load_images(gallery_items, size_hw))
             figures["test_cross_round"] = evaluate(qf, [it[1:] for it in query_items], gf, [it[1:] for it in gallery_items])
             log(f"{part}: test split, fast-reid protocol: {figures['test_cross_round']}")
-    return net, figures
+            for items, features in ((query_items, qf), (gallery_items, gf)):
+                for item, feature in zip(items, features):
+                    test[item[1:]] = feature
+    return net, figures, test
+
+
+def within_round(test):
+    """The protocol a tour tracker faces: per test group and round, the gallery holds each of the
+    group's people once (the mean of its first 10 crops in the first half of the round), the queries
+    are every crop of the second half; rank-1 over the group's people, for casual rounds (camera 1)
+    and same-cloth rounds apart. `test` maps (identity, camera, sequence, frame) -> feature."""
+    rounds = {}
+    for (identity, camera, _sequence, frame), feature in test.items():
+        rounds.setdefault((identity // 10, camera), []).append((identity, frame, feature))
+    hits = {"casual": [0, 0], "same_cloth": [0, 0]}
+    for (_group, camera), crops in rounds.items():
+        frames = sorted(f for _, f, _ in crops)
+        middle = frames[len(frames) // 2]
+        gallery = {}
+        for identity, frame, feature in sorted(crops, key=lambda c: c[1]):
+            if frame < middle and len(gallery.setdefault(identity, [])) < 10:
+                gallery[identity].append(feature / np.linalg.norm(feature))
+        if len(gallery) < 2:
+            continue
+        ids = sorted(gallery)
+        means = np.stack([np.mean(gallery[i], axis=0) for i in ids])
+        means /= np.linalg.norm(means, axis=1, keepdims=True)
+        kind = "casual" if camera == 1 else "same_cloth"
+        for identity, frame, feature in crops:
+            if frame < middle or identity not in gallery:
+                continue
+            best = ids[int(np.argmax(means @ (feature / np.linalg.norm(feature))))]
+            hits[kind][0] += int(best == identity)
+            hits[kind][1] += 1
+    return {kind: {"rank1": h[0] / h[1] if h[1] else None, "queries": h[1]} for kind, h in hits.items()}
+
+
+def fuse(wb, hs):
+    """[f_wb, f_hs], each L2-normalised, for the crops of one person and frame that have both."""
+    fused = {}
+    for key, f_wb in wb.items():
+        f_hs = hs.get(key)
+        if f_hs is not None:
+            fused[key] = np.concatenate([f_wb / np.linalg.norm(f_wb), f_hs / np.linalg.norm(f_hs)])
+    return fused
 
 
 def main():
@@ -320,12 +365,20 @@ def main():
     card = {"command": " ".join(["reid/train.py"] + [portable(a) for a in sys.argv[1:]]), "seed": args.seed, "threads": args.threads,
             "torch": torch.__version__, "parts": {}}
     start = time.time()
+    tests = {}
     for index, part in enumerate(parts):
-        net, figures = train_part(part, args, args.seed * 100 + index, log)
+        net, figures, tests[part] = train_part(part, args, args.seed * 100 + index, log)
         export_onnx(net, PARTS[part], os.path.join(args.out, f"reid_{part}.onnx"))
+        if tests[part]:
+            figures["test_within_round"] = within_round(tests[part])
+            log(f"{part}: test split, within a round: {figures['test_within_round']}")
         card["parts"][part] = figures
         if args.fixtures:
             write_fixtures(net, part, args)
+    if tests.get("wb") and tests.get("hs"):
+        fused = fuse(tests["wb"], tests["hs"])
+        card["fused_test_within_round"] = within_round(fused)
+        log(f"[wb, hs]: test split, within a round: {card['fused_test_within_round']}")
     card["total_s"] = round(time.time() - start, 1)
     card["peak_rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1)
     tmp = os.path.join(args.out, "reid_card.json.tmp")

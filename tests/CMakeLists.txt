@@ -51,6 +51,7 @@ tgrsim_add_test(metrics_test
     metrics/id_events_test.cc
     metrics/identity_test.cc
     metrics/numpy_sum_test.cc
+    metrics/reid_metrics_test.cc
     metrics/report_test.cc
     metrics/tgr_hota_test.cc
     metrics/test_sequences.cc
@@ -115,7 +116,8 @@ target_compile_definitions(sim_render_test PRIVATE
   TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 tgrsim_add_test(apps_render_test
-  SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/run_command_test.cc apps/track_command_test.cc
+  SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/reid_command_test.cc apps/run_command_test.cc
+    apps/track_command_test.cc
   LIBS tgrsim::common tgrsim::dataset nlohmann_json::nlohmann_json opencv_imgcodecs
   LABEL render)
 target_compile_definitions(apps_render_test PRIVATE

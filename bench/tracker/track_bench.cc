@@ -16,6 +16,7 @@
 #include "tracker/appearance.h"
 #include "tracker/byte_tracker.h"
 #include "tracker/deep_sort_tracker.h"
+#include "tracker/onnx_embedder.h"
 #include "tracker/sequence_tracking.h"
 
 namespace {
@@ -98,6 +99,30 @@ void BuiltinDescriptor12CropsBatch(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(embedder.EmbedBatch(crops));
 }
 
+// A frame's crops through the shipped learned models (6 wb + 6 hs crops, one batch per part, as
+// SequenceTracker does), side by side with the built-in descriptor on the same crops.
+void Learned12Crops(benchmark::State& state) {
+  const std::vector<cv::Mat> crops = TwelveCrops();
+  std::vector<cv::Mat> wb, hs;
+  for (size_t k = 0; k < crops.size(); ++k) (k % 2 == 0 ? wb : hs).push_back(crops[k]);
+  const tgrsim::tracker::OnnxEmbedder wb_model(tgrsim::tracker::ShippedWholeBodyModel());
+  const tgrsim::tracker::OnnxEmbedder hs_model(tgrsim::tracker::ShippedHeadShoulderModel());
+  cv::setNumThreads(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wb_model.EmbedBatch(wb));
+    benchmark::DoNotOptimize(hs_model.EmbedBatch(hs));
+  }
+  cv::setNumThreads(-1);
+}
+
+void Builtin12CropsThreads(benchmark::State& state) {
+  const std::vector<cv::Mat> crops = TwelveCrops();
+  const tgrsim::tracker::BuiltinEmbedder embedder;
+  cv::setNumThreads(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(embedder.EmbedBatch(crops));
+  cv::setNumThreads(-1);
+}
+
 // The whole tracker per frame on tests/data/hog's rendered frame (1024 x 1024): the ground truth of
 // its 6 people with head-shoulder boxes (the top 30% of each body box), the default simulated
 // detector, crops and the built-in descriptor, pairing, fusion and TGRMPT.
@@ -136,5 +161,7 @@ BENCHMARK(ByteTrack)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BuiltinDescriptor)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BuiltinDescriptor12CropsOneByOne)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BuiltinDescriptor12CropsBatch)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(Builtin12CropsThreads)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(Learned12Crops)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(WholeTgrmptBuiltin)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_MAIN();
