@@ -23,6 +23,12 @@ std::string Number(double value) { return ShortestText(value); }
 
 bool Finite(double value) { return std::isfinite(value); }
 
+// dr/dtheta of the Kannala-Brandt radius theta (1 + k1 theta^2 + ... + k4 theta^8), over f.
+double KbRadiusDerivative(const std::array<double, 4>& k, double theta) {
+  const double t2 = theta * theta;
+  return 1.0 + t2 * (3.0 * k[0] + t2 * (5.0 * k[1] + t2 * (7.0 * k[2] + t2 * 9.0 * k[3])));
+}
+
 // Largest angle off the axis the double sphere model can project (Usenko et al. 2018, eq. 43).
 double DoubleSphereMaxTheta(double xi, double alpha) {
   const double w1 = alpha <= 0.5 ? alpha / (1.0 - alpha) : (1.0 - alpha) / alpha;
@@ -107,9 +113,7 @@ void CameraIntrinsics::ValidateOrThrow() const {
       const double max_theta = MaxTheta();
       for (int i = 0; i <= kMonotonicSamples; ++i) {
         const double theta = max_theta * i / kMonotonicSamples;
-        const double t2 = theta * theta;
-        const double derivative = 1.0 + t2 * (3.0 * kb[0] + t2 * (5.0 * kb[1] + t2 * (7.0 * kb[2] + t2 * 9.0 * kb[3])));
-        if (!(derivative > 0.0)) {
+        if (!(KbRadiusDerivative(kb, theta) > 0.0)) {
           throw InputError("camera: kannala_brandt radius stops growing at theta " + Number(theta / kDegToRad) +
                            " deg, inside fov_deg " + Number(fov_deg) + "; reduce fov_deg or fix kb");
         }
@@ -144,13 +148,10 @@ CameraIntrinsics WidestFieldOfView(const CameraIntrinsics& intrinsics) {
     case ModelType::kKannalaBrandt: {
       // the first theta (up to 175 degrees) where r'(theta) stops being positive, less a margin
       constexpr double kLimitDeg = 175.0;
-      const auto& k = intrinsics.kb;
       double last_good_deg = 0.0;
       for (int i = 0; i <= kMonotonicSamples; ++i) {
         const double theta_deg = kLimitDeg * i / kMonotonicSamples;
-        const double t2 = std::pow(theta_deg * kDegToRad, 2);
-        const double derivative = 1.0 + t2 * (3.0 * k[0] + t2 * (5.0 * k[1] + t2 * (7.0 * k[2] + t2 * 9.0 * k[3])));
-        if (!(derivative > 0.0)) break;
+        if (!(KbRadiusDerivative(intrinsics.kb, theta_deg * kDegToRad) > 0.0)) break;
         last_good_deg = theta_deg;
       }
       wide.fov_deg = 2.0 * (last_good_deg - kLimitDeg / kMonotonicSamples);

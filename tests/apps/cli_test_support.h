@@ -11,6 +11,14 @@
 
 namespace tgrsim::testing {
 
+// A small, fast scenario: 256 x 256 fisheye, cube faces of 128.
+constexpr const char* kSmall = R"(name: small
+seed: 3
+group: {seed: 2, size: 5}
+camera: {width_px: 256, height_px: 256}
+renderer: {face_size_px: 128}
+)";
+
 // Returns a file's text ("" when it cannot be read).
 inline std::string Slurp(const std::filesystem::path& path) {
   std::ifstream stream(path, std::ios::binary);

@@ -21,15 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using tgrsim::testing::kSmall;
 using tgrsim::testing::Slurp;
 
-// A small, fast scenario: 256 x 256 fisheye, cube faces of 128.
-constexpr const char* kSmall = R"(name: small
-seed: 3
-group: {seed: 2, size: 5}
-camera: {width_px: 256, height_px: 256}
-renderer: {face_size_px: 128}
-)";
 
 class GenerateCommandTest : public ::testing::Test {
  protected:

@@ -16,14 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using tgrsim::testing::kSmall;
 using tgrsim::testing::Slurp;
 
-constexpr const char* kSmall = R"(name: small
-seed: 3
-group: {seed: 2, size: 5}
-camera: {width_px: 256, height_px: 256}
-renderer: {face_size_px: 128}
-)";
 
 class ReidCommandTest : public ::testing::Test {
  protected:
@@ -46,6 +41,8 @@ class ReidCommandTest : public ::testing::Test {
     delete data_err_;
   }
   int Run(const std::string& args, std::string* err) const { return tgrsim::testing::RunTgrsim(args, *root_, err); }
+  void CheckFiguresForEveryPartAndRoundKind() const;
+  void CheckBadFoldersAndNamesAreNamed() const;
 
   static fs::path* root_;
   static int data_status_;
@@ -56,8 +53,20 @@ fs::path* ReidCommandTest::root_ = nullptr;
 int ReidCommandTest::data_status_ = -1;
 std::string* ReidCommandTest::data_err_ = nullptr;
 
-TEST_F(ReidCommandTest, CropsThenFiguresForEveryPartAndRoundKind) {
+// One test, one crop set: each gtest case runs in its own process under ctest.
+TEST_F(ReidCommandTest, CropsFiguresAndBadInput) {
   ASSERT_EQ(data_status_, 0) << *data_err_;
+  {
+    SCOPED_TRACE("CropsThenFiguresForEveryPartAndRoundKind");
+    CheckFiguresForEveryPartAndRoundKind();
+  }
+  {
+    SCOPED_TRACE("BadFoldersAndNamesAreNamed");
+    CheckBadFoldersAndNamesAreNamed();
+  }
+}
+
+void ReidCommandTest::CheckFiguresForEveryPartAndRoundKind() const {
   std::string err;
   const fs::path json = *root_ / "figures.json";
   ASSERT_EQ(Run("reid-eval " + (*root_ / "crops").string() + " --embedder builtin --json " + json.string(), &err), 0) << err;
@@ -72,8 +81,7 @@ TEST_F(ReidCommandTest, CropsThenFiguresForEveryPartAndRoundKind) {
   }
 }
 
-TEST_F(ReidCommandTest, BadFoldersAndNamesAreNamed) {
-  ASSERT_EQ(data_status_, 0) << *data_err_;
+void ReidCommandTest::CheckBadFoldersAndNamesAreNamed() const {
   std::string err;
   EXPECT_EQ(Run("reid-eval " + (*root_ / "nothing").string(), &err), 2);
   EXPECT_EQ(err, "tgrsim: " + (*root_ / "nothing" / "wb" / "query").string() +

@@ -65,6 +65,10 @@ class ReidDataTest : public ::testing::Test {
     delete root_;
     delete plan_;
   }
+  static void CheckMarketLayoutNamesAndSplit();
+  static void CheckCropsAreOfPeopleInViewAndVisibleEnough();
+  static void CheckSameSeedSameFiles();
+
   static fs::path* root_;
   static std::vector<DatasetEntry>* plan_;
   static DatasetConfig dataset_;
@@ -78,7 +82,7 @@ DatasetConfig ReidDataTest::dataset_;
 ReidDataConfig ReidDataTest::config_;
 ReidDataReport ReidDataTest::report_;
 
-TEST_F(ReidDataTest, MarketLayoutNamesAndSplit) {
+void ReidDataTest::CheckMarketLayoutNamesAndSplit() {
   ASSERT_EQ(report_.sequences, 10);
   EXPECT_EQ(report_.frames_simulated, 10 * 75);
   EXPECT_EQ(report_.frames_rendered, 10 * 15);  // frames 1, 6, ..., 71
@@ -142,7 +146,7 @@ TEST_F(ReidDataTest, MarketLayoutNamesAndSplit) {
 
 // The person a crop is named after is, in the generator's own ground truth of that frame, in view and
 // at least min_visibility visible (the same sequence generated again, frame by frame).
-TEST_F(ReidDataTest, CropsAreOfPeopleInViewAndVisibleEnough) {
+void ReidDataTest::CheckCropsAreOfPeopleInViewAndVisibleEnough() {
   const DatasetEntry& entry = plan_->front();  // G01_original, a train sequence
   ASSERT_EQ(entry.split, "train");
   SequenceGenerator generator(entry.scenario, /*colour=*/true);
@@ -162,9 +166,25 @@ TEST_F(ReidDataTest, CropsAreOfPeopleInViewAndVisibleEnough) {
   EXPECT_GT(checked, 10);
 }
 
-TEST_F(ReidDataTest, SameSeedSameFiles) {
+void ReidDataTest::CheckSameSeedSameFiles() {
   WriteReidData(*plan_, dataset_, config_, *root_ / "b");
   EXPECT_TRUE(Files(*root_ / "a") == Files(*root_ / "b"));
+}
+
+// One test, one crop set: each gtest case runs in its own process under ctest.
+TEST_F(ReidDataTest, SmallTwoGroupDataset) {
+  {
+    SCOPED_TRACE("MarketLayoutNamesAndSplit");
+    CheckMarketLayoutNamesAndSplit();
+  }
+  {
+    SCOPED_TRACE("CropsAreOfPeopleInViewAndVisibleEnough");
+    CheckCropsAreOfPeopleInViewAndVisibleEnough();
+  }
+  {
+    SCOPED_TRACE("SameSeedSameFiles");
+    CheckSameSeedSameFiles();
+  }
 }
 
 TEST(ReidCropNameTest, RoundTripsAndRejectsOtherNames) {
