@@ -1,18 +1,27 @@
 #include "apps/eval_command.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
 #include "dataset/seqinfo.h"
 #include "dataset/trackeval_layout.h"
+#include "dataset/mot_file.h"
+#include "metrics/eval_sequence.h"
 #include "metrics/evaluator.h"
+#include "metrics/id_events.h"
 #include "metrics/report.h"
+#include "scenarios/scenario.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -37,7 +46,28 @@ struct EvalArguments {
   bool preproc{false};
   std::string json;
   int threads{0};
+  bool events{false};  // one-sequence form: also the id-event figures of `tgrsim run`
 };
+
+// The id-event figures `tgrsim run` reports (re-appearances with their id back, switches at the
+// border), from the files, with a scenario's default event settings at the sequence's frame rate
+// (seqinfo.ini beside gt/; 25 fps without one).
+nlohmann::json EventFigures(const std::filesystem::path& gt_file, const std::filesystem::path& pred_file, int seq_length,
+                            double frame_rate_hz, const metrics::PreprocConfig& preproc) {
+  const std::vector<dataset::MotRow> gt = dataset::ReadMotFile(gt_file, dataset::MotFileKind::kGroundTruth, seq_length);
+  const std::vector<dataset::MotRow> pred = dataset::ReadMotFile(pred_file, dataset::MotFileKind::kTracker, seq_length);
+  const metrics::EvalSequence prepared =
+      metrics::PrepareSequence(gt, pred, seq_length, preproc, gt_file.string(), pred_file.string());
+  const metrics::IdTimeline t = metrics::ComputeIdTimeline(prepared, scenarios::EventConfig{}.InFrames(frame_rate_hz));
+  auto share = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  return {{"REAPPEARANCES", t.reappearances},
+          {"REAPPEAR_SAME_ID", share(t.ReappearSameIdShare())},
+          {"REAPPEAR_SAME_ID_1S", share(t.ReappearSettledSameIdShare())},
+          {"LOST_TRACKS", t.lost},
+          {"EVENT_IDSW", t.id_switches},
+          {"ENTRY_EXIT_IDSW", t.id_switches_near_entry_exit},
+          {"SETTLED_IDSW", t.id_switches - t.id_switches_near_entry_exit}};
+}
 
 void RunEval(const EvalArguments& args) {
   const bool layout_form = !args.gt_folder.empty() || !args.trackers_folder.empty() || !args.benchmark.empty();
@@ -54,8 +84,10 @@ void RunEval(const EvalArguments& args) {
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<metrics::TrackerEvaluation> evaluations;
+  nlohmann::json events;  // --events: the id-event figures of the one sequence
   if (layout_form) {
     if (args.seq_length) throw InputError("eval: --seq-length belongs to the --gt/--pred form");
+    if (args.events) throw InputError("eval: --events belongs to the --gt/--pred form");
     dataset::EvalLayoutConfig layout;
     layout.gt_folder = args.gt_folder;
     layout.trackers_folder = args.trackers_folder;
@@ -78,8 +110,11 @@ void RunEval(const EvalArguments& args) {
     const std::filesystem::path seqinfo =
         std::filesystem::absolute(args.gt).parent_path().parent_path() / "seqinfo.ini";
     std::error_code error;
-    if (!seq_length && std::filesystem::is_regular_file(seqinfo, error)) {
-      seq_length = dataset::ReadSeqInfo(seqinfo).seq_length;
+    double frame_rate_hz = 25.0;
+    if (std::filesystem::is_regular_file(seqinfo, error)) {
+      const dataset::SeqInfo info = dataset::ReadSeqInfo(seqinfo);
+      if (!seq_length) seq_length = info.seq_length;
+      frame_rate_hz = info.frame_rate.value_or(frame_rate_hz);
     }
     metrics::TrackerEvaluation evaluation;
     evaluation.tracker = std::filesystem::path(args.pred).stem().string();
@@ -87,14 +122,34 @@ void RunEval(const EvalArguments& args) {
     if (evaluation.sequence_names[0].empty()) evaluation.sequence_names[0] = "sequence";
     evaluation.sequences = {metrics::EvaluateFiles(args.gt, args.pred, seq_length, options)};
     evaluation.combined = metrics::CombineScores(evaluation.sequences, options.metrics);
+    if (args.events) {
+      int length = seq_length.value_or(0);
+      if (length == 0) {  // the last frame either file mentions, as the scores take it
+        for (const auto& [path, kind] : {std::pair{args.gt, dataset::MotFileKind::kGroundTruth},
+                                         std::pair{args.pred, dataset::MotFileKind::kTracker}}) {
+          for (const dataset::MotRow& row : dataset::ReadMotFile(path, kind, 0)) length = std::max(length, row.frame_index);
+        }
+      }
+      events = EventFigures(args.gt, args.pred, length, frame_rate_hz, options.preproc);
+    }
     evaluations.push_back(std::move(evaluation));
-  }
+  } 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!args.json.empty()) {
-    WriteFileAtomically(args.json, metrics::ToJson(evaluations).dump(1) + "\n");
+    nlohmann::json json = metrics::ToJson(evaluations);
+    if (!events.is_null()) json["events"] = events;
+    WriteFileAtomically(args.json, json.dump(1) + "\n");
   }
   std::cout << metrics::FormatTables(evaluations);
+  if (!events.is_null()) {
+    std::cout << "\nId events:";
+    for (const char* name : {"REAPPEARANCES", "REAPPEAR_SAME_ID", "REAPPEAR_SAME_ID_1S", "LOST_TRACKS", "EVENT_IDSW",
+                             "ENTRY_EXIT_IDSW", "SETTLED_IDSW"}) {
+      std::cout << " " << name << " " << events[name].dump();
+    }
+    std::cout << "\n";
+  }
   size_t num_sequences = 0;
   for (const auto& evaluation : evaluations) num_sequences += evaluation.sequences.size();
   char elapsed[32];
@@ -129,6 +184,9 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   eval->add_flag("--preproc", args->preproc, "MOTChallenge distractor preprocessing (TrackEval DO_PREPROC)");
   eval->add_option("--json", args->json, "write {tracker: {sequence|COMBINED: {field: value}}} to this file");
+  eval->add_flag("--events", args->events,
+                 "one-sequence form: also the id-event figures of tgrsim run (REAPPEARANCES, REAPPEAR_SAME_ID, "
+                 "REAPPEAR_SAME_ID_1S, ENTRY_EXIT_IDSW, SETTLED_IDSW; 1 s from seqinfo.ini)");
   eval->add_option("--threads", args->threads, "worker threads (default: one per core)")->check(CLI::NonNegativeNumber);
   eval->callback([args] { RunEval(*args); });
 }

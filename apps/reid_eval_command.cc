@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -15,6 +16,8 @@
 #include "common/input_error.h"
 #include "metrics/reid_metrics.h"
 #include "scenarios/reid_data.h"
+#include "scenarios/report_images.h"
+#include "tracker/deep_sort_tracker.h"
 #include "tracker/appearance.h"
 #include "tracker/onnx_embedder.h"
 
@@ -29,6 +32,9 @@ struct ReidEvalArguments {
   std::string wb_model;
   std::string hs_model;
   std::string json;
+  std::string histogram;  // empty: DIR/reid_distances_<embedder>.png
+  double tau{tracker::DeepSortConfig{}.max_cosine_distance};
+  tracker::OnnxEmbedderConfig onnx;  // onnx:PATH: one model for both parts
 };
 
 using Key = std::tuple<int, int, int>;  // identity, camera, frame
@@ -110,9 +116,16 @@ void RunReidEval(const ReidEvalArguments& args) {
     if (!args.hs_model.empty()) hs.model = args.hs_model;
     wb_embedder = std::make_unique<tracker::OnnxEmbedder>(wb);
     hs_embedder = std::make_unique<tracker::OnnxEmbedder>(hs);
+  } else if (args.embedder.rfind("onnx:", 0) == 0 && args.embedder.size() > 5) {
+    tracker::OnnxEmbedderConfig onnx = args.onnx;
+    onnx.model = args.embedder.substr(5);
+    onnx.ValidateOrThrow();
+    wb_embedder = std::make_unique<tracker::OnnxEmbedder>(onnx);
+    hs_embedder = std::make_unique<tracker::OnnxEmbedder>(onnx);
   } else {
-    throw InputError("reid-eval: --embedder must be builtin or learned, got '" + args.embedder + "'");
+    throw InputError("reid-eval: --embedder must be builtin, learned or onnx:PATH, got '" + args.embedder + "'");
   }
+  if (!(args.tau >= 0.0 && args.tau <= 2.0)) throw InputError("reid-eval: --tau must lie in [0, 2], got " + std::to_string(args.tau));
   std::map<std::string, std::pair<std::vector<metrics::ReidSample>, std::vector<metrics::ReidSample>>> parts;  // query, gallery
   parts["wb"] = {EmbedFolder(dir / "wb" / "query", *wb_embedder), EmbedFolder(dir / "wb" / "bounding_box_test", *wb_embedder)};
   parts["hs"] = {EmbedFolder(dir / "hs" / "query", *hs_embedder), EmbedFolder(dir / "hs" / "bounding_box_test", *hs_embedder)};
@@ -144,7 +157,27 @@ void RunReidEval(const ReidEvalArguments& args) {
                   within.rank5, "-", "-");
     }
   }
+  // what TGRMPT's threshold sees: fused features, mean distance over a gallery of 50, per round kind
+  std::vector<scenarios::DistancePanel> panels;
+  for (const bool casual : {true, false}) {
+    std::vector<metrics::ReidSample> fused = parts["wb+hs"].first;
+    fused.insert(fused.end(), parts["wb+hs"].second.begin(), parts["wb+hs"].second.end());
+    const metrics::ReidDistances d = metrics::WithinRoundDistances(OfRounds(fused, casual), 50);
+    scenarios::DistancePanel panel;
+    panel.title = std::string(casual ? "casual" : "same-cloth") + " rounds, wb+hs, within a round";
+    panel.same = d.same;
+    panel.different = d.different;
+    panels.push_back(std::move(panel));
+  }
+  const std::string name = args.embedder.rfind("onnx:", 0) == 0 ? "onnx" : args.embedder;
+  const fs::path histogram = args.histogram.empty() ? dir / ("reid_distances_" + name + ".png") : fs::path(args.histogram);
+  const cv::Mat image = scenarios::DrawDistanceHistogram(
+      panels, args.tau, "reid-eval " + dir.filename().string() + ", embedder " + args.embedder + ": distances of the test split");
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", image, png)) throw InputError(histogram.string() + ": cannot be encoded");
   if (!args.json.empty()) WriteFileAtomically(args.json, json.dump(2) + "\n");
+  WriteFileAtomically(histogram, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  std::printf("  distance histogram: %s\n", histogram.string().c_str());
 }
 
 }  // namespace
@@ -153,10 +186,16 @@ void AddReidEvalCommand(CLI::App& app) {
   auto args = std::make_shared<ReidEvalArguments>();
   CLI::App* cmd = app.add_subcommand("reid-eval", "Re-identification figures of an embedder on reid-data's test split");
   cmd->add_option("dir", args->dir, "Crop folder written by tgrsim reid-data (wb/, hs/, Market-1501 layout)")->required();
-  cmd->add_option("--embedder", args->embedder, "builtin or learned (the shipped models, or --wb-model / --hs-model)");
+  cmd->add_option("--embedder", args->embedder,
+                  "learned (the shipped models, or --wb-model / --hs-model), builtin, or onnx:PATH (one model for both parts)");
   cmd->add_option("--wb-model", args->wb_model, "learned: another whole-body model (64 x 128 input, 128 values)");
   cmd->add_option("--hs-model", args->hs_model, "learned: another head-shoulder model (64 x 64 input, 128 values)");
   cmd->add_option("--json", args->json, "Also write the figures as JSON");
+  cmd->add_option("--histogram", args->histogram, "Distance histogram PNG (default: DIR/reid_distances_<embedder>.png)");
+  cmd->add_option("--tau", args->tau, "Threshold marked in the histogram (default: TGRMPT's)");
+  cmd->add_option("--input-width", args->onnx.input_width_px, "onnx: input width of the model (px)");
+  cmd->add_option("--input-height", args->onnx.input_height_px, "onnx: input height of the model (px)");
+  cmd->add_option("--output-dim", args->onnx.output_dim, "onnx: values per crop the model gives");
   cmd->callback([args] { RunReidEval(*args); });
 }
 

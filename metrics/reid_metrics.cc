@@ -113,4 +113,32 @@ ReidScores EvaluateWithinRound(const std::vector<ReidSample>& samples, int galle
   return Means(sums);
 }
 
+ReidDistances WithinRoundDistances(const std::vector<ReidSample>& samples, int gallery_crops) {
+  std::map<std::pair<int, int>, std::vector<const ReidSample*>> rounds;  // (group, camera)
+  for (const ReidSample& s : samples) rounds[{s.identity / 10, s.camera}].push_back(&s);
+  ReidDistances out;
+  for (auto& [key, crops] : rounds) {
+    std::stable_sort(crops.begin(), crops.end(), [](const ReidSample* a, const ReidSample* b) { return a->frame < b->frame; });
+    const int middle = crops[crops.size() / 2]->frame;
+    // mean over a gallery of 1 - q.g = 1 - q.(sum of g) / n, with unit q and g
+    std::map<int, std::pair<Eigen::VectorXf, int>> gallery;  // identity -> (sum of unit features, count)
+    for (const ReidSample* s : crops) {
+      if (s->frame >= middle) continue;
+      auto [it, inserted] = gallery.try_emplace(s->identity, Eigen::VectorXf::Zero(s->feature.size()), 0);
+      if (it->second.second >= gallery_crops) continue;
+      it->second.first += Normalised(s->feature);
+      ++it->second.second;
+    }
+    for (const ReidSample* s : crops) {
+      if (s->frame < middle) continue;
+      const Eigen::VectorXf qf = Normalised(s->feature);
+      for (const auto& [identity, sum] : gallery) {
+        const double d = 1.0 - static_cast<double>(qf.dot(sum.first)) / sum.second;
+        (identity == s->identity ? out.same : out.different).push_back(d);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace tgrsim::metrics

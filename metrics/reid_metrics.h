@@ -37,6 +37,17 @@ ReidScores EvaluateCrossCamera(const std::vector<ReidSample>& queries, const std
 // map is the mean reciprocal rank.
 ReidScores EvaluateWithinRound(const std::vector<ReidSample>& samples, int gallery_crops = 10);
 
+// Distances a tour tracker's threshold sees, per group and camera as EvaluateWithinRound splits them:
+// each person's gallery holds its first `gallery_crops` crops (by frame) of the first half; every
+// crop of the second half gets, for each person of the round, the mean cosine distance to that
+// person's gallery (TGRMPT's mean distance over its gallery of 50). Same person -> `same`,
+// another -> `different`.
+struct ReidDistances {
+  std::vector<double> same;
+  std::vector<double> different;
+};
+ReidDistances WithinRoundDistances(const std::vector<ReidSample>& samples, int gallery_crops = 50);
+
 // Cosine distance 1 - a.b / (|a| |b|); 1 when either is zero.
 double CosineDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b);
 

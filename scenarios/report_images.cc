@@ -215,4 +215,85 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   return image;
 }
 
+cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double tau, const std::string& title) {
+  constexpr int kPanelW = 520;
+  constexpr int kPanelH = 340;
+  constexpr int kMarginL = 50;
+  constexpr int kMarginR = 20;
+  constexpr int kMarginT = 70;
+  constexpr int kMarginB = 60;
+  constexpr int kBins = 60;
+  const int panel_count = std::max<int>(1, static_cast<int>(panels.size()));
+  cv::Mat image(kMarginT + kPanelH + kMarginB, panel_count * (kMarginL + kPanelW + kMarginR), CV_8UC3, cv::Scalar(255, 255, 255));
+  Text(image, title, {10, 24}, 0.6, {0, 0, 0}, 1);
+  // one distance range for all panels: [0, the largest distance rounded up to 0.1], at least [0, 1]
+  double top = std::max(1.0, tau);
+  for (const DistancePanel& p : panels) {
+    for (const std::vector<double>* v : {&p.same, &p.different}) {
+      for (double d : *v) top = std::max(top, std::min(2.0, d));
+    }
+  }
+  top = std::ceil(top * 10.0 - 1e-9) / 10.0;
+  const double bin_w = top / kBins;
+  auto histogram = [&](const std::vector<double>& v) {
+    std::vector<double> h(kBins, 0.0);
+    for (double d : v) {
+      const int b = std::clamp(static_cast<int>(std::floor(d / bin_w)), 0, kBins - 1);
+      h[static_cast<size_t>(b)] += 1.0;
+    }
+    for (double& x : h) x /= std::max<size_t>(1, v.size());
+    return h;
+  };
+  const cv::Scalar kSame(60, 160, 40);
+  const cv::Scalar kDifferent(40, 40, 220);
+  for (int p = 0; p < static_cast<int>(panels.size()); ++p) {
+    const DistancePanel& panel = panels[static_cast<size_t>(p)];
+    const int x0 = p * (kMarginL + kPanelW + kMarginR) + kMarginL;
+    const int y0 = kMarginT + kPanelH;  // the x axis
+    const std::vector<double> same = histogram(panel.same);
+    const std::vector<double> different = histogram(panel.different);
+    double peak = 1e-9;
+    for (size_t b = 0; b < same.size(); ++b) peak = std::max({peak, same[b], different[b]});
+    auto x_of = [&](double d) { return x0 + static_cast<int>(std::lround(d / top * kPanelW)); };
+    auto y_of = [&](double share) { return y0 - static_cast<int>(std::lround(share / peak * (kPanelH - 10))); };
+    for (const auto& [h, colour] : {std::pair{&different, kDifferent}, std::pair{&same, kSame}}) {
+      cv::Mat layer = image.clone();
+      for (int b = 0; b < kBins; ++b) {
+        const double share = (*h)[static_cast<size_t>(b)];
+        if (share <= 0.0) continue;
+        cv::rectangle(layer, cv::Point(x_of(b * bin_w), y_of(share)), cv::Point(x_of((b + 1) * bin_w) - 1, y0), colour, cv::FILLED);
+      }
+      cv::addWeighted(layer, 0.45, image, 0.55, 0.0, image);
+    }
+    cv::line(image, {x0, y0}, {x0 + kPanelW, y0}, {0, 0, 0}, 1);
+    cv::line(image, {x0, y0}, {x0, kMarginT}, {0, 0, 0}, 1);
+    for (int t = 0; t <= static_cast<int>(std::lround(top * 10.0)); t += 2) {
+      const int x = x_of(t / 10.0);
+      cv::line(image, {x, y0}, {x, y0 + 4}, {0, 0, 0}, 1);
+      char label[16];
+      std::snprintf(label, sizeof(label), "%.1f", t / 10.0);
+      Text(image, label, {x - 10, y0 + 18}, 0.4, {0, 0, 0});
+    }
+    Text(image, "cosine distance (mean over the gallery)", {x0 + 120, y0 + 40}, 0.45, {0, 0, 0});
+    Text(image, "share", {x0 - 45, kMarginT + 10}, 0.4, {0, 0, 0});
+    const int xt = x_of(tau);
+    for (int y = kMarginT; y < y0; y += 8) cv::line(image, {xt, y}, {xt, std::min(y0, y + 4)}, {0, 0, 0}, 1);
+    char tau_label[32];
+    std::snprintf(tau_label, sizeof(tau_label), "tau %.2f", tau);
+    Text(image, tau_label, {xt + 4, kMarginT + 12}, 0.45, {0, 0, 0});
+    const auto above = std::count_if(panel.same.begin(), panel.same.end(), [&](double d) { return d > tau; });
+    const auto below = std::count_if(panel.different.begin(), panel.different.end(), [&](double d) { return d <= tau; });
+    char line1[160];
+    char line2[160];
+    std::snprintf(line1, sizeof(line1), "same person: %zu pairs, %.3f above tau", panel.same.size(),
+                  panel.same.empty() ? 0.0 : static_cast<double>(above) / panel.same.size());
+    std::snprintf(line2, sizeof(line2), "other person: %zu pairs, %.3f at or below tau", panel.different.size(),
+                  panel.different.empty() ? 0.0 : static_cast<double>(below) / panel.different.size());
+    Text(image, panel.title, {x0, kMarginT - 32}, 0.55, {0, 0, 0}, 1);
+    Text(image, line1, {x0 + kPanelW - 300, kMarginT + 30}, 0.42, kSame, 1);
+    Text(image, line2, {x0 + kPanelW - 300, kMarginT + 48}, 0.42, kDifferent, 1);
+  }
+  return image;
+}
+
 }  // namespace tgrsim::scenarios

@@ -24,4 +24,17 @@ void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<da
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases,
                        double frame_rate_hz, const std::string& title);
 
+// One panel of a distance histogram: the distances of same-person and different-person pairs.
+struct DistancePanel {
+  std::string title;
+  std::vector<double> same;
+  std::vector<double> different;
+};
+
+// Draws histograms (BGR) of cosine distances, one panel per entry side by side: the share of
+// same-person pairs per bin in green, different-person pairs in red (each normalised to its own
+// count), the threshold tau as a vertical line, and per panel the share of same pairs above tau
+// and of different pairs at or below it.
+cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double tau, const std::string& title);
+
 }  // namespace tgrsim::scenarios

@@ -113,7 +113,7 @@ void VisitTracking(V& v, tracker::TrackingOptions& t) {
 }
 
 // Reads a tracking config (sections detector, embedder, tracker; every key optional, defaults as
-// TrackingOptions: TGRMPT on simulated detections with the built-in embedder). A relative
+// TrackingOptions: TGRMPT on simulated detections with the learned embedders). A relative
 // embedder.model is taken relative to the file's folder. Errors name the file, line and key.
 tracker::TrackingOptions ReadTrackingConfigFile(const std::filesystem::path& path);
 

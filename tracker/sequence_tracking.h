@@ -25,7 +25,8 @@ enum class DetectionSource {
 };
 
 // Which embedder turns crops into features (not used with kFeatures).
-// kLearned: the shipped whole-body and head-shoulder models, one per part (ShippedWholeBodyModel).
+// kLearned (the default): the shipped whole-body and head-shoulder models, one per part
+// (ShippedWholeBodyModel); kBuiltin: the hand-made colour descriptor, the no-model fallback.
 enum class EmbedderKind { kBuiltin, kOnnx, kLearned };
 
 // Which tracker runs: the DeepSORT family's presets (DeepSortConfig) or ByteTrack.
@@ -38,7 +39,7 @@ struct TrackingOptions {
   std::filesystem::path features_hs{"det/det_hs.npy"};
   SimulatedDetectorConfig detector;  // kSimulated
   HogDetectorConfig hog;             // kHog
-  EmbedderKind embedder{EmbedderKind::kBuiltin};
+  EmbedderKind embedder{EmbedderKind::kLearned};
   OnnxEmbedderConfig onnx;           // kOnnx: one model for both parts
   OnnxEmbedderConfig learned_wb{ShippedWholeBodyModel()};      // kLearned: whole-body crops
   OnnxEmbedderConfig learned_hs{ShippedHeadShoulderModel()};   // kLearned: head-shoulder crops

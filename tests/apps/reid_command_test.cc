@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "tests/apps/cli_test_support.h"
 
@@ -69,7 +70,14 @@ TEST_F(ReidCommandTest, CropsFiguresAndBadInput) {
 void ReidCommandTest::CheckFiguresForEveryPartAndRoundKind() const {
   std::string err;
   const fs::path json = *root_ / "figures.json";
-  ASSERT_EQ(Run("reid-eval " + (*root_ / "crops").string() + " --embedder builtin --json " + json.string(), &err), 0) << err;
+  const fs::path png = *root_ / "distances.png";
+  ASSERT_EQ(Run("reid-eval " + (*root_ / "crops").string() + " --embedder builtin --json " + json.string() + " --histogram " +
+                    png.string(),
+                &err),
+            0)
+      << err;
+  const cv::Mat histogram = cv::imread(png.string());
+  EXPECT_GT(histogram.cols, 1000);  // two panels
   const nlohmann::json figures = nlohmann::json::parse(Slurp(json));
   for (const char* part : {"wb", "hs", "wb+hs"}) {
     for (const char* rounds : {"casual", "same_cloth"}) {
@@ -93,13 +101,17 @@ void ReidCommandTest::CheckBadFoldersAndNamesAreNamed() const {
   EXPECT_EQ(Run("reid-eval " + (*root_ / "stray").string() + " --embedder builtin --json " + json.string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("notes.jpg: not a Market-1501 crop name"));
   EXPECT_FALSE(fs::exists(json));
+  EXPECT_FALSE(fs::exists(*root_ / "stray" / "reid_distances_builtin.png"));
   // an empty split
   fs::remove_all(*root_ / "stray" / "wb" / "query");
   fs::create_directories(*root_ / "stray" / "wb" / "query");
   EXPECT_EQ(Run("reid-eval " + (*root_ / "stray").string() + " --embedder builtin", &err), 2);
   EXPECT_THAT(err, HasSubstr("query: no crops (an empty split)"));
   EXPECT_EQ(Run("reid-eval " + (*root_ / "crops").string() + " --embedder histogram", &err), 2);
-  EXPECT_THAT(err, HasSubstr("--embedder must be builtin or learned, got 'histogram'"));
+  EXPECT_THAT(err, HasSubstr("--embedder must be builtin, learned or onnx:PATH, got 'histogram'"));
+  EXPECT_FALSE(fs::exists(*root_ / "crops" / "reid_distances_histogram.png"));
+  EXPECT_EQ(Run("reid-eval " + (*root_ / "crops").string() + " --embedder onnx:" + (*root_ / "none.onnx").string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("none.onnx"));
   // reid-data: bad values named, nothing written
   EXPECT_EQ(Run("reid-data " + (*root_ / "scenario.yaml").string() + " --out " + (*root_ / "bad").string() + " --every 0", &err), 2);
   EXPECT_EQ(err, "tgrsim: reid-data: --every must lie in 1..100000, got 0\n");

@@ -74,6 +74,18 @@ TEST_F(RunCommandTest, APassingRunWritesAReportThatTrackEvalsLayoutRescoresTheSa
     EXPECT_EQ(rescore["tgrmpt"]["tiny"][field].get<double>(), metrics["metrics"][field].get<double>()) << field;
   }
   EXPECT_EQ(metrics["metrics"]["EVENT_IDSW"].get<double>(), metrics["metrics"]["IDSW"].get<double>());
+  // the id events again, from the files (the one-sequence form of eval)
+  ASSERT_EQ(Run("eval --gt " + (report / "gt/TGRSIM-test/tiny/gt/gt.txt").string() + " --pred " +
+                    (report / "trackers/TGRSIM-test/tgrmpt/data/tiny.txt").string() + " --events --json " +
+                    (root_ / "events.json").string(),
+                &err),
+            0)
+      << err;
+  const nlohmann::json events = Json(root_ / "events.json")["events"];
+  for (const char* field : {"REAPPEARANCES", "LOST_TRACKS", "EVENT_IDSW", "ENTRY_EXIT_IDSW", "SETTLED_IDSW"}) {
+    EXPECT_EQ(events[field].get<double>(), metrics["metrics"][field].get<double>()) << field;
+  }
+  EXPECT_THAT(Slurp(root_ / "out.txt"), HasSubstr("Id events: REAPPEARANCES"));
   const cv::Mat timeline = cv::imread((report / "id_timeline.png").string());
   EXPECT_GT(timeline.rows, 5 * 26);  // a row per person at least
   EXPECT_THAT(Slurp(report / "events.csv"), HasSubstr("frame,time_s,phase,event,gt_id"));

@@ -111,7 +111,7 @@ TEST_F(TrackCommandTest, ExportedFeaturesAloneGiveTheSameTracksWithoutFrames) {
                     " --detections features:" + (*root_ / "wb_short.txt").string() + "," + (features / "det_hs.npy").string(),
                 &err),
             2);
-  EXPECT_THAT(err, HasSubstr("det_hs.npy: features of dimension 256"));
+  EXPECT_THAT(err, HasSubstr("det_hs.npy: features of dimension 128"));  // the learned hs model's
   EXPECT_FALSE(fs::exists(*root_ / "fc.txt"));
 }
 

@@ -48,6 +48,27 @@ TEST(ReidMetricsTest, WithinRoundProtocolByHand) {
   EXPECT_DOUBLE_EQ(s.map, 0.75);  // reciprocal ranks 1 and 1/2
 }
 
+TEST(ReidMetricsTest, WithinRoundDistancesByHand) {
+  // gallery (frames before the middle, frame 7): 11 = {(1, 0), (0, 1)}, 12 = {(0, 1), (0, 1)}
+  const std::vector<ReidSample> samples = {
+      Sample(11, 1, 1, 1.0f, 0.0f), Sample(11, 1, 2, 0.0f, 2.0f), Sample(12, 1, 1, 0.0f, 1.0f), Sample(12, 1, 2, 0.0f, 1.0f),
+      Sample(11, 1, 7, 1.0f, 0.0f),   // to 11: (0 + 1) / 2, to 12: 1
+      Sample(12, 1, 8, 3.0f, 0.0f),   // to 11: 0.5, to 12: 1
+      Sample(11, 1, 9, 1.0f, 0.0f),   // as frame 7
+      Sample(12, 1, 9, 0.0f, 1.0f)};  // to 11: 0.5, to 12: 0
+  const ReidDistances d = WithinRoundDistances(samples);
+  ASSERT_EQ(d.same.size(), 4u);
+  ASSERT_EQ(d.different.size(), 4u);
+  const std::vector<double> same = {0.5, 1.0, 0.5, 0.0};
+  const std::vector<double> different = {1.0, 0.5, 1.0, 0.5};
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_NEAR(d.same[k], same[k], 1e-7) << k;
+    EXPECT_NEAR(d.different[k], different[k], 1e-7) << k;
+  }
+  // a gallery of one crop: 11 = {(1, 0)}
+  EXPECT_NEAR(WithinRoundDistances(samples, 1).same[0], 0.0, 1e-7);
+}
+
 TEST(ReidMetricsTest, CosineDistance) {
   EXPECT_NEAR(CosineDistance(Eigen::Vector2f(1, 0), Eigen::Vector2f(0, 2)), 1.0, 1e-12);
   EXPECT_NEAR(CosineDistance(Eigen::Vector2f(1, 1), Eigen::Vector2f(2, 2)), 0.0, 1e-7);

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Every tracker of the project on one generated tour, in one table (docs/tracker.md, "Full tours").
+#   scripts/tracker_table.sh SCENARIO.yaml OUT_DIR [TGRSIM]
+# Renders the tour once (tgrsim generate), embeds its crops once per embedder (tgrsim track
+# --export-features), runs every tracker variant on those boxes and features, and scores each with
+# `tgrsim eval --events`. Writes OUT_DIR/table.md and OUT_DIR/<variant>.json; OUT_DIR/seq holds the
+# tour (about 0.5 GB for a full tour at 1024 x 1024).
+set -euo pipefail
+scenario="${1:?usage: scripts/tracker_table.sh SCENARIO.yaml OUT_DIR [TGRSIM]}"
+out="${2:?usage: scripts/tracker_table.sh SCENARIO.yaml OUT_DIR [TGRSIM]}"
+tgrsim="${3:-$(dirname "$0")/../build/release/apps/tgrsim}"
+mkdir -p "${out}/tracks"
+seq="${out}/seq"
+if [[ ! -f "${seq}/seqinfo.ini" ]]; then
+  "${tgrsim}" generate "${scenario}" --out "${seq}"
+fi
+
+# features once per embedder; the variants then track on them
+for embedder in learned builtin; do
+  if [[ ! -f "${out}/features_${embedder}/det_hs.npy" ]]; then
+    /usr/bin/time -f "${embedder}: %e s, %M kB" "${tgrsim}" track "${seq}" --embedder "${embedder}" \
+      --export-features "${out}/features_${embedder}" --out "${out}/tracks/tgrmpt_${embedder}.txt"
+  fi
+done
+features() { echo "features:${out}/features_$1/det_wb.npy,${out}/features_$1/det_hs.npy"; }
+
+declare -A variants=(
+  [tgrmpt_learned]="--detections $(features learned)"
+  [tgrmpt_learned_wb]="--detections $(features learned) --features wb"
+  [tgrmpt_learned_hs]="--detections $(features learned) --features hs"
+  [tgrmpt_builtin]="--detections $(features builtin)"
+  [deepsort_learned]="--detections $(features learned) --tracker deepsort"
+  [deepsort_builtin]="--detections $(features builtin) --tracker deepsort"
+  [bytetrack]="--tracker bytetrack"
+  [sort]="--tracker sort"
+)
+order=(tgrmpt_learned tgrmpt_learned_wb tgrmpt_learned_hs tgrmpt_builtin deepsort_learned deepsort_builtin bytetrack sort)
+for name in "${order[@]}"; do
+  # shellcheck disable=SC2086  # the variant's flags are words
+  "${tgrsim}" track "${seq}" ${variants[${name}]} --out "${out}/tracks/${name}.txt" >/dev/null
+  "${tgrsim}" eval --gt "${seq}/gt/gt.txt" --pred "${out}/tracks/${name}.txt" --events --json "${out}/${name}.json" >/dev/null
+done
+
+/usr/bin/python3 - "${out}" "${order[@]}" <<'EOF'
+import json, sys
+out, names = sys.argv[1], sys.argv[2:]
+rows = ["| tracker | HOTA | TGR_HOTA | AssA | MOTA | IDF1 | IDSW | re-appearances with their id back |",
+        "|---|---|---|---|---|---|---|---|"]
+for name in names:
+    j = json.load(open(f"{out}/{name}.json"))
+    s = next(v for k, v in j.items() if k != "events")
+    seq = next(v for k, v in s.items() if k != "COMBINED")
+    e = j["events"]
+    back = round((e["REAPPEAR_SAME_ID"] or 0) * e["REAPPEARANCES"])
+    rows.append(f"| {name} | {seq['HOTA']:.3f} | {seq['TGR_HOTA']:.3f} | {seq['AssA']:.3f} | {seq['MOTA']:.3f} | "
+                f"{seq['IDF1']:.3f} | {int(seq['IDSW'])} | {back} of {e['REAPPEARANCES']} |")
+open(f"{out}/table.md", "w").write("\n".join(rows) + "\n")
+print("\n".join(rows))
+EOF
