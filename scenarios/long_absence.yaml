@@ -17,8 +17,8 @@ hall:
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.66"
-  - "IDF1 >= 0.82"
+  - "HOTA >= 0.69"
+  - "IDF1 >= 0.83"
   - "REAPPEARANCES >= 8"
   - "REAPPEAR_SAME_ID >= 0.8"
-  - "REAPPEAR_SAME_ID_1S >= 0.65"
+  - "REAPPEAR_SAME_ID_1S >= 0.7"

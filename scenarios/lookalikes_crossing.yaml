@@ -11,6 +11,6 @@ crowd: {greet_distance_m: 2.5, wander_min_m: 1.5, wander_max_m: 4.0, pause_min_s
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.73"
-  - "IDF1 >= 0.85"
-  - "IDSW <= 25"
+  - "HOTA >= 0.8"
+  - "IDF1 >= 0.89"
+  - "IDSW <= 10"

@@ -20,3 +20,4 @@ pass:
   - "IDF1 >= 0.72"
   - "IDSW <= 5"
   - "REAPPEARANCES >= 1"
+  - "REAPPEAR_SAME_ID >= 1"

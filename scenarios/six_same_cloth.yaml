@@ -10,5 +10,7 @@ tour: {greeting_s: 10, dwell_s: 22, speed_mps: 0.6}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.49"
-  - "IDF1 >= 0.57"
+  - "HOTA >= 0.62"
+  - "IDF1 >= 0.75"
+  - "REAPPEAR_SAME_ID >= 0.65"
+  - "REAPPEAR_SAME_ID_1S >= 0.6"

@@ -25,12 +25,12 @@ tour:
 long: true          # the whole tour: ctest label `full`, left out of the default test run
 timeout_s: 1800
 tracker:
-  type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance
+  type: tgrmpt      # the paper's tracker on the default simulated detector, learned appearance
 # thresholds: TGRMPT's measured figures less a margin (HOTA 0.644, TGR_HOTA 0.659, IDF1 0.807,
 # 34 of 50 re-appearances with the old id, 36 of 50 with it 1 s later; docs/scenarios.md)
 pass:
-  - "HOTA >= 0.58"
-  - "TGR_HOTA >= 0.59"
-  - "IDF1 >= 0.73"
-  - "REAPPEAR_SAME_ID >= 0.6"
-  - "REAPPEAR_SAME_ID_1S >= 0.65"
+  - "HOTA >= 0.64"
+  - "TGR_HOTA >= 0.65"
+  - "IDF1 >= 0.79"
+  - "REAPPEAR_SAME_ID >= 0.74"
+  - "REAPPEAR_SAME_ID_1S >= 0.74"

@@ -24,10 +24,11 @@ tour:
 long: true          # the whole tour: ctest label `full`, left out of the default test run
 timeout_s: 1800
 tracker:
-  type: tgrmpt      # the paper's tracker on the default simulated detector, built-in appearance
+  type: tgrmpt      # the paper's tracker on the default simulated detector, learned appearance
 # thresholds: TGRMPT's measured figures less a margin (HOTA 0.299, TGR_HOTA 0.189, IDF1 0.326,
 # 13 of 46 re-appearances with the old id; docs/scenarios.md)
 pass:
-  - "HOTA >= 0.27"
-  - "TGR_HOTA >= 0.17"
-  - "IDF1 >= 0.29"
+  - "HOTA >= 0.57"
+  - "TGR_HOTA >= 0.59"
+  - "IDF1 >= 0.67"
+  - "REAPPEAR_SAME_ID >= 0.55"
