@@ -2,7 +2,7 @@
 """Trains tgrsim's whole-body and head-shoulder re-identification networks on crops written by
 `tgrsim reid-data` (Market-1501 layout), on CPU, seeded, and exports them as ONNX for OpenCV DNN.
 
-  reid/train.py --data CROPS --out models [--epochs 8] [--seed 1] [--threads 2]
+  reid/train.py --data CROPS --out models [--epochs 10] [--seed 1] [--threads 2]
                 [--max-identities N] [--max-crops-per-identity N] [--fixtures DIR]
 
 One small network per part (wb crops 64 x 128, hs crops 64 x 64, W x H): a stride-2 stem, three
@@ -344,7 +344,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--data", required=True, help="crop folder written by tgrsim reid-data")
     parser.add_argument("--out", required=True, help="folder for reid_wb.onnx, reid_hs.onnx, reid_card.json")
-    parser.add_argument("--epochs", type=int, default=8)
+    parser.add_argument("--epochs", type=int, default=10)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--parts", default="wb,hs")

@@ -10,8 +10,8 @@ tour: {greeting_s: 10, dwell_s: 22, dwell_jitter_s: 3, speed_mps: 0.6}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.67"
-  - "IDF1 >= 0.82"
-  - "REAPPEAR_SAME_ID >= 0.75"
-  - "REAPPEAR_SAME_ID_1S >= 0.75"
-  - "SETTLED_IDSW <= 12"
+  - "HOTA >= 0.68"
+  - "IDF1 >= 0.84"
+  - "REAPPEAR_SAME_ID >= 0.85"
+  - "REAPPEAR_SAME_ID_1S >= 0.78"
+  - "SETTLED_IDSW <= 5"

@@ -11,6 +11,6 @@ crowd: {wander_min_m: 0.9, wander_max_m: 1.6, pause_min_s: 4.0, pause_max_s: 10.
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.66"
-  - "IDF1 >= 0.81"
-  - "REAPPEAR_SAME_ID >= 0.65"
+  - "HOTA >= 0.65"
+  - "IDF1 >= 0.8"
+  - "REAPPEAR_SAME_ID >= 0.6"

@@ -10,6 +10,6 @@ tour: {greeting_s: 12, dwell_s: 25, head_random_share: 1.0, head_hold_min_s: 1.0
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.67"
-  - "IDF1 >= 0.85"
-  - "REAPPEAR_SAME_ID >= 0.7"
+  - "HOTA >= 0.68"
+  - "IDF1 >= 0.83"
+  - "REAPPEAR_SAME_ID >= 0.78"

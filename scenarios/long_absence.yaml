@@ -17,8 +17,8 @@ hall:
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.69"
+  - "HOTA >= 0.68"
   - "IDF1 >= 0.83"
   - "REAPPEARANCES >= 8"
   - "REAPPEAR_SAME_ID >= 0.8"
-  - "REAPPEAR_SAME_ID_1S >= 0.7"
+  - "REAPPEAR_SAME_ID_1S >= 0.72"

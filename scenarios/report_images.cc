@@ -220,7 +220,7 @@ cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double t
   constexpr int kPanelH = 340;
   constexpr int kMarginL = 50;
   constexpr int kMarginR = 20;
-  constexpr int kMarginT = 70;
+  constexpr int kMarginT = 110;
   constexpr int kMarginB = 60;
   constexpr int kBins = 60;
   const int panel_count = std::max<int>(1, static_cast<int>(panels.size()));
@@ -289,9 +289,9 @@ cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double t
                   panel.same.empty() ? 0.0 : static_cast<double>(above) / panel.same.size());
     std::snprintf(line2, sizeof(line2), "other person: %zu pairs, %.3f at or below tau", panel.different.size(),
                   panel.different.empty() ? 0.0 : static_cast<double>(below) / panel.different.size());
-    Text(image, panel.title, {x0, kMarginT - 32}, 0.55, {0, 0, 0}, 1);
-    Text(image, line1, {x0 + kPanelW - 300, kMarginT + 30}, 0.42, kSame, 1);
-    Text(image, line2, {x0 + kPanelW - 300, kMarginT + 48}, 0.42, kDifferent, 1);
+    Text(image, panel.title, {x0, kMarginT - 48}, 0.55, {0, 0, 0}, 1);
+    Text(image, line1, {x0, kMarginT - 28}, 0.45, kSame, 1);
+    Text(image, line2, {x0, kMarginT - 10}, 0.45, kDifferent, 1);
   }
   return image;
 }

@@ -10,6 +10,7 @@ tour: {greeting_s: 8, dwell_s: 20, dwell_jitter_s: 0, turn_rate_dps: 15}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.62"
-  - "IDF1 >= 0.76"
+  - "HOTA >= 0.65"
+  - "IDF1 >= 0.8"
   - "IDSW <= 10"
+  - "REAPPEAR_SAME_ID >= 0.8"

@@ -10,7 +10,8 @@ tour: {greeting_s: 10, dwell_s: 22, dwell_jitter_s: 3, speed_mps: 0.6}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.61"
-  - "IDF1 >= 0.72"
-  - "IDSW <= 55"
-  - "REAPPEAR_SAME_ID_1S >= 0.6"
+  - "HOTA >= 0.68"
+  - "IDF1 >= 0.83"
+  - "IDSW <= 20"
+  - "REAPPEAR_SAME_ID >= 0.85"
+  - "REAPPEAR_SAME_ID_1S >= 0.72"

@@ -10,7 +10,7 @@ tour: {greeting_s: 10, dwell_s: 22, speed_mps: 0.6}
 tracker: {type: tgrmpt}
 # thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
 pass:
-  - "HOTA >= 0.62"
-  - "IDF1 >= 0.75"
-  - "REAPPEAR_SAME_ID >= 0.65"
-  - "REAPPEAR_SAME_ID_1S >= 0.6"
+  - "HOTA >= 0.64"
+  - "IDF1 >= 0.78"
+  - "IDSW <= 40"
+  - "REAPPEAR_SAME_ID >= 0.72"

@@ -29,8 +29,8 @@ tracker:
 # thresholds: TGRMPT's measured figures less a margin (HOTA 0.644, TGR_HOTA 0.659, IDF1 0.807,
 # 34 of 50 re-appearances with the old id, 36 of 50 with it 1 s later; docs/scenarios.md)
 pass:
-  - "HOTA >= 0.64"
-  - "TGR_HOTA >= 0.65"
-  - "IDF1 >= 0.79"
-  - "REAPPEAR_SAME_ID >= 0.74"
-  - "REAPPEAR_SAME_ID_1S >= 0.74"
+  - "HOTA >= 0.67"
+  - "TGR_HOTA >= 0.67"
+  - "IDF1 >= 0.83"
+  - "REAPPEAR_SAME_ID >= 0.85"
+  - "REAPPEAR_SAME_ID_1S >= 0.83"

@@ -28,7 +28,8 @@ tracker:
 # thresholds: TGRMPT's measured figures less a margin (HOTA 0.299, TGR_HOTA 0.189, IDF1 0.326,
 # 13 of 46 re-appearances with the old id; docs/scenarios.md)
 pass:
-  - "HOTA >= 0.57"
-  - "TGR_HOTA >= 0.59"
-  - "IDF1 >= 0.67"
-  - "REAPPEAR_SAME_ID >= 0.55"
+  - "HOTA >= 0.66"
+  - "TGR_HOTA >= 0.66"
+  - "IDF1 >= 0.8"
+  - "REAPPEAR_SAME_ID >= 0.76"
+  - "REAPPEAR_SAME_ID_1S >= 0.68"

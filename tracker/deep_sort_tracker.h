@@ -30,9 +30,9 @@ struct DeepSortConfig {
   GalleryDistance distance{GalleryDistance::kMean};
   int gallery_budget{50};          // features kept per track (the last ones)
   // tau: appearance matches need a distance at most this. The paper's 0.85 was chosen by its Fig. 4
-  // sweep for its ResNet-18 features on TGRDB; 0.6 was chosen the same way (a sweep on train groups,
+  // sweep for its ResNet-18 features on TGRDB; 0.7 was chosen the same way (a sweep on train groups,
   // docs/reid.md) for the shipped learned models, the default appearance. --tau 0.85 gives the paper's.
-  double max_cosine_distance{0.6};
+  double max_cosine_distance{0.7};
   double max_iou_distance{0.7};    // IoU stage: 1 - IoU at most this
   int max_age{0};                  // frames a confirmed track survives without a match; 0: forever
   int n_init{3};                   // hits that confirm a track
@@ -41,7 +41,7 @@ struct DeepSortConfig {
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
 
-  static DeepSortConfig Tgrmpt();    // paper's TGRMPT: no cascade, no gating, mean over 50, never deleted; tau 0.6 (above)
+  static DeepSortConfig Tgrmpt();    // paper's TGRMPT: no cascade, no gating, mean over 50, never deleted; tau 0.7 (above)
   static DeepSortConfig DeepSort();  // nwojke's deep_sort_app: cascade, gating, min distance, budget 100, 0.2, max_age 30
   static DeepSortConfig Sort();      // IoU only, max_age 1, n_init 3 (SORT's behaviour in this framework)
 };

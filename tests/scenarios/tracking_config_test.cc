@@ -24,7 +24,7 @@ TEST(TrackingConfigTest, EmptyFileIsTgrmptOnSimulatedDetections) {
   EXPECT_EQ(options.type, tracker::TrackerType::kTgrmpt);
   EXPECT_EQ(options.source, tracker::DetectionSource::kSimulated);
   EXPECT_EQ(options.tracker.gallery_budget, 50);
-  EXPECT_EQ(options.tracker.max_cosine_distance, 0.6);
+  EXPECT_EQ(options.tracker.max_cosine_distance, 0.7);
   EXPECT_EQ(options.embedder, tracker::EmbedderKind::kLearned);
   EXPECT_EQ(options.tracker.max_age, 0);
   EXPECT_EQ(options.parts, tracker::FeatureParts::kBoth);
