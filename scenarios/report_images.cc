@@ -230,7 +230,9 @@ cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double t
   double top = std::max(1.0, tau);
   for (const DistancePanel& p : panels) {
     for (const std::vector<double>* v : {&p.same, &p.different}) {
-      for (double d : *v) top = std::max(top, std::min(2.0, d));
+      for (double d : *v) {
+        if (std::isfinite(d)) top = std::max(top, std::min(2.0, d));
+      }
     }
   }
   top = std::ceil(top * 10.0 - 1e-9) / 10.0;
@@ -238,7 +240,8 @@ cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double t
   auto histogram = [&](const std::vector<double>& v) {
     std::vector<double> h(kBins, 0.0);
     for (double d : v) {
-      const int b = std::clamp(static_cast<int>(std::floor(d / bin_w)), 0, kBins - 1);
+      if (!std::isfinite(d)) continue;
+      const int b = static_cast<int>(std::clamp(std::floor(d / bin_w), 0.0, kBins - 1.0));
       h[static_cast<size_t>(b)] += 1.0;
     }
     for (double& x : h) x /= std::max<size_t>(1, v.size());
