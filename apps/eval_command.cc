@@ -1,6 +1,5 @@
 #include "apps/eval_command.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +7,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,7 +14,6 @@
 #include "common/input_error.h"
 #include "dataset/seqinfo.h"
 #include "dataset/trackeval_layout.h"
-#include "dataset/mot_file.h"
 #include "metrics/eval_sequence.h"
 #include "metrics/evaluator.h"
 #include "metrics/id_events.h"
@@ -50,15 +47,9 @@ struct EvalArguments {
 };
 
 // The id-event figures `tgrsim run` reports (re-appearances with their id back, switches at the
-// border), from the files, with a scenario's default event settings at the sequence's frame rate
-// (seqinfo.ini beside gt/; 25 fps without one).
-nlohmann::json EventFigures(const std::filesystem::path& gt_file, const std::filesystem::path& pred_file, int seq_length,
-                            double frame_rate_hz, const metrics::PreprocConfig& preproc) {
-  const std::vector<dataset::MotRow> gt = dataset::ReadMotFile(gt_file, dataset::MotFileKind::kGroundTruth, seq_length);
-  const std::vector<dataset::MotRow> pred = dataset::ReadMotFile(pred_file, dataset::MotFileKind::kTracker, seq_length);
-  const metrics::EvalSequence prepared =
-      metrics::PrepareSequence(gt, pred, seq_length, preproc, gt_file.string(), pred_file.string());
-  const metrics::IdTimeline t = metrics::ComputeIdTimeline(prepared, scenarios::EventConfig{}.InFrames(frame_rate_hz));
+// border) of a prepared sequence, with a scenario's default event settings at its frame rate.
+nlohmann::json EventFigures(const metrics::EvalSequence& sequence, double frame_rate_hz) {
+  const metrics::IdTimeline t = metrics::ComputeIdTimeline(sequence, scenarios::EventConfig{}.InFrames(frame_rate_hz));
   auto share = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
   return {{"REAPPEARANCES", t.reappearances},
           {"REAPPEAR_SAME_ID", share(t.ReappearSameIdShare())},
@@ -110,7 +101,7 @@ void RunEval(const EvalArguments& args) {
     const std::filesystem::path seqinfo =
         std::filesystem::absolute(args.gt).parent_path().parent_path() / "seqinfo.ini";
     std::error_code error;
-    double frame_rate_hz = 25.0;
+    double frame_rate_hz = 25.0;  // without seqinfo.ini
     if (std::filesystem::is_regular_file(seqinfo, error)) {
       const dataset::SeqInfo info = dataset::ReadSeqInfo(seqinfo);
       if (!seq_length) seq_length = info.seq_length;
@@ -120,20 +111,12 @@ void RunEval(const EvalArguments& args) {
     evaluation.tracker = std::filesystem::path(args.pred).stem().string();
     evaluation.sequence_names = {std::filesystem::absolute(args.gt).parent_path().parent_path().filename().string()};
     if (evaluation.sequence_names[0].empty()) evaluation.sequence_names[0] = "sequence";
-    evaluation.sequences = {metrics::EvaluateFiles(args.gt, args.pred, seq_length, options)};
+    const metrics::EvalSequence prepared = metrics::PrepareFiles(args.gt, args.pred, seq_length, options.preproc);
+    evaluation.sequences = {metrics::ScoreSequence(prepared, options.metrics)};
     evaluation.combined = metrics::CombineScores(evaluation.sequences, options.metrics);
-    if (args.events) {
-      int length = seq_length.value_or(0);
-      if (length == 0) {  // the last frame either file mentions, as the scores take it
-        for (const auto& [path, kind] : {std::pair{args.gt, dataset::MotFileKind::kGroundTruth},
-                                         std::pair{args.pred, dataset::MotFileKind::kTracker}}) {
-          for (const dataset::MotRow& row : dataset::ReadMotFile(path, kind, 0)) length = std::max(length, row.frame_index);
-        }
-      }
-      events = EventFigures(args.gt, args.pred, length, frame_rate_hz, options.preproc);
-    }
+    if (args.events) events = EventFigures(prepared, frame_rate_hz);
     evaluations.push_back(std::move(evaluation));
-  } 
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!args.json.empty()) {

@@ -158,10 +158,10 @@ void RunReidEval(const ReidEvalArguments& args) {
     }
   }
   // what TGRMPT's threshold sees: fused features, mean distance over a gallery of 50, per round kind
+  std::vector<metrics::ReidSample> fused = parts["wb+hs"].first;
+  fused.insert(fused.end(), parts["wb+hs"].second.begin(), parts["wb+hs"].second.end());
   std::vector<scenarios::DistancePanel> panels;
   for (const bool casual : {true, false}) {
-    std::vector<metrics::ReidSample> fused = parts["wb+hs"].first;
-    fused.insert(fused.end(), parts["wb+hs"].second.begin(), parts["wb+hs"].second.end());
     const metrics::ReidDistances d = metrics::WithinRoundDistances(OfRounds(fused, casual), 50);
     scenarios::DistancePanel panel;
     panel.title = std::string(casual ? "casual" : "same-cloth") + " rounds, wb+hs, within a round";

@@ -107,8 +107,8 @@ SequenceScores CombineScores(std::span<const SequenceScores> sequences, const Me
   return combined;
 }
 
-SequenceScores EvaluateFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,
-                             std::optional<int> seq_length_option, const EvalOptions& options) {
+EvalSequence PrepareFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,
+                          std::optional<int> seq_length_option, const PreprocConfig& preproc) {
   const int max_length = seq_length_option.value_or(kMaxInferredLength);
   const std::vector<dataset::MotRow> gt = dataset::ReadMotFile(gt_file, dataset::MotFileKind::kGroundTruth, max_length);
   const std::vector<dataset::MotRow> tracker =
@@ -119,9 +119,12 @@ SequenceScores EvaluateFiles(const std::filesystem::path& gt_file, const std::fi
     for (const dataset::MotRow& row : gt) seq_length = std::max(seq_length, row.frame_index);
     for (const dataset::MotRow& row : tracker) seq_length = std::max(seq_length, row.frame_index);
   }
-  const EvalSequence sequence =
-      PrepareSequence(gt, tracker, seq_length, options.preproc, gt_file.string(), tracker_file.string());
-  return ScoreSequence(sequence, options.metrics);
+  return PrepareSequence(gt, tracker, seq_length, preproc, gt_file.string(), tracker_file.string());
+}
+
+SequenceScores EvaluateFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,
+                             std::optional<int> seq_length, const EvalOptions& options) {
+  return ScoreSequence(PrepareFiles(gt_file, tracker_file, seq_length, options.preproc), options.metrics);
 }
 
 std::vector<TrackerEvaluation> EvaluatePlan(const dataset::EvalPlan& plan, const EvalOptions& options) {

@@ -71,8 +71,13 @@ struct EvalOptions {
 // Throws InputError for the first bad file in (tracker, sequence) order.
 std::vector<TrackerEvaluation> EvaluatePlan(const dataset::EvalPlan& plan, const EvalOptions& options);
 
-// Reads, checks and scores one ground-truth file against one tracker file. Without seq_length,
-// the sequence ends at the last frame either file mentions.
+// Reads and checks one ground-truth file against one tracker file, ready to score. Without
+// seq_length, the sequence ends at the last frame either file mentions.
+EvalSequence PrepareFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,
+                          std::optional<int> seq_length, const PreprocConfig& preproc);
+
+// Reads, checks and scores one ground-truth file against one tracker file (PrepareFiles, then
+// ScoreSequence).
 SequenceScores EvaluateFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,
                              std::optional<int> seq_length, const EvalOptions& options);
 

@@ -45,6 +45,36 @@ ReidScores Means(ReidScores sums) {
   return sums;
 }
 
+// One (group, camera) of EvaluateWithinRound's protocol: its crops by frame, the frame that starts
+// the second half, and per identity the sum of its first `gallery_crops` unit features of the first
+// half with their count.
+struct RoundGallery {
+  std::vector<const ReidSample*> crops;
+  int middle{0};
+  std::map<int, std::pair<Eigen::VectorXf, int>> gallery;
+};
+
+std::vector<RoundGallery> SplitRounds(const std::vector<ReidSample>& samples, int gallery_crops) {
+  std::map<std::pair<int, int>, std::vector<const ReidSample*>> by_round;  // (group, camera)
+  for (const ReidSample& s : samples) by_round[{s.identity / 10, s.camera}].push_back(&s);
+  std::vector<RoundGallery> rounds;
+  for (auto& [key, crops] : by_round) {
+    RoundGallery r;
+    r.crops = std::move(crops);
+    std::stable_sort(r.crops.begin(), r.crops.end(), [](const ReidSample* a, const ReidSample* b) { return a->frame < b->frame; });
+    r.middle = r.crops[r.crops.size() / 2]->frame;
+    for (const ReidSample* s : r.crops) {
+      if (s->frame >= r.middle) continue;
+      auto [it, inserted] = r.gallery.try_emplace(s->identity, Eigen::VectorXf::Zero(s->feature.size()), 0);
+      if (it->second.second >= gallery_crops) continue;
+      it->second.first += Normalised(s->feature);
+      ++it->second.second;
+    }
+    rounds.push_back(std::move(r));
+  }
+  return rounds;
+}
+
 }  // namespace
 
 double CosineDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
@@ -76,31 +106,19 @@ ReidScores EvaluateCrossCamera(const std::vector<ReidSample>& queries, const std
 }
 
 ReidScores EvaluateWithinRound(const std::vector<ReidSample>& samples, int gallery_crops) {
-  std::map<std::pair<int, int>, std::vector<const ReidSample*>> rounds;  // (group, camera)
-  for (const ReidSample& s : samples) rounds[{s.identity / 10, s.camera}].push_back(&s);
   ReidScores sums;
-  for (auto& [key, crops] : rounds) {
-    std::stable_sort(crops.begin(), crops.end(), [](const ReidSample* a, const ReidSample* b) { return a->frame < b->frame; });
-    const int middle = crops[crops.size() / 2]->frame;
-    std::map<int, std::pair<Eigen::VectorXf, int>> gallery;  // identity -> (sum, count)
-    for (const ReidSample* s : crops) {
-      if (s->frame >= middle) continue;
-      auto [it, inserted] = gallery.try_emplace(s->identity, Eigen::VectorXf::Zero(s->feature.size()), 0);
-      if (it->second.second >= gallery_crops) continue;
-      it->second.first += Normalised(s->feature);
-      ++it->second.second;
-    }
-    if (gallery.size() < 2) continue;
+  for (const RoundGallery& round : SplitRounds(samples, gallery_crops)) {
+    if (round.gallery.size() < 2) continue;
     std::vector<int> ids;
     std::vector<Eigen::VectorXf> means;
-    for (const auto& [identity, sum] : gallery) {
+    for (const auto& [identity, sum] : round.gallery) {
       ids.push_back(identity);
       means.push_back(Normalised(sum.first));
     }
     std::vector<std::pair<double, size_t>> order;
     std::vector<char> matches;
-    for (const ReidSample* s : crops) {
-      if (s->frame < middle || gallery.count(s->identity) == 0) continue;
+    for (const ReidSample* s : round.crops) {
+      if (s->frame < round.middle || round.gallery.count(s->identity) == 0) continue;
       const Eigen::VectorXf qf = Normalised(s->feature);
       order.clear();
       for (size_t j = 0; j < means.size(); ++j) order.emplace_back(1.0 - static_cast<double>(qf.dot(means[j])), j);
@@ -114,25 +132,13 @@ ReidScores EvaluateWithinRound(const std::vector<ReidSample>& samples, int galle
 }
 
 ReidDistances WithinRoundDistances(const std::vector<ReidSample>& samples, int gallery_crops) {
-  std::map<std::pair<int, int>, std::vector<const ReidSample*>> rounds;  // (group, camera)
-  for (const ReidSample& s : samples) rounds[{s.identity / 10, s.camera}].push_back(&s);
   ReidDistances out;
-  for (auto& [key, crops] : rounds) {
-    std::stable_sort(crops.begin(), crops.end(), [](const ReidSample* a, const ReidSample* b) { return a->frame < b->frame; });
-    const int middle = crops[crops.size() / 2]->frame;
-    // mean over a gallery of 1 - q.g = 1 - q.(sum of g) / n, with unit q and g
-    std::map<int, std::pair<Eigen::VectorXf, int>> gallery;  // identity -> (sum of unit features, count)
-    for (const ReidSample* s : crops) {
-      if (s->frame >= middle) continue;
-      auto [it, inserted] = gallery.try_emplace(s->identity, Eigen::VectorXf::Zero(s->feature.size()), 0);
-      if (it->second.second >= gallery_crops) continue;
-      it->second.first += Normalised(s->feature);
-      ++it->second.second;
-    }
-    for (const ReidSample* s : crops) {
-      if (s->frame < middle) continue;
+  for (const RoundGallery& round : SplitRounds(samples, gallery_crops)) {
+    for (const ReidSample* s : round.crops) {
+      if (s->frame < round.middle) continue;
       const Eigen::VectorXf qf = Normalised(s->feature);
-      for (const auto& [identity, sum] : gallery) {
+      // the mean over a gallery of 1 - q.g is 1 - q.(sum of g) / n, with unit q and g
+      for (const auto& [identity, sum] : round.gallery) {
         const double d = 1.0 - static_cast<double>(qf.dot(sum.first)) / sum.second;
         (identity == s->identity ? out.same : out.different).push_back(d);
       }

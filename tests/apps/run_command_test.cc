@@ -86,6 +86,16 @@ TEST_F(RunCommandTest, APassingRunWritesAReportThatTrackEvalsLayoutRescoresTheSa
     EXPECT_EQ(events[field].get<double>(), metrics["metrics"][field].get<double>()) << field;
   }
   EXPECT_THAT(Slurp(root_ / "out.txt"), HasSubstr("Id events: REAPPEARANCES"));
+  // without seqinfo.ini beside the files: the sequence ends at their last frame, 25 fps
+  fs::create_directories(root_ / "loose");
+  fs::copy_file(report / "gt/TGRSIM-test/tiny/gt/gt.txt", root_ / "loose" / "gt.txt");
+  fs::copy_file(report / "trackers/TGRSIM-test/tgrmpt/data/tiny.txt", root_ / "loose" / "tiny.txt");
+  ASSERT_EQ(Run("eval --gt " + (root_ / "loose" / "gt.txt").string() + " --pred " + (root_ / "loose" / "tiny.txt").string() +
+                    " --events --json " + (root_ / "loose.json").string(),
+                &err),
+            0)
+      << err;
+  EXPECT_EQ(Json(root_ / "loose.json")["events"]["EVENT_IDSW"].get<double>(), metrics["metrics"]["EVENT_IDSW"].get<double>());
   const cv::Mat timeline = cv::imread((report / "id_timeline.png").string());
   EXPECT_GT(timeline.rows, 5 * 26);  // a row per person at least
   EXPECT_THAT(Slurp(report / "events.csv"), HasSubstr("frame,time_s,phase,event,gt_id"));
