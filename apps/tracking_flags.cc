@@ -8,21 +8,32 @@
 namespace tgrsim::apps {
 namespace {
 
-// Returns the index of `value` among `names`, or throws naming the option and the choices.
-int ChoiceIndex(const std::string& option, const std::string& value, const std::vector<std::string>& names) {
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == value) return static_cast<int>(k);
+// Throws InputError naming the flag and the choices unless `value` is one of `names`.
+void CheckChoice(const std::string& flag, const std::string& value, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    if (name == value) return;
   }
-  std::string allowed;
-  for (size_t k = 0; k < names.size(); ++k) allowed += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
-  throw InputError(option + " must be " + allowed + ", got '" + value + "'");
+  throw InputError(flag + " must be " + JoinChoices(names) + ", got '" + value + "'");
+}
+
+// Sets one key of a tracker or detection-source config from a flag; throws InputError naming the
+// flag when that config has no such key.
+template <class T, class Config>
+void SetKey(Config& config, const std::string& owner, const std::string& flag, const std::string& key, T value) {
+  FieldSetter<T> setter(key, std::move(value));
+  try {
+    config.Visit(setter);
+  } catch (const InputError& error) {
+    throw InputError(flag + ": " + error.what());
+  }
+  if (!setter.Found()) throw InputError(flag + ": " + owner + " has no key " + key);
 }
 
 }  // namespace
 
 void TrackingFlags::AddTo(CLI::App* cmd, const std::string& config_help) {
   cmd->add_option("--config", config, config_help);
-  cmd->add_option("--tracker", tracker_name, "tgrmpt, deepsort, sort or bytetrack (sets that preset)");
+  cmd->add_option("--tracker", tracker_name, JoinChoices(tracker::TrackerNames()) + " (sets that preset)");
   cmd->add_option("--features", features, "appearance parts: both ([f_wb, f_hs]), wb or hs");
   cmd->add_option("--detections", detections,
                   "sim (simulated from the ground truth), files (det/det_wb.txt, det/det_hs.txt), hog (OpenCV's "
@@ -43,36 +54,38 @@ void TrackingFlags::AddTo(CLI::App* cmd, const std::string& config_help) {
 tracker::TrackingOptions TrackingFlags::Apply(const tracker::TrackingOptions& base) const {
   tracker::TrackingOptions options = config.empty() ? base : scenarios::ReadTrackingConfigFile(config);
   if (tracker_name) {
-    options.SetTracker(static_cast<tracker::TrackerType>(
-        ChoiceIndex("--tracker", *tracker_name, {"tgrmpt", "deepsort", "sort", "bytetrack"})));
+    CheckChoice("--tracker", *tracker_name, tracker::TrackerNames());
+    options.tracker = tracker::MakeTrackerSpec(*tracker_name);
   }
   if (features) {
-    options.parts = static_cast<tracker::FeatureParts>(ChoiceIndex("--features", *features, {"wb", "hs", "both"}));
-  }
-  if (detector_model) {
-    const uint64_t seed = options.detector.seed;
-    if (ChoiceIndex("--detector", *detector_model, {"default", "perfect"}) == 1) {
-      options.detector = tracker::SimulatedDetectorConfig::Perfect();
-    } else {
-      options.detector = tracker::SimulatedDetectorConfig{};
-    }
-    options.detector.seed = seed;
+    const auto& names = NamesOf(tracker::FeatureParts{});
+    CheckChoice("--features", *features, names.Names());
+    options.parts = *names.Find(*features);
   }
   if (detections) {
     const std::string& d = *detections;
-    if (d.rfind("features:", 0) == 0) {
-      const std::string files = d.substr(9);
+    if (d == "features" || d.rfind("features:", 0) == 0) {
+      const std::string files = d.size() > 9 ? d.substr(9) : "";
       const size_t comma = files.find(',');
       if (comma == std::string::npos || comma == 0 || comma + 1 == files.size()) {
         throw InputError("--detections features needs two files, features:WB,HS, got '" + d + "'");
       }
-      options.source = tracker::DetectionSource::kFeatures;
-      options.features_wb = files.substr(0, comma);
-      options.features_hs = files.substr(comma + 1);
+      options.detector = tracker::MakeDetectionSourceSpec("features");
+      SetKey(*options.detector.config, "detection source features", "--detections", "features_wb", files.substr(0, comma));
+      SetKey(*options.detector.config, "detection source features", "--detections", "features_hs", files.substr(comma + 1));
     } else {
-      options.source = static_cast<tracker::DetectionSource>(
-          ChoiceIndex("--detections", d, {"sim", "files", "hog", "features:WB,HS"}));
+      std::vector<std::string> names;
+      for (const std::string& name : tracker::DetectionSourceNames()) names.push_back(name == "features" ? "features:WB,HS" : name);
+      CheckChoice("--detections", d, names);
+      options.detector = tracker::MakeDetectionSourceSpec(d);
     }
+  }
+  const std::string source = "detection source " + options.detector.name;
+  if (detector_model) {
+    const std::vector<std::string> presets = options.detector.config->PresetNames();
+    if (presets.empty()) throw InputError("--detector: " + source + " has no presets");
+    CheckChoice("--detector", *detector_model, presets);
+    options.detector.config->ApplyPreset(*detector_model);
   }
   if (embedder_spec) {
     if (*embedder_spec == "builtin") {
@@ -86,19 +99,19 @@ tracker::TrackingOptions TrackingFlags::Apply(const tracker::TrackingOptions& ba
       throw InputError("--embedder must be builtin, learned or onnx:PATH, got '" + *embedder_spec + "'");
     }
   }
-  if (detector_seed) options.detector.seed = *detector_seed;
-  if (false_positives) options.detector.false_positives = *false_positives;
-  if (hs_miss) options.detector.hs_miss = *hs_miss;
-  if (jitter) options.detector.jitter = *jitter;
-  if (tau) options.tracker.max_cosine_distance = *tau;
-  if (gallery) options.tracker.gallery_budget = *gallery;
-  if (max_age) options.tracker.max_age = *max_age;
-  if (distance) {
-    options.tracker.distance = static_cast<tracker::GalleryDistance>(ChoiceIndex("--distance", *distance, {"min", "mean"}));
-  }
+  tracker::DetectionSourceConfig& d = *options.detector.config;
+  if (detector_seed) SetKey(d, source, "--detector-seed", "seed", *detector_seed);
+  if (false_positives) SetKey(d, source, "--false-positives", "false_positives", *false_positives);
+  if (hs_miss) SetKey(d, source, "--hs-miss", "hs_miss", *hs_miss);
+  if (jitter) SetKey(d, source, "--jitter", "jitter", *jitter);
+  tracker::TrackerConfig& t = *options.tracker.config;
+  const std::string owner = "tracker " + options.tracker.name;
+  if (tau) SetKey(t, owner, "--tau", "max_cosine_distance", *tau);
+  if (gallery) SetKey(t, owner, "--gallery", "gallery_budget", *gallery);
+  if (max_age) SetKey(t, owner, "--max-age", "max_age", *max_age);
+  if (distance) SetKey(t, owner, "--distance", "distance", *distance);
   options.ValidateOrThrow();
   return options;
 }
-
 
 }  // namespace tgrsim::apps

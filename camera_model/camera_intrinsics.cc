@@ -40,30 +40,22 @@ constexpr const char* kKnownKeys[] = {"model", "width_px", "height_px", "fx_px",
                                       "cy_px", "fov_deg", "kb", "xi", "alpha"};
 
 ModelType ParseModel(const std::string& name, std::string_view label, int line) {
-  for (ModelType type : {ModelType::kPinhole, ModelType::kEquidistant, ModelType::kKannalaBrandt,
-                         ModelType::kDoubleSphere}) {
-    if (name == ModelName(type)) return type;
-  }
-  throw InputError(LocatedMessage(label, line,
-                                  "model '" + name +
-                                      "' is unknown (expected pinhole, equidistant, kannala_brandt, double_sphere)"));
+  const NameTable<ModelType>& names = NamesOf(ModelType{});
+  if (const std::optional<ModelType> type = names.Find(name)) return *type;
+  throw InputError(LocatedMessage(label, line, "model '" + name + "' is unknown (expected pinhole, equidistant, kannala_brandt, double_sphere)"));
 }
 
 }  // namespace
 
-std::string_view ModelName(ModelType type) {
-  switch (type) {
-    case ModelType::kPinhole:
-      return "pinhole";
-    case ModelType::kEquidistant:
-      return "equidistant";
-    case ModelType::kKannalaBrandt:
-      return "kannala_brandt";
-    case ModelType::kDoubleSphere:
-      return "double_sphere";
-  }
-  return "unknown";
+const NameTable<ModelType>& NamesOf(ModelType) {
+  static const NameTable<ModelType> kNames = {{ModelType::kPinhole, "pinhole"},
+                                              {ModelType::kEquidistant, "equidistant"},
+                                              {ModelType::kKannalaBrandt, "kannala_brandt"},
+                                              {ModelType::kDoubleSphere, "double_sphere"}};
+  return kNames;
 }
+
+std::string_view ModelName(ModelType type) { return NamesOf(type).Name(type); }
 
 double CameraIntrinsics::MaxTheta() const { return 0.5 * fov_deg * kDegToRad; }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/name_table.h"
+
 namespace tgrsim::camera_model {
 
 // Projection models.
@@ -15,7 +17,10 @@ enum class ModelType {
   kDoubleSphere,   // Usenko, Demmel, Cremers 2018, parameters xi and alpha
 };
 
-// Returns "pinhole", "equidistant", "kannala_brandt" or "double_sphere".
+// "pinhole", "equidistant", "kannala_brandt", "double_sphere".
+const NameTable<ModelType>& NamesOf(ModelType);
+
+// Returns the model's name in that table.
 std::string_view ModelName(ModelType type);
 
 // Intrinsics of one camera. Pixel coordinates follow OpenCV: the centre of pixel (i, j) is at

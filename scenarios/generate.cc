@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/input_error.h"
+#include "common/stopwatch.h"
 #include "common/ordered_worker.h"
 #include "common/staged_folder.h"
 #include "dataset/seqinfo.h"
@@ -16,9 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 constexpr double kMaxTourSeconds = 3600.0;
 
@@ -124,9 +123,9 @@ SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
 bool SequenceGenerator::Next(bool measure) {
   if (frames_done_ > 0) {
     if (world_.Finished()) return false;
-    const Clock::time_point start = Clock::now();
+    const Stopwatch stopwatch;
     world_.StepFrame();
-    simulate_s_ += SecondsSince(start);
+    simulate_s_ += stopwatch.Seconds();
     if (world_.Finished()) return false;
   }
   const sim::TourState& tour = world_.tour();
@@ -136,10 +135,9 @@ bool SequenceGenerator::Next(bool measure) {
                      ShortestText(kMaxTourSeconds) + " s (is the group able to follow the robot?)");
   }
   const Eigen::Isometry3d X_WC = world_.CameraPose();
-  Clock::time_point start = Clock::now();
+  Stopwatch stopwatch;
   if (measure) renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false}, images_);
-  render_s_ += SecondsSince(start);
-  start = Clock::now();
+  render_s_ += stopwatch.Lap();
   frame_.frame = ++frames_done_;
   frame_.time_s = tour.time_s;
   frame_.phase = sim::PhaseLabel(tour, scenario_.world.hall);
@@ -153,7 +151,7 @@ bool SequenceGenerator::Next(bool measure) {
   } else {
     frame_.people.clear();
   }
-  ground_truth_s_ += SecondsSince(start);
+  ground_truth_s_ += stopwatch.Lap();
   return true;
 }
 
@@ -199,7 +197,7 @@ void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibili
 }
 
 WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const WriteOptions& options) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch start;
   scenario.ValidateOrThrow();
   if ((options.overlay || options.video) && !options.images) {
     throw InputError("generate: videos need the images (drop --no-images)");
@@ -227,16 +225,16 @@ WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const W
           cv::cvtColor(job.rgb, job.overlay_bgr, cv::COLOR_RGB2BGR);
           DrawGroundTruth(job.overlay_bgr, generator.frame(), scenario.output.min_visibility);
         }
-        const Clock::time_point wait = Clock::now();
+        const Stopwatch wait;
         writer->Push(std::move(job));
-        report.write_wait_s += SecondsSince(wait);
+        report.write_wait_s += wait.Seconds();
       }
       if (options.progress) options.progress(static_cast<int>(frames.size()), generator.frame().time_s);
     }
     if (writer) {
-      const Clock::time_point wait = Clock::now();
+      const Stopwatch wait;
       writer->Finish();
-      report.write_wait_s += SecondsSince(wait);
+      report.write_wait_s += wait.Seconds();
     }
   }
   if (frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
@@ -268,7 +266,7 @@ WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const W
   report.simulate_s = generator.simulate_s();
   report.render_s = generator.render_s();
   report.ground_truth_s = generator.ground_truth_s();
-  report.total_s = SecondsSince(start);
+  report.total_s = start.Seconds();
   return report;
 }
 

@@ -16,7 +16,7 @@
 #include "scenarios/sequence_files.h"
 #include "tracker/appearance.h"
 #include "tracker/detection.h"
-#include "tracker/simulated_detector.h"
+#include "tracker/detection_source.h"
 
 namespace tgrsim::scenarios {
 namespace {
@@ -130,7 +130,11 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
     const DatasetEntry& entry = plan[k];
     const Scenario& scenario = entry.scenario;
     SequenceGenerator generator(scenario, /*colour=*/true);
-    tracker::SimulatedDetector detector(scenario.tracking.detector, scenario.camera.width_px, scenario.camera.height_px);
+    if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
+      throw InputError(entry.name + ": detector.source " + scenario.tracking.detector.name + " reads files; crops need a source that detects (sim, hog)");
+    }
+    const std::unique_ptr<tracker::DetectionSource> detector =
+        scenario.tracking.detector.config->Make({scenario.camera.width_px, scenario.camera.height_px, scenario.world.frame_rate_hz});
     std::vector<CropRecord> crops;
     cv::Mat bgr;
     cv::Mat resized;
@@ -142,8 +146,8 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
       if ((record.frame - 1) % config.every_frames != 0) continue;
       ++report.frames_rendered;
       const std::vector<tracker::TruthBox> truth = DetectorTruth(record, scenario.output.min_visibility);
-      const tracker::FrameDetections detections = detector.Detect(truth);
       cv::cvtColor(generator.images().color_rgb, bgr, cv::COLOR_RGB2BGR);
+      const tracker::FrameDetections detections = detector->Detect({record.frame, truth, bgr});
       const int chunk = 1 + static_cast<int>(std::floor(record.time_s / config.chunk_s));
       for (int part = 0; part < 2; ++part) {
         const bool hs = part == 1;

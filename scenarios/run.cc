@@ -13,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/input_error.h"
+#include "common/stopwatch.h"
 #include "common/ordered_worker.h"
 #include "common/staged_folder.h"
 #include "dataset/seqinfo.h"
@@ -22,14 +23,13 @@
 #include "scenarios/report_images.h"
 #include "scenarios/sequence_files.h"
 #include "scenarios/tracking_config.h"
+#include "tracker/mot_boxes.h"
 
 namespace tgrsim::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 constexpr const char* kBenchmark = "TGRSIM";
 constexpr const char* kSplit = "test";
@@ -57,16 +57,6 @@ class Mp4 {
 void AppendDetectionRows(int frame, const std::vector<tracker::Tlwh>& boxes, const std::vector<double>& confidences,
                          std::vector<dataset::MotRow>* rows) {
   for (size_t k = 0; k < boxes.size(); ++k) rows->push_back(tracker::ToMotRow(frame, boxes[k], confidences[k]));
-}
-
-std::string TrackerName(const tracker::TrackingOptions& t) {
-  switch (t.type) {
-    case tracker::TrackerType::kTgrmpt: return "tgrmpt";
-    case tracker::TrackerType::kDeepSort: return "deepsort";
-    case tracker::TrackerType::kSort: return "sort";
-    case tracker::TrackerType::kByteTrack: return "bytetrack";
-  }
-  return "tracker";
 }
 
 // Refuses a report folder that exists and is neither empty nor an earlier report.
@@ -128,7 +118,7 @@ std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vect
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch start;
   scenario.ValidateOrThrow();
   if (!options.tracker_output.empty() && !options.tracker_command.empty()) {
     throw InputError("run: give a tracker output or a tracker command, not both");
@@ -136,9 +126,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (!options.tracker_output.empty() && !fs::is_regular_file(options.tracker_output)) {
     throw InputError(options.tracker_output.string() + ": no such tracker output file");
   }
-  if (scenario.tracking.source == tracker::DetectionSource::kFiles ||
-      scenario.tracking.source == tracker::DetectionSource::kFeatures) {
-    throw InputError("run: detector.source must be sim or hog (a generated sequence has no detection files)");
+  if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
+    throw InputError("run: detector.source " + scenario.tracking.detector.name +
+                     " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
   }
   CheckReportTarget(options.report_dir);
   const bool external = !options.tracker_output.empty() || !options.tracker_command.empty();
@@ -159,12 +149,13 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (external) fs::create_directories(input_dir / "det", error);
 
   RunResult result;
-  result.tracker_name = options.tracker_command.empty() && options.tracker_output.empty() ? TrackerName(scenario.tracking) : "external";
+  result.tracker_name = options.tracker_command.empty() && options.tracker_output.empty() ? scenario.tracking.tracker.name : "external";
   std::unique_ptr<tracker::SequenceTracker> tracker;
-  if (!external) tracker = std::make_unique<tracker::SequenceTracker>(scenario.tracking, width, height, fps);
-  // an external tracker gets the scenario's simulated detections
-  tracker::SimulatedDetector detector(scenario.tracking.detector, width, height);
-  const bool colour = external || options.video || (tracker && tracker->NeedsImage());
+  const tracker::SequenceContext context{width, height, fps};
+  if (!external) tracker = std::make_unique<tracker::SequenceTracker>(scenario.tracking, context);
+  // an external tracker gets the scenario's detections
+  const std::unique_ptr<tracker::DetectionSource> detector = scenario.tracking.detector.config->Make(context);
+  const bool colour = external || options.video || (tracker && tracker->NeedsImages());
   SequenceGenerator generator(scenario, colour);
   std::vector<FrameRecord> frames;
   std::vector<dataset::MotRow> tracks;
@@ -181,19 +172,19 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       cv::Mat bgr;
       if (colour) cv::cvtColor(generator.images().color_rgb, bgr, cv::COLOR_RGB2BGR);
       if (tracker) {
-        std::vector<dataset::MotRow> rows = tracker->Step(record.frame, truth, {}, bgr);
+        std::vector<dataset::MotRow> rows = tracker->Step(record.frame, truth, bgr);
         if (options.video) {
-          const Clock::time_point draw = Clock::now();
+          const Stopwatch draw;
           worker.Push([&overlay, canvas = bgr, record, rows, min_visibility]() mutable {  // bgr is this frame's own
             DrawRunOverlay(canvas, record, rows, min_visibility);
             overlay.Write(canvas);
           });
-          report_s += SecondsSince(draw);
+          report_s += draw.Seconds();
         }
         tracks.insert(tracks.end(), rows.begin(), rows.end());
       } else {
-        const Clock::time_point write = Clock::now();
-        const tracker::FrameDetections d = detector.Detect(truth);
+        const Stopwatch write;
+        const tracker::FrameDetections d = detector->Detect({record.frame, truth, bgr});
         AppendDetectionRows(record.frame, d.wb, d.wb_confidence, &det_wb);
         AppendDetectionRows(record.frame, d.hs, d.hs_confidence, &det_hs);
         char name[32];
@@ -201,14 +192,14 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
         worker.Push([path = input_dir / "img1" / name, bgr]() {
           if (!cv::imwrite(path.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 95})) throw InputError(path.string() + ": cannot be written");
         });
-        result.timings.external_s += SecondsSince(write);
+        result.timings.external_s += write.Seconds();
       }
       if (options.progress) options.progress(static_cast<int>(frames.size()), record.time_s, record.phase);
     }
-    const Clock::time_point wait = Clock::now();
+    const Stopwatch wait;
     worker.Finish();
     overlay.Close();
-    report_s += SecondsSince(wait);
+    report_s += wait.Seconds();
     result.timings.report_s += report_s;
   }
   if (frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
@@ -234,7 +225,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   // an external tracker's output
   if (external) {
-    const Clock::time_point run = Clock::now();
+    const Stopwatch run;
     fs::path output = options.tracker_output;
     if (!options.tracker_command.empty()) {
       WriteFileAtomically(input_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
@@ -244,9 +235,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       RunTrackerCommand(options.tracker_command, input_dir, output);
     }
     tracks = dataset::ReadMotFile(output, dataset::MotFileKind::kTracker, seq_length);
-    result.timings.external_s += SecondsSince(run);
+    result.timings.external_s += run.Seconds();
     if (options.video) {
-      const Clock::time_point draw = Clock::now();
+      const Stopwatch draw;
       std::vector<std::vector<dataset::MotRow>> by_frame(static_cast<size_t>(seq_length) + 1);
       for (const dataset::MotRow& row : tracks) by_frame[static_cast<size_t>(row.frame_index)].push_back(row);
       Mp4 overlay(dir / "overlay.mp4", fps);
@@ -258,7 +249,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
         overlay.Write(bgr);
       }
       overlay.Close();
-      result.timings.report_s += SecondsSince(draw);
+      result.timings.report_s += draw.Seconds();
     }
     fs::remove_all(dir / "tracker_input", error);  // the frames are large; the report keeps the tracker's rows
   }
@@ -267,7 +258,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   WriteFileAtomically(tracker_data / (scenario.name + ".txt"), dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
 
   // scores, events, criteria
-  const Clock::time_point score = Clock::now();
+  const Stopwatch score;
   const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", result.tracker_name);
   const metrics::SequenceScores scores = metrics::ScoreSequence(prepared, {});
   for (const metrics::FieldGroup& group : metrics::SummaryFields(scores)) {
@@ -283,10 +274,10 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   result.figures["SETTLED_IDSW"] = result.timeline.id_switches - result.timeline.id_switches_near_entry_exit;
   result.verdicts = Judge(scenario.pass, result.figures);
   result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
-  result.timings.score_s = SecondsSince(score);
+  result.timings.score_s = score.Seconds();
 
   // the report's files
-  const Clock::time_point files = Clock::now();
+  const Stopwatch files;
   std::vector<std::string> phases;
   for (const FrameRecord& f : frames) phases.push_back(f.phase);
   const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, fps,
@@ -304,8 +295,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   result.timings.simulate_s = generator.simulate_s();
   result.timings.render_s = generator.render_s();
   result.timings.ground_truth_s = generator.ground_truth_s();
-  result.timings.report_s += SecondsSince(files);
-  result.timings.total_s = SecondsSince(start);
+  result.timings.report_s += files.Seconds();
+  result.timings.total_s = start.Seconds();
 
   nlohmann::json json;
   json["scenario"] = scenario.name;

@@ -10,10 +10,17 @@
 
 #include "common/input_error.h"
 #include "scenarios/tracking_config.h"
+#include "scenarios/tracking_fields.h"
 #include "scenarios/yaml_fields.h"
 #include "sim/person.h"
 
 namespace tgrsim::scenarios {
+
+const NameTable<ImageFormat>& NamesOf(ImageFormat) {
+  static const NameTable<ImageFormat> kNames = {{ImageFormat::kJpeg, "jpg"}, {ImageFormat::kPng, "png"}};
+  return kNames;
+}
+
 namespace {
 
 const std::vector<std::string>& OutfitNames() {
@@ -25,8 +32,6 @@ const std::vector<std::string>& OutfitNames() {
   return names;
 }
 
-const std::vector<std::string> kImageFormats = {"jpg", "png"};
-const std::vector<std::string> kCameraModels = {"pinhole", "equidistant", "kannala_brandt", "double_sphere"};
 
 // The scenario's fields, once, for both reading and writing: `v` is a Reader or a Writer.
 template <class V>
@@ -47,9 +52,7 @@ void VisitScenario(V& v, Scenario& s) {
   });
   v.Section("camera", [&] {
     camera_model::CameraIntrinsics& c = s.camera;
-    int model = static_cast<int>(c.model);
-    v.Choice("model", model, kCameraModels);
-    c.model = static_cast<camera_model::ModelType>(model);
+    v.Choice("model", c.model);
     v.Value("width_px", c.width_px);
     v.Value("height_px", c.height_px);
     v.Value("fov_deg", c.fov_deg);
@@ -73,9 +76,7 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("samples_per_circle", s.ground_truth.samples_per_circle);
   });
   v.Section("output", [&] {
-    int format = static_cast<int>(s.output.image_format);
-    v.Choice("image_format", format, kImageFormats);
-    s.output.image_format = static_cast<ImageFormat>(format);
+    v.Choice("image_format", s.output.image_format);
     v.Value("jpeg_quality", s.output.jpeg_quality);
     v.Value("min_visibility", s.output.min_visibility);
     v.Value("video", s.output.video);
@@ -264,6 +265,6 @@ std::string FormatScenarioYaml(const Scenario& scenario) {
   return writer.Finish();
 }
 
-std::string_view ImageExtension(ImageFormat format) { return format == ImageFormat::kJpeg ? "jpg" : "png"; }
+std::string_view ImageExtension(ImageFormat format) { return NamesOf(format).Name(format); }
 
 }  // namespace tgrsim::scenarios

@@ -19,6 +19,9 @@ namespace tgrsim::scenarios {
 // Image formats a sequence's img1/ can hold.
 enum class ImageFormat { kJpeg, kPng };
 
+// "jpg", "png".
+const NameTable<ImageFormat>& NamesOf(ImageFormat);
+
 // What a generated sequence folder contains.
 struct OutputConfig {
   ImageFormat image_format{ImageFormat::kJpeg};

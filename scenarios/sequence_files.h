@@ -7,7 +7,7 @@
 
 #include "dataset/mot_file.h"
 #include "sim/ground_truth.h"
-#include "tracker/simulated_detector.h"
+#include "tracker/frame_detections.h"
 
 namespace tgrsim::scenarios {
 

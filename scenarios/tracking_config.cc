@@ -1,6 +1,7 @@
 #include "scenarios/tracking_config.h"
 
 #include "common/input_error.h"
+#include "scenarios/tracking_fields.h"
 #include "scenarios/yaml_fields.h"
 
 namespace tgrsim::scenarios {

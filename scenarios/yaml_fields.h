@@ -12,13 +12,16 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
 #include "camera_model/camera_intrinsics.h"
+#include "common/field_visitor.h"
 #include "common/input_error.h"
+#include "common/name_table.h"
 #include "scenarios/criteria.h"
 
 namespace tgrsim::scenarios {
@@ -64,21 +67,39 @@ class YamlReader {
     Convert(node, Path(key), value);
   }
 
+  // A key whose value is one of `names`; `index` becomes its place in the list (a list index,
+  // such as an outfit's, never an enum: enums go through their name tables).
   void Choice(const char* key, int& index, const std::vector<std::string>& names) {
+    std::string name = names.at(static_cast<size_t>(index));
+    Choice(key, name, names);
+    for (size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == name) index = static_cast<int>(k);
+    }
+  }
+  void Choice(const char* key, std::string& name, const std::vector<std::string>& names) {
     const YAML::Node node = Child(key);
     if (!node) return;
     Record(Path(key), node.Mark().line + 1);
     std::string text;
     Convert(node, Path(key), text);
-    for (size_t k = 0; k < names.size(); ++k) {
-      if (names[k] == text) {
-        index = static_cast<int>(k);
+    for (const std::string& n : names) {
+      if (n == text) {
+        name = text;
         return;
       }
     }
     std::string allowed;
-    for (const std::string& name : names) allowed += (allowed.empty() ? "" : ", ") + name;
+    for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
     throw Error(node, Path(key) + " must be one of " + allowed + ", got '" + text + "'");
+  }
+  // An enum key, spelled as its name table (NamesOf) has it.
+  template <class E>
+    requires std::is_enum_v<E>
+  void Choice(const char* key, E& value) {
+    const auto& table = NamesOf(value);
+    std::string name = table.Name(value);
+    Choice(key, name, table.Names());
+    value = *table.Find(name);
   }
 
   void Section(const char* key, const std::function<void()>& body) {
@@ -299,6 +320,14 @@ class YamlWriter {
   void Choice(const char* key, int index, const std::vector<std::string>& names) {
     out_ << YAML::Key << key << YAML::Value << names.at(static_cast<size_t>(index));
   }
+  void Choice(const char* key, const std::string& name, const std::vector<std::string>&) {
+    out_ << YAML::Key << key << YAML::Value << name;
+  }
+  template <class E>
+    requires std::is_enum_v<E>
+  void Choice(const char* key, E value) {
+    out_ << YAML::Key << key << YAML::Value << NamesOf(value).Name(value);
+  }
   void Section(const char* key, const std::function<void()>& body) {
     out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
     body();
@@ -329,6 +358,24 @@ class YamlWriter {
   YAML::Emitter out_;
 };
 
+
+// A FieldVisitor over a YamlReader or a YamlWriter: the keys a module's config visits through the
+// interface (tracker and detection-source configs) read and written like the rest of the file.
+template <class V>
+class VisitorOf final : public FieldVisitor {
+ public:
+  explicit VisitorOf(V& v) : v_(v) {}
+  void Value(const char* key, double& value) override { v_.Value(key, value); }
+  void Value(const char* key, int& value) override { v_.Value(key, value); }
+  void Value(const char* key, uint64_t& value) override { v_.Value(key, value); }
+  void Value(const char* key, bool& value) override { v_.Value(key, value); }
+  void Value(const char* key, std::string& value) override { v_.Value(key, value); }
+  void Choice(const char* key, std::string& name, const std::vector<std::string>& names) override { v_.Choice(key, name, names); }
+  void Section(const char* key, const std::function<void()>& body) override { v_.Section(key, body); }
+
+ private:
+  V& v_;
+};
 
 // Loads text that must hold one YAML document (an empty file is an empty map: every default);
 // throws InputError naming label and line.

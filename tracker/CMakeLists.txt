@@ -7,10 +7,13 @@ add_library(tgrsim_tracker
   byte_tracker.cc
   deep_sort_tracker.cc
   detection.cc
+  file_detections.cc
   hog_detector.cc
   kalman_filter.cc
+  mot_boxes.cc
   onnx_embedder.cc
   pairing.cc
+  registry.cc
   sequence_tracking.cc
   simulated_detector.cc)
 add_library(tgrsim::tracker ALIAS tgrsim_tracker)

@@ -9,6 +9,13 @@
 #include "tracker/pairing.h"
 
 namespace tgrsim::tracker {
+
+const NameTable<FeatureParts>& NamesOf(FeatureParts) {
+  static const NameTable<FeatureParts> kNames = {
+      {FeatureParts::kWholeBody, "wb"}, {FeatureParts::kHeadShoulder, "hs"}, {FeatureParts::kBoth, "both"}};
+  return kNames;
+}
+
 namespace {
 
 constexpr int kStripes = 8;

@@ -5,8 +5,9 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "common/name_table.h"
 #include "tracker/detection.h"
-#include "tracker/simulated_detector.h"
+#include "tracker/frame_detections.h"
 
 namespace tgrsim::tracker {
 
@@ -34,6 +35,9 @@ class BuiltinEmbedder : public Embedder {
 
 // Which parts make the tracker's feature (the paper's ablation).
 enum class FeatureParts { kWholeBody, kHeadShoulder, kBoth };
+
+// "wb", "hs", "both".
+const NameTable<FeatureParts>& NamesOf(FeatureParts);
 
 // Fills frame->wb_feature and frame->hs_feature with the embeddings of every box's crop from the
 // frame image, for the parts the tracker uses (the other part's features are zero vectors, so that

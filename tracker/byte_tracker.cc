@@ -33,6 +33,23 @@ void ByteTrackConfig::ValidateOrThrow() const {
   if (!(frame_rate_hz > 0.0)) throw InputError("tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
 }
 
+void ByteTrackConfig::Visit(FieldVisitor& v) {
+  v.Value("track_thresh", track_thresh);
+  v.Value("low_thresh", low_thresh);
+  v.Value("new_track_margin", new_track_margin);
+  v.Value("match_thresh", match_thresh);
+  v.Value("second_match_thresh", second_match_thresh);
+  v.Value("unconfirmed_thresh", unconfirmed_thresh);
+  v.Value("track_buffer", track_buffer);
+  v.Value("duplicate_iou_distance", duplicate_iou_distance);
+}
+
+std::unique_ptr<Tracker> MakeTracker(const ByteTrackConfig& config, const SequenceContext& sequence) {
+  ByteTrackConfig with_rate = config;
+  if (sequence.frame_rate_hz > 0.0) with_rate.frame_rate_hz = sequence.frame_rate_hz;
+  return std::make_unique<ByteTracker>(with_rate);
+}
+
 ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) { config_.ValidateOrThrow(); }
 
 std::vector<std::pair<int, int>> ByteTracker::Assign(const std::vector<double>& cost, int rows, int cols, double limit) {
@@ -58,7 +75,7 @@ std::vector<std::pair<int, int>> ByteTracker::Assign(const std::vector<double>& 
   return pairs;
 }
 
-std::vector<TrackBox> ByteTracker::Step(const std::vector<Detection>& detections) {
+std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detections) {
   ++frame_;
   const int max_time_lost = static_cast<int>(config_.frame_rate_hz / 30.0 * config_.track_buffer);
   std::vector<const Detection*> high;

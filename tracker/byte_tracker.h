@@ -3,9 +3,9 @@
 #include <vector>
 
 #include "assignment/linear_assignment.h"
-#include "tracker/deep_sort_tracker.h"
 #include "tracker/detection.h"
 #include "tracker/kalman_filter.h"
+#include "tracker/tracker.h"
 
 namespace tgrsim::tracker {
 
@@ -23,6 +23,8 @@ struct ByteTrackConfig {
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
+  // Visits the keys of section `tracker` (frame_rate_hz comes from the sequence).
+  void Visit(FieldVisitor& v);
 };
 
 // ByteTrack's BYTETracker: deep_sort's Kalman filter, two-stage IoU association (high-score boxes
@@ -30,12 +32,14 @@ struct ByteTrackConfig {
 // unconfirmed tracks confirmed by a second hit, lost tracks kept for the buffer and re-found with
 // their ids, duplicates between tracked and lost tracks removed. Assignments with a cost limit as
 // lap.lapjv's extended matrix, solved with the SciPy-exact solver.
-class ByteTracker {
+class ByteTracker final : public Tracker {
  public:
   explicit ByteTracker(const ByteTrackConfig& config);
 
+  std::vector<TrackBox> Step(const TrackerFrame& frame) override { return Update(frame.detections); }
+
   // One frame; returns the activated tracked tracks (ByteTrack's online targets).
-  std::vector<TrackBox> Step(const std::vector<Detection>& detections);
+  std::vector<TrackBox> Update(const std::vector<Detection>& detections);
 
  private:
   enum class State { kTracked, kLost, kRemoved };
@@ -61,6 +65,9 @@ class ByteTracker {
   int frame_{0};
   int next_id_{1};
 };
+
+// Builds ByteTrack for a sequence (its frame rate, when known, scales the buffer).
+std::unique_ptr<Tracker> MakeTracker(const ByteTrackConfig& config, const SequenceContext& sequence);
 
 // ByteTrack's box overlap: areas and intersections counted with +1 px (cython_bbox convention).
 double ByteIou(const Tlwh& a, const Tlwh& b);

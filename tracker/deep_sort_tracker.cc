@@ -50,6 +50,28 @@ DeepSortConfig DeepSortConfig::Sort() {
   return c;
 }
 
+const NameTable<GalleryDistance>& NamesOf(GalleryDistance) {
+  static const NameTable<GalleryDistance> kNames = {{GalleryDistance::kMin, "min"}, {GalleryDistance::kMean, "mean"}};
+  return kNames;
+}
+
+void DeepSortConfig::Visit(FieldVisitor& v) {
+  v.Value("use_appearance", use_appearance);
+  v.Value("matching_cascade", matching_cascade);
+  v.Value("gating", gating);
+  VisitChoice(v, "distance", distance, NamesOf(distance));
+  v.Value("gallery_budget", gallery_budget);
+  v.Value("max_cosine_distance", max_cosine_distance);
+  v.Value("max_iou_distance", max_iou_distance);
+  v.Value("max_age", max_age);
+  v.Value("n_init", n_init);
+  v.Value("min_confidence", min_confidence);
+}
+
+std::unique_ptr<Tracker> MakeTracker(const DeepSortConfig& config, const SequenceContext&) {
+  return std::make_unique<DeepSortTracker>(config);
+}
+
 DeepSortTracker::DeepSortTracker(const DeepSortConfig& config) : config_(config) { config_.ValidateOrThrow(); }
 
 namespace {
@@ -140,7 +162,7 @@ DeepSortTracker::Matching DeepSortTracker::MinCostMatching(bool appearance, doub
   return result;
 }
 
-std::vector<TrackBox> DeepSortTracker::Step(const std::vector<Detection>& all_detections) {
+std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_detections) {
   std::vector<Detection> detections;
   for (const Detection& d : all_detections) {
     if (d.confidence >= config_.min_confidence) detections.push_back(d);

@@ -5,8 +5,10 @@
 #include <vector>
 
 #include "assignment/linear_assignment.h"
+#include "common/name_table.h"
 #include "tracker/detection.h"
 #include "tracker/kalman_filter.h"
+#include "tracker/tracker.h"
 
 namespace tgrsim::tracker {
 
@@ -15,6 +17,9 @@ enum class GalleryDistance {
   kMin,   // smallest cosine distance to any gallery feature (deep_sort)
   kMean,  // mean cosine distance over the gallery (TGRMPT)
 };
+
+// "min", "mean".
+const NameTable<GalleryDistance>& NamesOf(GalleryDistance);
 
 // Cosine distance (1 - cos) of a feature to a gallery of features, the smallest or the mean over
 // the gallery; 1 for an empty gallery or a zero vector (deep_sort normalises both sides).
@@ -40,29 +45,30 @@ struct DeepSortConfig {
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
+  // Visits the keys of section `tracker`.
+  void Visit(FieldVisitor& v);
+  bool UsesAppearance() const { return use_appearance; }
+  // With appearance, low-confidence wb boxes leave before pairing, as in the authors' pipeline.
+  double AppearanceMinConfidence() const { return min_confidence; }
 
   static DeepSortConfig Tgrmpt();    // paper's TGRMPT: no cascade, no gating, mean over 50, never deleted; tau 0.7 (above)
   static DeepSortConfig DeepSort();  // nwojke's deep_sort_app: cascade, gating, min distance, budget 100, 0.2, max_age 30
   static DeepSortConfig Sort();      // IoU only, max_age 1, n_init 3 (SORT's behaviour in this framework)
 };
 
-// A track as the tracker reports it for one frame.
-struct TrackBox {
-  int id{0};
-  Tlwh box;  // the Kalman filter's state after this frame's update
-};
-
 // deep_sort's tracker (nwojke) with TGRMPT's changes selectable: Kalman filter on the whole-body
 // box, tentative / confirmed / deleted tracks, appearance assignment (cascade or one stage) then an
 // IoU stage for unconfirmed tracks and tracks missed for exactly one frame; SciPy-exact assignment.
-class DeepSortTracker {
+class DeepSortTracker final : public Tracker {
  public:
   explicit DeepSortTracker(const DeepSortConfig& config);
+
+  std::vector<TrackBox> Step(const TrackerFrame& frame) override { return Update(frame.detections); }
 
   // Processes one frame: predicts every track, associates the detections (those with confidence
   // >= min_confidence), updates, starts tracks for unmatched detections. Returns what deep_sort_app
   // writes: confirmed tracks updated this frame or missed only in this frame, in track order.
-  std::vector<TrackBox> Step(const std::vector<Detection>& detections);
+  std::vector<TrackBox> Update(const std::vector<Detection>& detections);
 
   // Number of live tracks (any state).
   size_t NumTracks() const { return tracks_.size(); }
@@ -98,5 +104,8 @@ class DeepSortTracker {
   std::vector<Eigen::VectorXd> detection_units_;  // this frame's features as unit vectors (mean distance)
   int next_id_{1};
 };
+
+// Builds the tracker of a DeepSORT-family config (the registry's factory).
+std::unique_ptr<Tracker> MakeTracker(const DeepSortConfig& config, const SequenceContext& sequence);
 
 }  // namespace tgrsim::tracker

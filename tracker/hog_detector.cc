@@ -23,6 +23,22 @@ void HogDetectorConfig::ValidateOrThrow() const {
   }
 }
 
+void HogDetectorConfig::Visit(FieldVisitor& v) {
+  v.Section("hog", [&] {
+    v.Value("upscale", upscale);
+    v.Value("hit_threshold", hit_threshold);
+    v.Value("scale_step", scale_step);
+    v.Value("window_stride_px", window_stride_px);
+    v.Value("group_threshold", group_threshold);
+    v.Value("shrink_width", shrink_width);
+    v.Value("shrink_height", shrink_height);
+  });
+}
+
+std::unique_ptr<DetectionSource> MakeDetectionSource(const HogDetectorConfig& config, const SequenceContext&) {
+  return std::make_unique<HogDetector>(config);
+}
+
 HogDetector::HogDetector(const HogDetectorConfig& config) : config_(config) {
   config_.ValidateOrThrow();
   hog_.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());

@@ -3,7 +3,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
 
-#include "tracker/simulated_detector.h"
+#include "tracker/detection_source.h"
+#include "tracker/frame_detections.h"
 
 namespace tgrsim::tracker {
 
@@ -18,21 +19,29 @@ struct HogDetectorConfig {
   double shrink_width{0.15};   // the window holds margin around the person: each side shrunk by this share
   double shrink_height{0.05};
 
+  static constexpr bool kNeedsImage = true;
+
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
+  // Visits the keys of section `detector` (subsection `hog`).
+  void Visit(FieldVisitor& v);
 };
 
-class HogDetector {
+class HogDetector final : public DetectionSource {
  public:
   explicit HogDetector(const HogDetectorConfig& config);
 
   // Whole-body boxes of one frame; confidence = 1 / (1 + exp(-2 w)) of the SVM weight w (so a
   // margin of 0.7 gives 0.8, TGRMPT's confidence threshold).
   FrameDetections Detect(const cv::Mat& bgr) const;
+  FrameDetections Detect(const DetectionInput& input) override { return Detect(input.bgr); }
 
  private:
   HogDetectorConfig config_;
   cv::HOGDescriptor hog_;
 };
+
+// Builds the HOG detector (the registry's factory).
+std::unique_ptr<DetectionSource> MakeDetectionSource(const HogDetectorConfig& config, const SequenceContext& sequence);
 
 }  // namespace tgrsim::tracker

@@ -50,6 +50,33 @@ void SimulatedDetectorConfig::ValidateOrThrow() const {
   if (width_full_px < width_zero_px) throw InputError("detector.width_full_px must be >= detector.width_zero_px");
 }
 
+void SimulatedDetectorConfig::Visit(FieldVisitor& v) {
+  v.Value("seed", seed);
+  v.Value("recall", recall);
+  v.Value("visibility_zero", visibility_zero);
+  v.Value("visibility_full", visibility_full);
+  v.Value("height_zero_px", height_zero_px);
+  v.Value("height_full_px", height_full_px);
+  v.Value("width_zero_px", width_zero_px);
+  v.Value("width_full_px", width_full_px);
+  v.Value("jitter", jitter);
+  v.Value("false_positives", false_positives);
+  v.Value("hs_miss", hs_miss);
+  v.Value("confidence_mean", confidence_mean);
+  v.Value("confidence_floor", confidence_floor);
+  v.Value("confidence_std", confidence_std);
+}
+
+void SimulatedDetectorConfig::ApplyPreset(const std::string& name) {
+  const uint64_t kept_seed = seed;
+  *this = name == "perfect" ? Perfect() : SimulatedDetectorConfig{};
+  seed = kept_seed;
+}
+
+std::unique_ptr<DetectionSource> MakeDetectionSource(const SimulatedDetectorConfig& config, const SequenceContext& sequence) {
+  return std::make_unique<SimulatedDetector>(config, sequence.image_width_px, sequence.image_height_px);
+}
+
 SimulatedDetectorConfig SimulatedDetectorConfig::Perfect() {
   SimulatedDetectorConfig c;
   c.recall = 1.0;

@@ -2,34 +2,15 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "tracker/detection.h"
+#include "tracker/detection_source.h"
+#include "tracker/frame_detections.h"
 
 namespace tgrsim::tracker {
-
-// The ground truth of one person in one frame, as a detector model sees it.
-struct TruthBox {
-  int id{0};
-  Tlwh wb;                 // whole-body box (the sequence's amodal box, clipped to the field of view)
-  Tlwh hs;                 // head-shoulder box (width 0 when there is none)
-  double visibility{1.0};  // whole body: the share of its silhouette inside the view and unoccluded
-  double hs_visibility{1.0};
-};
-
-// A detector's output for one frame: whole-body and head-shoulder boxes with confidences, as the
-// authors' two YOLOv5 detectors give them, and (once embedded, or read from deep_sort feature
-// files) one appearance feature per box.
-struct FrameDetections {
-  std::vector<Tlwh> wb;
-  std::vector<double> wb_confidence;
-  std::vector<Tlwh> hs;
-  std::vector<double> hs_confidence;
-  std::vector<Eigen::VectorXf> wb_feature;  // empty, or one per wb box
-  std::vector<Eigen::VectorXf> hs_feature;  // empty, or one per hs box
-};
 
 // A seeded model of a detector applied to ground truth (documented defaults; Perfect() reproduces
 // the ground truth). A person's quality q in [0, 1] is the product of three ramps (linear between
@@ -56,19 +37,27 @@ struct SimulatedDetectorConfig {
   double confidence_std{0.05};
   uint64_t seed{1};
 
+  static constexpr bool kNeedsTruth = true;
+
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
+  // Visits the keys of section `detector`.
+  void Visit(FieldVisitor& v);
+  // "default" (these defaults) and "perfect" (Perfect()); a preset keeps the seed.
+  std::vector<std::string> PresetNames() const { return {"default", "perfect"}; }
+  void ApplyPreset(const std::string& name);
   // Every person with visibility > 0 found exactly, confidence 1, nothing false.
   static SimulatedDetectorConfig Perfect();
 };
 
-class SimulatedDetector {
+class SimulatedDetector final : public DetectionSource {
  public:
   // image size bounds the false positives and clips boxes
   SimulatedDetector(const SimulatedDetectorConfig& config, int image_width_px, int image_height_px);
 
   // Detects one frame's people (draws from the detector's own generator, frame after frame).
   FrameDetections Detect(const std::vector<TruthBox>& truth);
+  FrameDetections Detect(const DetectionInput& input) override { return Detect(input.truth); }
 
  private:
   // The quality q of a box: visibility, height and width ramps multiplied.
@@ -81,5 +70,8 @@ class SimulatedDetector {
   int height_px_{0};
   std::mt19937_64 rng_;
 };
+
+// Builds the simulated detector for a sequence (its image size bounds false positives).
+std::unique_ptr<DetectionSource> MakeDetectionSource(const SimulatedDetectorConfig& config, const SequenceContext& sequence);
 
 }  // namespace tgrsim::tracker

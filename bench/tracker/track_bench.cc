@@ -48,10 +48,10 @@ std::vector<std::vector<Detection>> Frames(int frames, int dimension) {
 void DeepSortFamily(benchmark::State& state, tgrsim::tracker::DeepSortConfig config) {
   const auto frames = Frames(400, 1024);
   tgrsim::tracker::DeepSortTracker tracker(config);
-  for (int t = 0; t < 200; ++t) tracker.Step(frames[static_cast<size_t>(t)]);  // galleries full
+  for (int t = 0; t < 200; ++t) tracker.Update(frames[static_cast<size_t>(t)]);  // galleries full
   size_t t = 200;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(tracker.Step(frames[t]));
+    benchmark::DoNotOptimize(tracker.Update(frames[t]));
     t = t + 1 < frames.size() ? t + 1 : 200;
   }
 }
@@ -59,10 +59,10 @@ void DeepSortFamily(benchmark::State& state, tgrsim::tracker::DeepSortConfig con
 void ByteTrack(benchmark::State& state) {
   const auto frames = Frames(400, 1);
   tgrsim::tracker::ByteTracker tracker(tgrsim::tracker::ByteTrackConfig{});
-  for (int t = 0; t < 200; ++t) tracker.Step(frames[static_cast<size_t>(t)]);
+  for (int t = 0; t < 200; ++t) tracker.Update(frames[static_cast<size_t>(t)]);
   size_t t = 200;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(tracker.Step(frames[t]));
+    benchmark::DoNotOptimize(tracker.Update(frames[t]));
     t = t + 1 < frames.size() ? t + 1 : 200;
   }
 }
@@ -144,10 +144,10 @@ void WholeTgrmptBuiltin(benchmark::State& state) {
     return;
   }
   cv::setNumThreads(static_cast<int>(state.range(0)));  // 1: the serial baseline; 2: both cores
-  tgrsim::tracker::SequenceTracker tracker(tgrsim::tracker::TrackingOptions{}, frame.cols, frame.rows, 25.0);
+  tgrsim::tracker::SequenceTracker tracker(tgrsim::tracker::TrackingOptions{}, {frame.cols, frame.rows, 25.0});
   int k = 1;
-  for (; k <= 60; ++k) tracker.Step(k, truth, {}, frame);  // galleries filling
-  for (auto _ : state) benchmark::DoNotOptimize(tracker.Step(k++, truth, {}, frame));
+  for (; k <= 60; ++k) tracker.Step(k, truth, frame);  // galleries filling
+  for (auto _ : state) benchmark::DoNotOptimize(tracker.Step(k++, truth, frame));
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   cv::setNumThreads(-1);
 }

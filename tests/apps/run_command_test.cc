@@ -147,7 +147,7 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --tracker-output " + (root_ / "none.txt").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("none.txt: no such tracker output file"));
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --detections files", &err), 2);
-  EXPECT_THAT(err, HasSubstr("detector.source must be sim or hog"));
+  EXPECT_THAT(err, HasSubstr("reads a sequence's files; a generated tour has none"));
   std::ofstream(root_ / "garbage.txt") << "1,1,10,10,20,40,1,-1,-1,-1\n2,1,ten,10,20,40,1,-1,-1,-1\n";
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-output " + (root_ / "garbage.txt").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("garbage.txt:2:"));

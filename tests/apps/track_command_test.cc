@@ -197,7 +197,8 @@ TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
   EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --tracker magic",
                 &err),
             2);
-  EXPECT_THAT(err, HasSubstr("--tracker must be tgrmpt, deepsort, sort or bytetrack, got 'magic'"));
+  EXPECT_THAT(err, HasSubstr("--tracker must be tgrmpt, deepsort, sort"));
+  EXPECT_THAT(err, HasSubstr("got 'magic'"));
   EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --gallery 0", &err),
             2);
   EXPECT_THAT(err, HasSubstr("tracker.gallery_budget must be at least 1, got 0"));

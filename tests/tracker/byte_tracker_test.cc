@@ -17,26 +17,26 @@ TEST(ByteIouTest, CountsPixelsInclusively) {
 
 TEST(ByteTrackerTest, FirstFrameTracksAreActiveLaterOnesNeedASecondHit) {
   ByteTracker tracker(ByteTrackConfig{});
-  const auto first = tracker.Step({At(100, 0.9)});
+  const auto first = tracker.Update({At(100, 0.9)});
   ASSERT_EQ(first.size(), 1u);  // frame 1: activated at once
   EXPECT_EQ(first[0].id, 1);
-  EXPECT_EQ(tracker.Step({At(101, 0.9), At(400, 0.9)}).size(), 1u);  // the new one is unconfirmed
-  const auto third = tracker.Step({At(102, 0.9), At(401, 0.9)});
+  EXPECT_EQ(tracker.Update({At(101, 0.9), At(400, 0.9)}).size(), 1u);  // the new one is unconfirmed
+  const auto third = tracker.Update({At(102, 0.9), At(401, 0.9)});
   ASSERT_EQ(third.size(), 2u);
   EXPECT_EQ(third[1].id, 2);
 }
 
 TEST(ByteTrackerTest, LowScoreBoxesKeepATrackAndLowScoresStartNone) {
   ByteTracker tracker(ByteTrackConfig{});
-  tracker.Step({At(100, 0.9)});
+  tracker.Update({At(100, 0.9)});
   for (int t = 0; t < 5; ++t) {
-    const auto out = tracker.Step({At(100 + t, 0.3)});  // occluded: low score, second association
+    const auto out = tracker.Update({At(100 + t, 0.3)});  // occluded: low score, second association
     ASSERT_EQ(out.size(), 1u) << t;
     EXPECT_EQ(out[0].id, 1);
   }
   ByteTracker fresh(ByteTrackConfig{});
-  fresh.Step({});
-  for (int t = 0; t < 3; ++t) EXPECT_TRUE(fresh.Step({At(300, 0.55)}).empty());  // below 0.5 + 0.1: no track
+  fresh.Update({});
+  for (int t = 0; t < 3; ++t) EXPECT_TRUE(fresh.Update({At(300, 0.55)}).empty());  // below 0.5 + 0.1: no track
 }
 
 TEST(ByteTrackerTest, LostTracksComeBackWithinTheBufferAndNotAfter) {
@@ -44,15 +44,15 @@ TEST(ByteTrackerTest, LostTracksComeBackWithinTheBufferAndNotAfter) {
     ByteTrackConfig config;
     config.frame_rate_hz = 30.0;  // buffer: 30 frames
     ByteTracker tracker(config);
-    for (int t = 0; t < 5; ++t) tracker.Step({At(100, 0.9)});
-    for (int t = 0; t < gap; ++t) EXPECT_TRUE(tracker.Step({}).empty());
-    auto out = tracker.Step({At(100, 0.9)});
+    for (int t = 0; t < 5; ++t) tracker.Update({At(100, 0.9)});
+    for (int t = 0; t < gap; ++t) EXPECT_TRUE(tracker.Update({}).empty());
+    auto out = tracker.Update({At(100, 0.9)});
     if (gap == 10) {
       ASSERT_EQ(out.size(), 1u);
       EXPECT_EQ(out[0].id, 1);  // re-found: same id at once
     } else {
       EXPECT_TRUE(out.empty());  // removed; a new, unconfirmed track
-      out = tracker.Step({At(100, 0.9)});
+      out = tracker.Update({At(100, 0.9)});
       ASSERT_EQ(out.size(), 1u);
       EXPECT_EQ(out[0].id, 2);
     }

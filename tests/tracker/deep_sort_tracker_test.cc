@@ -37,9 +37,9 @@ TEST(GalleryDistanceTest, MeanAndMinAsComputedDirectly) {
 
 TEST(DeepSortTrackerTest, ATrackIsBornTentativeAndConfirmedAfterThreeHits) {
   DeepSortTracker tracker(DeepSortConfig::Tgrmpt());
-  EXPECT_TRUE(tracker.Step({At(100)}).empty());  // hit 1: tentative
-  EXPECT_TRUE(tracker.Step({At(102)}).empty());  // hit 2
-  const std::vector<TrackBox> third = tracker.Step({At(104)});
+  EXPECT_TRUE(tracker.Update({At(100)}).empty());  // hit 1: tentative
+  EXPECT_TRUE(tracker.Update({At(102)}).empty());  // hit 2
+  const std::vector<TrackBox> third = tracker.Update({At(104)});
   ASSERT_EQ(third.size(), 1u);
   EXPECT_EQ(third[0].id, 1);
   EXPECT_NEAR(third[0].box.left, 104.0, 2.0);
@@ -47,20 +47,20 @@ TEST(DeepSortTrackerTest, ATrackIsBornTentativeAndConfirmedAfterThreeHits) {
 
 TEST(DeepSortTrackerTest, ATentativeTrackDiesOnItsFirstMiss) {
   DeepSortTracker tracker(DeepSortConfig::Tgrmpt());
-  tracker.Step({At(100)});
-  tracker.Step({At(101)});
-  tracker.Step({});  // missed while tentative: deleted
+  tracker.Update({At(100)});
+  tracker.Update({At(101)});
+  tracker.Update({});  // missed while tentative: deleted
   EXPECT_EQ(tracker.NumTracks(), 0u);
-  tracker.Step({At(102)});
-  tracker.Step({At(103)});
-  EXPECT_EQ(Ids(tracker.Step({At(104)})), (std::vector<int>{2}));  // a new id
+  tracker.Update({At(102)});
+  tracker.Update({At(103)});
+  EXPECT_EQ(Ids(tracker.Update({At(104)})), (std::vector<int>{2}));  // a new id
 }
 
 TEST(DeepSortTrackerTest, LowConfidenceDetectionsAreIgnored) {
   DeepSortTracker tracker(DeepSortConfig::Tgrmpt());
   Detection weak = At(100);
   weak.confidence = 0.5;
-  tracker.Step({weak});
+  tracker.Update({weak});
   EXPECT_EQ(tracker.NumTracks(), 0u);
 }
 
@@ -69,13 +69,13 @@ TEST(DeepSortTrackerTest, DeepSortDeletesAfterMaxAgeTgrmptReidentifiesByAppearan
     DeepSortConfig config = tgrmpt ? DeepSortConfig::Tgrmpt() : DeepSortConfig::DeepSort();
     config.gating = false;  // the person comes back elsewhere: no motion gate
     DeepSortTracker tracker(config);
-    for (int t = 0; t < 10; ++t) tracker.Step({At(100)});
+    for (int t = 0; t < 10; ++t) tracker.Update({At(100)});
     // a confirmed track missed for one frame is still reported (deep_sort_app's time_since_update <= 1)
-    EXPECT_EQ(tracker.Step({}).size(), 1u);
-    for (int t = 0; t < 40; ++t) EXPECT_TRUE(tracker.Step({}).empty());
+    EXPECT_EQ(tracker.Update({}).size(), 1u);
+    for (int t = 0; t < 40; ++t) EXPECT_TRUE(tracker.Update({}).empty());
     // back, 300 px away, same appearance
-    for (int t = 0; t < 3; ++t) tracker.Step({At(400)});
-    const std::vector<TrackBox> out = tracker.Step({At(400)});
+    for (int t = 0; t < 3; ++t) tracker.Update({At(400)});
+    const std::vector<TrackBox> out = tracker.Update({At(400)});
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0].id, tgrmpt ? 1 : 2) << (tgrmpt ? "TGRMPT" : "DeepSORT");
   }
@@ -90,10 +90,10 @@ TEST(DeepSortTrackerTest, AppearanceSeparatesTwoPeopleWhoSwapPlaces) {
     DeepSortConfig config = appearance ? DeepSortConfig::Tgrmpt() : DeepSortConfig::Sort();
     config.max_age = appearance ? 0 : 30;
     DeepSortTracker tracker(config);
-    for (int t = 0; t < 5; ++t) tracker.Step({At(100, a), At(300, b)});
-    for (int t = 0; t < 20; ++t) tracker.Step({});
+    for (int t = 0; t < 5; ++t) tracker.Update({At(100, a), At(300, b)});
+    for (int t = 0; t < 20; ++t) tracker.Update({});
     std::vector<TrackBox> out;
-    for (int t = 0; t < 4; ++t) out = tracker.Step({At(300, a), At(100, b)});
+    for (int t = 0; t < 4; ++t) out = tracker.Update({At(300, a), At(100, b)});
     ASSERT_EQ(out.size(), 2u);
     const TrackBox& at300 = out[0].box.left > 200 ? out[0] : out[1];
     EXPECT_EQ(at300.id, appearance ? 1 : 3) << (appearance ? "TGRMPT" : "SORT");
