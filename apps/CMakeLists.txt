@@ -1,15 +1,31 @@
-# The tgrsim command line: parses arguments, calls the libraries, prints.
-add_executable(tgrsim
-  draw_command.cc
-  eval_command.cc
-  generate_command.cc
-  reid_eval_command.cc
-  render_command.cc
-  run_command.cc
-  tgrsim_main.cc
-  track_command.cc
-  tracking_flags.cc)
-target_include_directories(tgrsim PRIVATE ${PROJECT_SOURCE_DIR})
+# The tgrsim command line. `tgrsim` is a small front that starts the program running the
+# subcommand (apps/commands.h); each program links only what its commands need, and
+# --as-needed keeps shared libraries nothing calls out of it (tests/apps/lean_programs_test.cc
+# checks that eval and track load no MuJoCo, Mesa or video I/O).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-target_link_libraries(tgrsim PRIVATE tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset tgrsim::sim tgrsim::camera_model
-  opencv_imgproc opencv_imgcodecs CLI11::CLI11 tgrsim::options)
+
+add_library(tgrsim_cli STATIC command_main.cc)
+target_include_directories(tgrsim_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tgrsim_cli PUBLIC CLI11::CLI11 tgrsim::common PRIVATE tgrsim::options)
+
+add_executable(tgrsim tgrsim_main.cc)
+target_include_directories(tgrsim PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tgrsim PRIVATE TGRSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tgrsim PRIVATE tgrsim::options)
+
+add_executable(tgrsim-eval eval_main.cc eval_command.cc)
+target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::scenarios tgrsim::metrics tgrsim::dataset tgrsim::options)
+
+add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc tracking_flags.cc)
+target_link_libraries(tgrsim-track PRIVATE tgrsim_cli tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset
+  opencv_imgproc opencv_imgcodecs tgrsim::options)
+
+add_executable(tgrsim-sim sim_main.cc generate_command.cc render_command.cc run_command.cc tracking_flags.cc)
+target_link_libraries(tgrsim-sim PRIVATE tgrsim_cli tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset
+  tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
+
+foreach(program tgrsim-eval tgrsim-track tgrsim-sim)
+  target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_options(${program} PRIVATE LINKER:--as-needed)
+  add_dependencies(tgrsim ${program})
+endforeach()

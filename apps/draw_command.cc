@@ -9,10 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
-#include "scenarios/generate.h"
+#include "scenarios/report_images.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -92,7 +93,7 @@ void RunDraw(const DrawArguments& args) {
 
 void AddDrawCommand(CLI::App& app) {
   auto args = std::make_shared<DrawArguments>();
-  CLI::App* cmd = app.add_subcommand("draw", "Draw one frame of a sequence with its ground-truth (and tracker) boxes");
+  CLI::App* cmd = app.add_subcommand("draw", std::string(CommandSummary("draw")));
   cmd->add_option("sequence", args->sequence, "Sequence folder (seqinfo.ini, img1/, gt/)")->required();
   cmd->add_option("--frame", args->frame, "Frame number (1-based)");
   cmd->add_option("--tracker", args->tracker, "A MOTChallenge tracker file to draw too");

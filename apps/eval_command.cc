@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "dataset/seqinfo.h"
 #include "dataset/trackeval_layout.h"
@@ -146,8 +147,7 @@ void RunEval(const EvalArguments& args) {
 
 void AddEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArguments>();
-  CLI::App* eval = app.add_subcommand(
-      "eval", "Score MOTChallenge tracker output with HOTA, CLEAR, Identity and TGRHOTA, as TrackEval does");
+  CLI::App* eval = app.add_subcommand("eval", std::string(CommandSummary("eval")));
   eval->add_option("--gt-folder", args->gt_folder, "TrackEval GT_FOLDER (holds <BENCH>-<SPLIT>/ and seqmaps/)");
   eval->add_option("--trackers-folder", args->trackers_folder, "TrackEval TRACKERS_FOLDER");
   eval->add_option("--benchmark", args->benchmark, "benchmark name, e.g. MOT17, TUD, TGRDB");

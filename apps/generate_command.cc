@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "scenarios/dataset_plan.h"
 #include "scenarios/generate.h"
@@ -176,7 +177,7 @@ void RunReidData(const ReidDataArguments& args) {
 
 void AddGenerateCommand(CLI::App& app) {
   auto args = std::make_shared<GenerateArguments>();
-  CLI::App* cmd = app.add_subcommand("generate", "Generate one synthetic tour sequence (MOTChallenge / TGRDB layout)");
+  CLI::App* cmd = app.add_subcommand("generate", std::string(CommandSummary("generate")));
   cmd->add_option("scenario", args->scenario, "Scenario YAML file (see scenarios/)")->required();
   cmd->add_option("--out", args->out, "Sequence folder to write (replaced when it is a tgrsim sequence)")->required();
   cmd->add_option("--seed", args->seed, "Seed of the round (tour, visitors); default: the scenario's");
@@ -189,7 +190,7 @@ void AddGenerateCommand(CLI::App& app) {
 
 void AddDatasetCommand(CLI::App& app) {
   auto args = std::make_shared<DatasetArguments>();
-  CLI::App* cmd = app.add_subcommand("dataset", "Generate a TGRDB-like dataset: groups x 5 rounds, train/test split");
+  CLI::App* cmd = app.add_subcommand("dataset", std::string(CommandSummary("dataset")));
   cmd->add_option("scenario", args->scenario, "Base scenario YAML file (world, camera, output)")->required();
   cmd->add_option("--out", args->out, "Dataset folder (TrackEval layout)")->required();
   cmd->add_option("--groups", args->groups, "Number of groups (TGRDB: 18)");
@@ -202,8 +203,7 @@ void AddDatasetCommand(CLI::App& app) {
 
 void AddReidDataCommand(CLI::App& app) {
   auto args = std::make_shared<ReidDataArguments>();
-  CLI::App* cmd = app.add_subcommand(
-      "reid-data", "Re-identification crops of a TGRDB-like dataset (Market-1501 layout, wb/ and hs/), from the simulated detector's boxes");
+  CLI::App* cmd = app.add_subcommand("reid-data", std::string(CommandSummary("reid-data")));
   cmd->add_option("scenario", args->scenario, "Base scenario YAML file (world, camera, detector)")->required();
   cmd->add_option("--out", args->out, "Output folder (wb/ and hs/, each with bounding_box_train, query, bounding_box_test)")->required();
   cmd->add_option("--groups", args->groups, "Number of groups (TGRDB: 18; more give more identities)");

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "metrics/reid_metrics.h"
 #include "scenarios/reid_data.h"
@@ -184,7 +185,7 @@ void RunReidEval(const ReidEvalArguments& args) {
 
 void AddReidEvalCommand(CLI::App& app) {
   auto args = std::make_shared<ReidEvalArguments>();
-  CLI::App* cmd = app.add_subcommand("reid-eval", "Re-identification figures of an embedder on reid-data's test split");
+  CLI::App* cmd = app.add_subcommand("reid-eval", std::string(CommandSummary("reid-eval")));
   cmd->add_option("dir", args->dir, "Crop folder written by tgrsim reid-data (wb/, hs/, Market-1501 layout)")->required();
   cmd->add_option("--embedder", args->embedder,
                   "learned (the shipped models, or --wb-model / --hs-model), builtin, or onnx:PATH (one model for both parts)");

@@ -17,6 +17,7 @@
 
 #include "camera_model/camera_intrinsics.h"
 #include "camera_model/cube_map.h"
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "common/staged_folder.h"
 #include "sim/fisheye_renderer.h"
@@ -135,7 +136,7 @@ void RunRender(const RenderArguments& args) {
 
 void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArguments>();
-  CLI::App* render = app.add_subcommand("render", "Render fisheye RGB, range and instance images of a MuJoCo scene");
+  CLI::App* render = app.add_subcommand("render", std::string(CommandSummary("render")));
   render->add_option("--model", args->model, "MJCF scene file")->required();
   render->add_option("--camera", args->camera, "camera.yaml (default: 180-degree equidistant, 1024 x 1024)");
   render->add_option("--position", args->position_m, "camera position x,y,z (m)")->delimiter(',')->capture_default_str();

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "apps/tracking_flags.h"
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "scenarios/run.h"
 #include "scenarios/scenario.h"
@@ -90,9 +91,7 @@ void RunRun(const RunArguments& args) {
 
 void AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
-  CLI::App* cmd = app.add_subcommand(
-      "run", "Run a scenario: generate the sequence, track it, score it, judge its pass criteria, write a report "
-             "(exit 0: passed, 1: a criterion failed, 2: bad input)");
+  CLI::App* cmd = app.add_subcommand("run", std::string(CommandSummary("run")));
   cmd->add_option("scenario", args->scenario, "Scenario YAML (docs/scenarios.md)")->required();
   cmd->add_option("--out", args->out, "Report folder (default: tgrsim-runs/<scenario name>)");
   cmd->add_option("--tracker-output", args->tracker_output,

@@ -1,60 +1,76 @@
 // tgrsim: simulation-driven test harness for multi-person trackers on a tour-guide robot.
-#include <exception>
+//
+// The front: `tgrsim SUBCOMMAND ...` starts the program that runs SUBCOMMAND (apps/commands.h),
+// found beside this executable, so that a command that does not simulate never loads the simulator,
+// the renderer or video I/O. The front itself links nothing but the C++ library: `tgrsim --help` and
+// `tgrsim --version` answer at once.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "apps/draw_command.h"
-#include "apps/eval_command.h"
-#include "apps/generate_command.h"
-#include "apps/reid_eval_command.h"
-#include "apps/render_command.h"
-#include "apps/run_command.h"
-#include "apps/track_command.h"
-#include "common/input_error.h"
-#include "sim/mujoco_guard.h"
+#include "apps/commands.h"
 
 namespace {
-constexpr int kExitFailed = 1;       // a scenario ran and a pass criterion failed
-constexpr int kExitBadInput = 2;     // bad input: a file, a flag
-constexpr int kExitInternal = 3;     // a bug: an invariant broke
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+
+void PrintHelp(std::ostream& out) {
+  out << "tgrsim: synthetic tour-guide-robot tracking scenarios, tracker and evaluator\n"
+         "Usage: tgrsim SUBCOMMAND [OPTIONS]   (tgrsim SUBCOMMAND --help: its options)\n\n"
+         "Subcommands:\n";
+  for (const tgrsim::apps::CommandInfo& c : tgrsim::apps::kCommands) {
+    std::string name(c.name);
+    name.resize(12, ' ');
+    out << "  " << name << c.summary << "\n";
+  }
+  out << "\nOptions:\n  -h, --help    this help\n  --version     the version\n";
+}
+
+// The folder of this executable (where the subcommand programs are).
+std::string OwnFolder() {
+  std::vector<char> path(4096);
+  const ssize_t n = readlink("/proc/self/exe", path.data(), path.size() - 1);
+  if (n <= 0) return ".";
+  const std::string self(path.data(), static_cast<size_t>(n));
+  const size_t slash = self.rfind('/');
+  return slash == std::string::npos ? "." : self.substr(0, slash);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  // MuJoCo's default error handler would wait for Enter on stdin: route errors from the start
-  tgrsim::sim::InstallMujocoHandlers();
-  CLI::App app{"tgrsim: synthetic tour-guide-robot tracking scenarios, tracker and evaluator"};
-  app.require_subcommand(1);
-  tgrsim::apps::AddEvalCommand(app);
-  tgrsim::apps::AddRenderCommand(app);
-  tgrsim::apps::AddGenerateCommand(app);
-  tgrsim::apps::AddDatasetCommand(app);
-  tgrsim::apps::AddReidDataCommand(app);
-  tgrsim::apps::AddReidEvalCommand(app);
-  tgrsim::apps::AddDrawCommand(app);
-  tgrsim::apps::AddTrackCommand(app);
-  tgrsim::apps::AddRunCommand(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& help) {
-    return app.exit(help);
-  } catch (const CLI::CallForAllHelp& help) {
-    return app.exit(help);
-  } catch (const CLI::ParseError& error) {
-    std::cerr << "tgrsim: " << error.what() << "\n";
+  if (argc < 2) {
+    PrintHelp(std::cerr);
+    std::cerr << "tgrsim: a subcommand is required\n";
     return kExitBadInput;
-  } catch (const tgrsim::apps::ScenarioFailed& failed) {
-    std::cerr << "tgrsim: " << failed.what() << "\n";
-    return kExitFailed;
-  } catch (const tgrsim::InputError& error) {
-    std::cerr << "tgrsim: " << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const tgrsim::sim::MujocoError& error) {
-    std::cerr << "tgrsim: " << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& error) {
-    std::cerr << "tgrsim: internal error: " << error.what() << "\n";
+  }
+  const std::string_view first = argv[1];
+  if (first == "-h" || first == "--help" || first == "--help-all") {
+    PrintHelp(std::cout);
+    return 0;
+  }
+  if (first == "--version") {
+    std::cout << "tgrsim " << TGRSIM_VERSION << "\n";
+    return 0;
+  }
+  for (const tgrsim::apps::CommandInfo& c : tgrsim::apps::kCommands) {
+    if (c.name != first) continue;
+    const std::string program = OwnFolder() + "/" + std::string(c.program);
+    std::vector<char*> args(argv, argv + argc);
+    args.push_back(nullptr);
+    execv(program.c_str(), args.data());
+    std::cerr << "tgrsim: cannot start " << program << " for '" << first << "' (" << std::strerror(errno)
+              << "); it is built beside tgrsim\n";
     return kExitInternal;
   }
-  return 0;
+  std::string names;
+  for (const tgrsim::apps::CommandInfo& c : tgrsim::apps::kCommands) names += (names.empty() ? "" : ", ") + std::string(c.name);
+  std::cerr << "tgrsim: unknown subcommand '" << first << "' (subcommands: " << names << "; tgrsim --help)\n";
+  return kExitBadInput;
 }

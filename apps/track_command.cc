@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/commands.h"
 #include "common/input_error.h"
 #include "dataset/mot_file.h"
 #include "apps/tracking_flags.h"
@@ -75,7 +76,7 @@ void RunTrack(const TrackArguments& args) {
 
 void AddTrackCommand(CLI::App& app) {
   auto args = std::make_shared<TrackArguments>();
-  CLI::App* cmd = app.add_subcommand("track", "Track a sequence folder with TGRMPT or a baseline");
+  CLI::App* cmd = app.add_subcommand("track", std::string(CommandSummary("track")));
   cmd->add_option("sequence", args->sequence,
                   "Sequence folder (seqinfo.ini, img1/, gt/), or a folder of them (TrackEval's <BENCH>-<SPLIT>/)")
       ->required();

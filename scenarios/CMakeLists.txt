@@ -5,7 +5,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(tgrsim_scenarios
   criteria.cc
   dataset_plan.cc
+  event_config.cc
   generate.cc
+  reid_crop_names.cc
   reid_data.cc
   report_images.cc
   run.cc

@@ -1,5 +1,7 @@
 #include "scenarios/generate.h"
 
+#include "scenarios/report_images.h"
+
 #include <chrono>
 
 #include <opencv2/imgcodecs.hpp>
@@ -105,11 +107,6 @@ void CheckTarget(const fs::path& out) {
   }
 }
 
-cv::Rect ToRect(const sim::PixelBox& box) {
-  return cv::Rect(cv::Point(static_cast<int>(std::floor(box.left_px)), static_cast<int>(std::floor(box.top_px))),
-                  cv::Point(static_cast<int>(std::ceil(box.right_px)) - 1, static_cast<int>(std::ceil(box.bottom_px)) - 1));
-}
-
 }  // namespace
 
 SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
@@ -155,46 +152,6 @@ bool SequenceGenerator::Next(bool measure) {
   return true;
 }
 
-cv::Scalar IdColour(int id) {
-  // hues a golden angle apart: consecutive ids differ strongly, and 20 ids stay apart
-  const double hue = std::fmod(std::abs(static_cast<double>(id)) * 137.50776, 360.0) / 60.0;
-  const double f = hue - std::floor(hue);
-  const double v = 255.0;
-  const double p = v * 0.25;
-  const double q = v * (1.0 - 0.75 * f);
-  const double t = v * (1.0 - 0.75 * (1.0 - f));
-  switch (static_cast<int>(hue) % 6) {
-    case 0: return {p, t, v};  // BGR
-    case 1: return {p, v, q};
-    case 2: return {t, v, p};
-    case 3: return {v, q, p};
-    case 4: return {v, p, t};
-    default: return {q, p, v};
-  }
-}
-
-void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility) {
-  const double scale = bgr.cols / 1024.0;
-  const int thickness = std::max(1, static_cast<int>(std::lround(2.0 * scale)));
-  for (const sim::PersonTruth& person : frame.people) {
-    if (!person.in_view) continue;
-    const bool considered = person.visibility >= min_visibility;
-    const cv::Scalar colour = considered ? IdColour(person.id) : cv::Scalar(150, 150, 150);
-    cv::rectangle(bgr, ToRect(person.wb_amodal), colour, thickness);
-    if (!person.hs_amodal.Empty()) cv::rectangle(bgr, ToRect(person.hs_amodal), cv::Scalar(0, 230, 255), thickness);
-    char label[48];
-    std::snprintf(label, sizeof(label), "%d  %.0f%%", person.id, 100.0 * person.visibility);
-    const cv::Point anchor(static_cast<int>(person.wb_amodal.left_px) + 2,
-                           std::max(14, static_cast<int>(person.wb_amodal.top_px) - 5));
-    cv::putText(bgr, label, anchor, cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, cv::Scalar(0, 0, 0), thickness + 2);
-    cv::putText(bgr, label, anchor, cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, colour, thickness);
-  }
-  char text[96];
-  std::snprintf(text, sizeof(text), "frame %d  t %.1f s  %s", frame.frame, frame.time_s, frame.phase.c_str());
-  const cv::Point corner(static_cast<int>(10 * scale), static_cast<int>(30 * scale));
-  cv::putText(bgr, text, corner, cv::FONT_HERSHEY_SIMPLEX, 0.7 * scale, cv::Scalar(0, 0, 0), thickness + 2);
-  cv::putText(bgr, text, corner, cv::FONT_HERSHEY_SIMPLEX, 0.7 * scale, cv::Scalar(255, 255, 255), thickness);
-}
 
 WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const WriteOptions& options) {
   const Stopwatch start;

@@ -76,11 +76,5 @@ struct WriteReport {
 // folder is replaced only when it is a tgrsim sequence (or empty); anything else is refused.
 WriteReport WriteSequence(const Scenario& scenario, const std::filesystem::path& out, const WriteOptions& options);
 
-// A stable BGR colour per id (overlays, drawings).
-cv::Scalar IdColour(int id);
-
-// Draws the ground truth of a frame onto a BGR image: whole-body boxes (green, grey when below the
-// consider threshold), head-shoulder boxes (yellow) and ids.
-void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility);
 
 }  // namespace tgrsim::scenarios

@@ -11,6 +11,13 @@
 
 namespace tgrsim::scenarios {
 
+// A stable BGR colour per id (overlays, drawings).
+cv::Scalar IdColour(int id);
+
+// Draws the ground truth of a frame onto a BGR image: whole-body boxes (green, grey when below the
+// consider threshold), head-shoulder boxes (yellow) and ids.
+void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility);
+
 // Draws one frame of a run's overlay video onto a BGR image: the ground truth thin in white (id
 // and visibility above the box, grey below the consider threshold), the tracker's boxes thick in
 // their id's colour with "T<id>" inside the bottom edge, and the frame, time and phase.

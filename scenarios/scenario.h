@@ -9,6 +9,7 @@
 #include "camera_model/camera_intrinsics.h"
 #include "metrics/id_events.h"
 #include "scenarios/criteria.h"
+#include "scenarios/event_config.h"
 #include "sim/fisheye_renderer.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
@@ -18,6 +19,9 @@ namespace tgrsim::scenarios {
 
 // Image formats a sequence's img1/ can hold.
 enum class ImageFormat { kJpeg, kPng };
+
+// "jpg", "png".
+const NameTable<ImageFormat>& NamesOf(ImageFormat);
 
 // "jpg", "png".
 const NameTable<ImageFormat>& NamesOf(ImageFormat);
@@ -34,19 +38,6 @@ struct OutputConfig {
   void ValidateOrThrow() const;
 };
 
-// How a run's identity events are found (metrics/id_events.h), in seconds.
-struct EventConfig {
-  double iou_threshold{0.5};
-  double min_absence_s{1.0};  // a re-appearance follows at least this long out of the ground truth
-  double grace_s{2.0};        // the first tracker id within this long after it is judged
-  double settle_s{1.0};       // ... and the id it holds this long after it
-  double entry_exit_s{1.0};   // id switches this close to an entry or exit count as border transients
-
-  // Throws InputError naming a bad value.
-  void ValidateOrThrow() const;
-  // In frames at the given rate.
-  metrics::IdEventConfig InFrames(double frame_rate_hz) const;
-};
 
 // One scenario: the world of one tour round, the camera and renderer, what is written, and (for
 // `tgrsim run`) the tracker under test, its detections and the criteria it must pass.

@@ -1,15 +1,16 @@
 #pragma once
 
 #include <csetjmp>
-#include <stdexcept>
 #include <string>
+
+#include "common/input_error.h"
 
 namespace tgrsim::sim {
 
-// An error MuJoCo reported through mju_error or mju_warning.
-class MujocoError : public std::runtime_error {
+// An error MuJoCo reported through mju_error or mju_warning (a bad model or scene: bad input).
+class MujocoError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 namespace internal {

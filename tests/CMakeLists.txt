@@ -58,9 +58,9 @@ tgrsim_add_test(metrics_test
   LIBS tgrsim::metrics)
 
 tgrsim_add_test(apps_test
-  SOURCES apps/eval_command_test.cc
+  SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc
   LIBS tgrsim::dataset nlohmann_json::nlohmann_json)
-target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>")
+target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(apps_test tgrsim)
 
 tgrsim_add_test(sim_test
@@ -87,6 +87,7 @@ tgrsim_add_test(tracker_test
   SOURCES
     tracker/appearance_test.cc
     tracker/byte_tracker_test.cc
+    tracker/oc_sort_tracker_test.cc
     tracker/deep_sort_tracker_test.cc
     tracker/hog_detector_test.cc
     tracker/kalman_filter_test.cc

@@ -1,0 +1,43 @@
+#pragma once
+
+// The table of tgrsim's subcommands: which program runs each and its one line of help. The
+// `tgrsim` front reads it to print help and start the program; each program's subcommand takes its
+// help line from here, so both say the same.
+
+#include <string_view>
+
+namespace tgrsim::apps {
+
+// One subcommand.
+struct CommandInfo {
+  std::string_view name;     // what users type: tgrsim NAME ...
+  std::string_view program;  // the executable beside `tgrsim` that runs it
+  std::string_view summary;  // one line of help
+};
+
+// Programs: tgrsim-eval needs no OpenCV, tgrsim-track no MuJoCo, Mesa or video I/O; only
+// tgrsim-sim loads the simulator and renderer.
+inline constexpr CommandInfo kCommands[] = {
+    {"eval", "tgrsim-eval", "Score MOTChallenge tracker output with HOTA, CLEAR, Identity and TGRHOTA, as TrackEval does"},
+    {"track", "tgrsim-track", "Track a sequence folder with TGRMPT or a baseline"},
+    {"draw", "tgrsim-track", "Draw one frame of a sequence with its ground-truth (and tracker) boxes"},
+    {"reid-eval", "tgrsim-track", "Re-identification figures of an embedder on reid-data's test split"},
+    {"run", "tgrsim-sim",
+     "Run a scenario: generate the sequence, track it, score it, judge its pass criteria, write a report "
+     "(exit 0: passed, 1: a criterion failed, 2: bad input)"},
+    {"generate", "tgrsim-sim", "Generate one synthetic tour sequence (MOTChallenge / TGRDB layout)"},
+    {"dataset", "tgrsim-sim", "Generate a TGRDB-like dataset: groups x 5 rounds, train/test split"},
+    {"reid-data", "tgrsim-sim",
+     "Re-identification crops of a TGRDB-like dataset (Market-1501 layout, wb/ and hs/), from the simulated detector's boxes"},
+    {"render", "tgrsim-sim", "Render fisheye RGB, range and instance images of a MuJoCo scene"},
+};
+
+// The help line of a subcommand (empty for an unknown name).
+constexpr std::string_view CommandSummary(std::string_view name) {
+  for (const CommandInfo& c : kCommands) {
+    if (c.name == name) return c.summary;
+  }
+  return {};
+}
+
+}  // namespace tgrsim::apps
