@@ -10,6 +10,7 @@ add_library(tgrsim_tracker
   file_detections.cc
   hog_detector.cc
   kalman_filter.cc
+  oc_sort_tracker.cc
   mot_boxes.cc
   onnx_embedder.cc
   pairing.cc

@@ -5,6 +5,7 @@
 #include "tracker/deep_sort_tracker.h"
 #include "tracker/file_detections.h"
 #include "tracker/hog_detector.h"
+#include "tracker/oc_sort_tracker.h"
 #include "tracker/simulated_detector.h"
 
 namespace tgrsim::tracker {
@@ -15,6 +16,7 @@ const std::vector<TrackerEntry>& RegisteredTrackers() {
       {"deepsort", "DeepSORT (nwojke's deep_sort_app)", [] { return ConfigOf(DeepSortConfig::DeepSort()); }},
       {"sort", "SORT: IoU only", [] { return ConfigOf(DeepSortConfig::Sort()); }},
       {"bytetrack", "ByteTrack (Zhang et al. 2022)", [] { return ConfigOf(ByteTrackConfig{}); }},
+      {"ocsort", "OC-SORT (Cao et al. 2023)", [] { return ConfigOf(OcSortConfig{}); }},
   };
   return kTrackers;
 }
