@@ -4,6 +4,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect dnn)
 add_library(tgrsim_tracker
   appearance.cc
+  byte_association.cc
   byte_tracker.cc
   deep_sort_tracker.cc
   detection.cc

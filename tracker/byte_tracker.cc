@@ -8,17 +8,6 @@
 
 namespace tgrsim::tracker {
 
-double ByteIou(const Tlwh& a, const Tlwh& b) {
-  // tlbr with the +1 pixel convention of cython_bbox.bbox_overlaps
-  const double iw = std::min(a.Right(), b.Right()) - std::max(a.left, b.left) + 1.0;
-  if (iw <= 0.0) return 0.0;
-  const double ih = std::min(a.Bottom(), b.Bottom()) - std::max(a.top, b.top) + 1.0;
-  if (ih <= 0.0) return 0.0;
-  const double area_a = (a.width + 1.0) * (a.height + 1.0);
-  const double area_b = (b.width + 1.0) * (b.height + 1.0);
-  return iw * ih / (area_a + area_b - iw * ih);
-}
-
 void ByteTrackConfig::ValidateOrThrow() const {
   const std::pair<const char*, double> unit[] = {{"tracker.track_thresh", track_thresh},
                                                  {"tracker.low_thresh", low_thresh},
@@ -53,26 +42,7 @@ std::unique_ptr<Tracker> MakeTracker(const ByteTrackConfig& config, const Sequen
 ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) { config_.ValidateOrThrow(); }
 
 std::vector<std::pair<int, int>> ByteTracker::Assign(const std::vector<double>& cost, int rows, int cols, double limit) {
-  std::vector<std::pair<int, int>> pairs;
-  if (rows == 0 || cols == 0) return pairs;
-  // lap.lapjv(extend_cost=True, cost_limit=limit): (rows + cols) square matrix, limit / 2 for leaving
-  // a row or a column unmatched, 0 between the dummies
-  const int n = rows + cols;
-  std::vector<double> extended(static_cast<size_t>(n) * static_cast<size_t>(n), limit / 2.0);
-  for (int r = rows; r < n; ++r) {
-    for (int c = cols; c < n; ++c) extended[static_cast<size_t>(r) * static_cast<size_t>(n) + static_cast<size_t>(c)] = 0.0;
-  }
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      extended[static_cast<size_t>(r) * static_cast<size_t>(n) + static_cast<size_t>(c)] =
-          cost[static_cast<size_t>(r) * static_cast<size_t>(cols) + static_cast<size_t>(c)];
-    }
-  }
-  const assignment::Assignment& a = solver_.Solve(extended, n, n);
-  for (size_t k = 0; k < a.row_indices.size(); ++k) {
-    if (a.row_indices[k] < rows && a.col_indices[k] < cols) pairs.emplace_back(a.row_indices[k], a.col_indices[k]);
-  }
-  return pairs;
+  return LapjvPairs(solver_, cost, rows, cols, limit);
 }
 
 std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detections) {
@@ -190,24 +160,9 @@ std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detectio
     if (t.status == State::kLost) lost.push_back(t);
   }
   // duplicates between tracked and lost: the one followed for longer stays
-  std::vector<char> drop_tracked(tracked.size(), 0);
-  std::vector<char> drop_lost(lost.size(), 0);
-  for (size_t p = 0; p < tracked.size(); ++p) {
-    for (size_t q = 0; q < lost.size(); ++q) {
-      if (1.0 - ByteIou(tracked[p].Box(), lost[q].Box()) >= config_.duplicate_iou_distance) continue;
-      const int time_p = tracked[p].frame - tracked[p].start_frame;
-      const int time_q = lost[q].frame - lost[q].start_frame;
-      (time_p > time_q ? drop_lost[q] : drop_tracked[p]) = 1;
-    }
-  }
-  tracked_.clear();
-  lost_.clear();
-  for (size_t p = 0; p < tracked.size(); ++p) {
-    if (!drop_tracked[p]) tracked_.push_back(tracked[p]);
-  }
-  for (size_t q = 0; q < lost.size(); ++q) {
-    if (!drop_lost[q]) lost_.push_back(lost[q]);
-  }
+  RemoveDuplicateTracks(tracked, lost, config_.duplicate_iou_distance);
+  tracked_ = std::move(tracked);
+  lost_ = std::move(lost);
 
   std::vector<TrackBox> out;
   for (const Track& t : tracked_) {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "assignment/linear_assignment.h"
+#include "tracker/byte_association.h"
 #include "tracker/detection.h"
 #include "tracker/kalman_filter.h"
 #include "tracker/tracker.h"
@@ -69,7 +70,5 @@ class ByteTracker final : public Tracker {
 // Builds ByteTrack for a sequence (its frame rate, when known, scales the buffer).
 std::unique_ptr<Tracker> MakeTracker(const ByteTrackConfig& config, const SequenceContext& sequence);
 
-// ByteTrack's box overlap: areas and intersections counted with +1 px (cython_bbox convention).
-double ByteIou(const Tlwh& a, const Tlwh& b);
 
 }  // namespace tgrsim::tracker

@@ -19,23 +19,51 @@ Eigen::Matrix<double, 4, 8> UpdateMatrix() {
 
 }  // namespace
 
-KalmanFilter::Gaussian KalmanFilter::Initiate(const BoxXyah& measurement) const {
-  Gaussian state;
-  state.mean.head<4>() = measurement;
+StateMean KalmanFilter::InitialStd(const BoxXyah& measurement) const {
   const double h = measurement[3];
   const double wp = kStdWeightPosition;
   const double wv = kStdWeightVelocity;
   StateMean std;
-  std << 2 * wp * h, 2 * wp * h, 1e-2, 2 * wp * h, 10 * wv * h, 10 * wv * h, 1e-5, 10 * wv * h;
+  if (box_ == KalmanBox::kXyah) {
+    std << 2 * wp * h, 2 * wp * h, 1e-2, 2 * wp * h, 10 * wv * h, 10 * wv * h, 1e-5, 10 * wv * h;
+  } else {
+    const double w = measurement[2];
+    std << 2 * wp * w, 2 * wp * h, 2 * wp * w, 2 * wp * h, 10 * wv * w, 10 * wv * h, 10 * wv * w, 10 * wv * h;
+  }
+  return std;
+}
+
+StateMean KalmanFilter::ProcessStd(const StateMean& mean) const {
+  const double h = mean[3];
+  StateMean std;
+  if (box_ == KalmanBox::kXyah) {
+    std << kStdWeightPosition * h, kStdWeightPosition * h, 1e-2, kStdWeightPosition * h, kStdWeightVelocity * h,
+        kStdWeightVelocity * h, 1e-5, kStdWeightVelocity * h;
+  } else {
+    const double w = mean[2];
+    std << kStdWeightPosition * w, kStdWeightPosition * h, kStdWeightPosition * w, kStdWeightPosition * h,
+        kStdWeightVelocity * w, kStdWeightVelocity * h, kStdWeightVelocity * w, kStdWeightVelocity * h;
+  }
+  return std;
+}
+
+Eigen::Vector4d KalmanFilter::MeasurementStd(const StateMean& mean) const {
+  const double h = mean[3];
+  if (box_ == KalmanBox::kXyah) return {kStdWeightPosition * h, kStdWeightPosition * h, 1e-1, kStdWeightPosition * h};
+  const double w = mean[2];
+  return {kStdWeightPosition * w, kStdWeightPosition * h, kStdWeightPosition * w, kStdWeightPosition * h};
+}
+
+KalmanFilter::Gaussian KalmanFilter::Initiate(const BoxXyah& measurement) const {
+  Gaussian state;
+  state.mean.head<4>() = measurement;
+  const StateMean std = InitialStd(measurement);
   state.covariance = std.array().square().matrix().asDiagonal();
   return state;
 }
 
 KalmanFilter::Gaussian KalmanFilter::Predict(const Gaussian& state) const {
-  const double h = state.mean[3];
-  StateMean std;
-  std << kStdWeightPosition * h, kStdWeightPosition * h, 1e-2, kStdWeightPosition * h, kStdWeightVelocity * h,
-      kStdWeightVelocity * h, 1e-5, kStdWeightVelocity * h;
+  const StateMean std = ProcessStd(state.mean);
   const StateCov f = MotionMatrix();
   Gaussian out;
   out.mean = f * state.mean;
@@ -45,12 +73,11 @@ KalmanFilter::Gaussian KalmanFilter::Predict(const Gaussian& state) const {
 }
 
 KalmanFilter::Projection KalmanFilter::Project(const Gaussian& state) const {
-  const double h = state.mean[3];
   const Eigen::Matrix<double, 4, 8> hm = UpdateMatrix();
   Projection p;
   p.mean = hm * state.mean;
   p.covariance = hm * state.covariance * hm.transpose();
-  const Eigen::Vector4d std(kStdWeightPosition * h, kStdWeightPosition * h, 1e-1, kStdWeightPosition * h);
+  const Eigen::Vector4d std = MeasurementStd(state.mean);
   p.covariance.diagonal() += std.array().square().matrix();
   return p;
 }

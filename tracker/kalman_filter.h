@@ -9,11 +9,20 @@ using BoxXyah = Eigen::Vector4d;
 using StateMean = Eigen::Matrix<double, 8, 1>;  // x, y, a, h and their velocities (per frame)
 using StateCov = Eigen::Matrix<double, 8, 8>;
 
-// deep_sort's constant-velocity Kalman filter on (x, y, a, h), dt = 1 frame, with its noise model:
-// standard deviations proportional to the box height (position weight 1/20, velocity 1/160), fixed
-// for the aspect ratio.
+// What the filter's box state holds (the first four state values).
+enum class KalmanBox {
+  kXyah,  // deep_sort / ByteTrack: centre x, y, aspect ratio w / h, height h
+  kXywh,  // BoT-SORT: centre x, y, width w, height h
+};
+
+// deep_sort's constant-velocity Kalman filter, dt = 1 frame, with its noise model: standard
+// deviations proportional to the box height (position weight 1/20, velocity 1/160), fixed for the
+// aspect ratio (kXyah); or BoT-SORT's on (x, y, w, h), where the x and w terms scale with the width
+// and the y and h terms with the height (kXywh). The measurement is the box in the same form.
 class KalmanFilter {
  public:
+  explicit KalmanFilter(KalmanBox box = KalmanBox::kXyah) : box_(box) {}
+
   struct Gaussian {
     StateMean mean = StateMean::Zero();
     StateCov covariance = StateCov::Zero();
@@ -45,6 +54,15 @@ class KalmanFilter {
 
   static constexpr double kStdWeightPosition = 1.0 / 20.0;
   static constexpr double kStdWeightVelocity = 1.0 / 160.0;
+
+ private:
+  // Standard deviations of a new track's state, of the process noise and of the measurement noise,
+  // for the box form of this filter and the state or measurement they scale with.
+  StateMean InitialStd(const BoxXyah& measurement) const;
+  StateMean ProcessStd(const StateMean& mean) const;
+  Eigen::Vector4d MeasurementStd(const StateMean& mean) const;
+
+  KalmanBox box_;
 };
 
 }  // namespace tgrsim::tracker
