@@ -88,6 +88,7 @@ tgrsim_add_test(tracker_test
     tracker/appearance_test.cc
     tracker/byte_tracker_test.cc
     tracker/oc_sort_tracker_test.cc
+    tracker/bot_sort_tracker_test.cc
     tracker/deep_sort_tracker_test.cc
     tracker/hog_detector_test.cc
     tracker/kalman_filter_test.cc

@@ -1,6 +1,7 @@
 #include "tracker/registry.h"
 
 #include "common/input_error.h"
+#include "tracker/bot_sort_tracker.h"
 #include "tracker/byte_tracker.h"
 #include "tracker/deep_sort_tracker.h"
 #include "tracker/file_detections.h"
@@ -17,6 +18,7 @@ const std::vector<TrackerEntry>& RegisteredTrackers() {
       {"sort", "SORT: IoU only", [] { return ConfigOf(DeepSortConfig::Sort()); }},
       {"bytetrack", "ByteTrack (Zhang et al. 2022)", [] { return ConfigOf(ByteTrackConfig{}); }},
       {"ocsort", "OC-SORT (Cao et al. 2023)", [] { return ConfigOf(OcSortConfig{}); }},
+      {"botsort", "BoT-SORT (Aharon et al. 2022) with the harness's embedders", [] { return ConfigOf(BotSortConfig{}); }},
   };
   return kTrackers;
 }
