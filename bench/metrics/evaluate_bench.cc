@@ -110,9 +110,9 @@ void WriteSequence(const fs::path& gt_root, const fs::path& tracker_root, const 
   *num_boxes += gt.size() + tracker.size();
 }
 
-// Writes a case once per process; returns its layout.
-tgrsim::dataset::EvalLayoutConfig MakeCase(const CaseSize& size, size_t* num_boxes) {
-  const fs::path root = fs::temp_directory_path() / ("tgrsim_bench_" + std::string(size.name));
+// Writes a case (under the temporary folder unless a root is given); returns its layout.
+tgrsim::dataset::EvalLayoutConfig MakeCase(const CaseSize& size, size_t* num_boxes, fs::path root = {}) {
+  if (root.empty()) root = fs::temp_directory_path() / ("tgrsim_bench_" + std::string(size.name));
   fs::remove_all(root);
   const fs::path gt_root = root / "gt" / "BENCH-test";
   const fs::path tracker_root = root / "trackers" / "BENCH-test" / "bench_tracker" / "data";
@@ -215,4 +215,22 @@ BENCHMARK_CAPTURE(BM_Evaluate, TGRDBTest, kTgrdbTest)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// `evaluate_bench --write-case NAME DIR` writes a case and exits, so that whole programs (tgrsim
+// eval, TrackEval) can be timed on it side by side (bench/metrics/trackeval_side_by_side.sh).
+int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--write-case") {
+    for (const CaseSize& size : {kTrackEval4x5000, kTgrdbTest}) {
+      if (size.name != std::string(argv[2])) continue;
+      size_t num_boxes = 0;
+      MakeCase(size, &num_boxes, argv[3]);
+      std::printf("wrote %s (%zu boxes) to %s\n", size.name, num_boxes, argv[3]);
+      return 0;
+    }
+    std::fprintf(stderr, "evaluate_bench: no case '%s' (TrackEval4x5000, TGRDBTest)\n", argv[2]);
+    return 2;
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
