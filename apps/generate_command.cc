@@ -30,25 +30,34 @@ struct GenerateArguments {
   bool video{false};
 };
 
-struct DatasetArguments {
+// What `dataset` and `reid-data` share: the base scenario and the plan of groups x rounds.
+struct PlanArguments {
   std::string scenario;
   std::string out;
   int groups{18};
   uint64_t seed{1};
   std::string shard{"1/1"};
   std::optional<double> duration_s;
+};
+
+struct DatasetArguments : PlanArguments {
   bool no_images{false};
 };
 
-struct ReidDataArguments {
-  std::string scenario;
-  std::string out;
-  int groups{18};
-  uint64_t seed{1};
-  std::string shard{"1/1"};
-  std::optional<double> duration_s;
+struct ReidDataArguments : PlanArguments {
   scenarios::ReidDataConfig config;
 };
+
+// The plan options of `dataset` and `reid-data`; the help texts say what each writes.
+void AddPlanOptions(CLI::App* cmd, PlanArguments& args, const char* scenario_help, const char* out_help,
+                    const char* groups_help, const char* shard_help) {
+  cmd->add_option("scenario", args.scenario, scenario_help)->required();
+  cmd->add_option("--out", args.out, out_help)->required();
+  cmd->add_option("--groups", args.groups, groups_help);
+  cmd->add_option("--seed", args.seed, "Seed of the whole dataset");
+  cmd->add_option("--shard", args.shard, shard_help);
+  cmd->add_option("--duration", args.duration_s, "Cut every tour to this many seconds");
+}
 
 // Parses "i/N" into the dataset config; `command` names the command in the message.
 void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config) {
@@ -118,13 +127,18 @@ void RunGenerate(const GenerateArguments& args) {
   std::cout << "Generated " << scenario.name << ": " << Summary(report) << "; wrote " << args.out << "\n";
 }
 
-void RunDataset(const DatasetArguments& args) {
+// The base scenario's plan (groups, seed, shard, --duration) and its config.
+std::vector<scenarios::DatasetEntry> PlanOf(const PlanArguments& args, const char* command, scenarios::DatasetConfig* config) {
   const scenarios::Scenario base = scenarios::ReadScenarioFile(args.scenario);
+  config->groups = args.groups;
+  config->seed = args.seed;
+  ParseShard(args.shard, command, config);
+  return Plan(base, *config, args.duration_s, command);
+}
+
+void RunDataset(const DatasetArguments& args) {
   scenarios::DatasetConfig config;
-  config.groups = args.groups;
-  config.seed = args.seed;
-  ParseShard(args.shard, "dataset", &config);
-  const std::vector<scenarios::DatasetEntry> plan = Plan(base, config, args.duration_s, "dataset");
+  const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "dataset", &config);
   const fs::path out = args.out;
   // TrackEval's layout: <out>/TGRSIM-<split>/<sequence>/, <out>/seqmaps/TGRSIM-<split>.txt (all
   // sequences of the dataset, whichever shard this is, so that merged shards agree)
@@ -154,13 +168,9 @@ void RunDataset(const DatasetArguments& args) {
 }
 
 void RunReidData(const ReidDataArguments& args) {
-  const scenarios::Scenario base = scenarios::ReadScenarioFile(args.scenario);
   scenarios::DatasetConfig config;
-  config.groups = args.groups;
-  config.seed = args.seed;
-  ParseShard(args.shard, "reid-data", &config);
+  const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "reid-data", &config);
   args.config.ValidateOrThrow();
-  const std::vector<scenarios::DatasetEntry> plan = Plan(base, config, args.duration_s, "reid-data");
   const bool terminal = isatty(fileno(stderr)) != 0;
   const scenarios::ReidDataReport report =
       scenarios::WriteReidData(plan, config, args.config, args.out, [terminal](const std::string& name, int frame) {
@@ -191,12 +201,8 @@ void AddGenerateCommand(CLI::App& app) {
 void AddDatasetCommand(CLI::App& app) {
   auto args = std::make_shared<DatasetArguments>();
   CLI::App* cmd = app.add_subcommand("dataset", std::string(CommandSummary("dataset")));
-  cmd->add_option("scenario", args->scenario, "Base scenario YAML file (world, camera, output)")->required();
-  cmd->add_option("--out", args->out, "Dataset folder (TrackEval layout)")->required();
-  cmd->add_option("--groups", args->groups, "Number of groups (TGRDB: 18)");
-  cmd->add_option("--seed", args->seed, "Seed of the whole dataset");
-  cmd->add_option("--shard", args->shard, "Generate shard i of N (1-based), e.g. 2/4");
-  cmd->add_option("--duration", args->duration_s, "Cut every tour to this many seconds");
+  AddPlanOptions(cmd, *args, "Base scenario YAML file (world, camera, output)", "Dataset folder (TrackEval layout)",
+                 "Number of groups (TGRDB: 18)", "Generate shard i of N (1-based), e.g. 2/4");
   cmd->add_flag("--no-images", args->no_images, "Ground truth only");
   cmd->callback([args] { RunDataset(*args); });
 }
@@ -204,12 +210,9 @@ void AddDatasetCommand(CLI::App& app) {
 void AddReidDataCommand(CLI::App& app) {
   auto args = std::make_shared<ReidDataArguments>();
   CLI::App* cmd = app.add_subcommand("reid-data", std::string(CommandSummary("reid-data")));
-  cmd->add_option("scenario", args->scenario, "Base scenario YAML file (world, camera, detector)")->required();
-  cmd->add_option("--out", args->out, "Output folder (wb/ and hs/, each with bounding_box_train, query, bounding_box_test)")->required();
-  cmd->add_option("--groups", args->groups, "Number of groups (TGRDB: 18; more give more identities)");
-  cmd->add_option("--seed", args->seed, "Seed of the whole dataset");
-  cmd->add_option("--shard", args->shard, "Write shard i of N (1-based), e.g. 2/4");
-  cmd->add_option("--duration", args->duration_s, "Cut every tour to this many seconds");
+  AddPlanOptions(cmd, *args, "Base scenario YAML file (world, camera, detector)",
+                 "Output folder (wb/ and hs/, each with bounding_box_train, query, bounding_box_test)",
+                 "Number of groups (TGRDB: 18; more give more identities)", "Write shard i of N (1-based), e.g. 2/4");
   cmd->add_option("--every", args->config.every_frames, "Render and crop every K-th frame");
   cmd->add_option("--min-visibility", args->config.min_visibility, "Crops of people at least this visible");
   cmd->callback([args] { RunReidData(*args); });

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <string>
 
@@ -53,6 +54,31 @@ void StagedFolder::Commit() {
   }
   committed_ = true;
   if (replacing) fs::remove_all(old, error);
+}
+
+void CheckReplaceableFolder(const std::filesystem::path& out, std::initializer_list<const char*> markers,
+                            std::string_view kind) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path target = fs::absolute(out).lexically_normal();
+  const fs::path cwd = fs::current_path(error).lexically_normal();
+  const auto [mismatch, unused] = std::mismatch(target.begin(), target.end(), cwd.begin(), cwd.end());
+  if (mismatch == target.end() || (target.filename().empty() && std::next(mismatch) == target.end())) {
+    throw InputError(out.string() + ": is the working directory or holds it; pick a new folder");
+  }
+  if (!fs::exists(target, error)) return;
+  if (!fs::is_directory(target, error)) throw InputError(out.string() + ": exists and is not a folder");
+  if (fs::is_empty(target, error)) return;
+  std::string names;
+  bool complete = true;
+  for (const char* marker : markers) {
+    names += (names.empty() ? "" : " and ") + std::string(marker);
+    complete = complete && fs::exists(target / marker, error);
+  }
+  if (!complete) {
+    throw InputError(out.string() + ": exists and is not a " + std::string(kind) + " (no " + names +
+                     "); remove it or pick another --out");
+  }
 }
 
 }  // namespace tgrsim

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
+#include <string_view>
 
 namespace tgrsim {
 
@@ -31,5 +33,12 @@ class StagedFolder {
   std::filesystem::path staging_;
   bool committed_{false};
 };
+
+// Refuses a folder that a staged write would replace unless it is missing, empty, or an earlier
+// output of the same kind (it holds every one of `markers`); refuses the working directory and
+// its parents. `kind` names the output in the message ("tgrsim sequence", "tgrsim run report").
+// Throws InputError naming the folder.
+void CheckReplaceableFolder(const std::filesystem::path& out, std::initializer_list<const char*> markers,
+                            std::string_view kind);
 
 }  // namespace tgrsim

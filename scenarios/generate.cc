@@ -88,25 +88,6 @@ class FrameWriter {
   OrderedWorker worker_;  // last: its thread stops before the writers it uses go
 };
 
-// Refuses a target that exists and is neither empty nor a tgrsim sequence, or that holds the
-// working directory.
-void CheckTarget(const fs::path& out) {
-  std::error_code error;
-  const fs::path target = fs::absolute(out).lexically_normal();
-  const fs::path cwd = fs::current_path(error).lexically_normal();
-  const auto [mismatch, unused] = std::mismatch(target.begin(), target.end(), cwd.begin(), cwd.end());
-  if (mismatch == target.end() || (target.filename().empty() && std::next(mismatch) == target.end())) {
-    throw InputError(out.string() + ": is the working directory or holds it; pick a new folder");
-  }
-  if (!fs::exists(target, error)) return;
-  if (!fs::is_directory(target, error)) throw InputError(out.string() + ": exists and is not a folder");
-  if (fs::is_empty(target, error)) return;
-  if (!fs::exists(target / "seqinfo.ini", error) || !fs::exists(target / "scenario.yaml", error)) {
-    throw InputError(out.string() + ": exists and is not a tgrsim sequence (no seqinfo.ini and scenario.yaml); "
-                     "remove it or pick another --out");
-  }
-}
-
 }  // namespace
 
 SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
@@ -159,7 +140,7 @@ WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const W
   if ((options.overlay || options.video) && !options.images) {
     throw InputError("generate: videos need the images (drop --no-images)");
   }
-  CheckTarget(out);
+  CheckReplaceableFolder(out, {"seqinfo.ini", "scenario.yaml"}, "tgrsim sequence");
   StagedFolder folder(out);
   std::error_code error;
   fs::create_directories(folder.path() / "gt", error);

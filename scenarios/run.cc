@@ -59,18 +59,6 @@ void AppendDetectionRows(int frame, const std::vector<tracker::Tlwh>& boxes, con
   for (size_t k = 0; k < boxes.size(); ++k) rows->push_back(tracker::ToMotRow(frame, boxes[k], confidences[k]));
 }
 
-// Refuses a report folder that exists and is neither empty nor an earlier report.
-void CheckReportTarget(const fs::path& out) {
-  std::error_code error;
-  if (!fs::exists(out, error)) return;
-  if (!fs::is_directory(out, error)) throw InputError(out.string() + ": exists and is not a folder");
-  if (fs::is_empty(out, error)) return;
-  if (!fs::exists(out / "metrics.json", error) || !fs::exists(out / "scenario.yaml", error)) {
-    throw InputError(out.string() + ": exists and is not a tgrsim run report (no metrics.json and scenario.yaml); "
-                     "remove it or pick another --out");
-  }
-}
-
 std::string Quoted(const std::string& text) {
   std::string out = "'";
   for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -130,7 +118,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     throw InputError("run: detector.source " + scenario.tracking.detector.name +
                      " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
   }
-  CheckReportTarget(options.report_dir);
+  CheckReplaceableFolder(options.report_dir, {"metrics.json", "scenario.yaml"}, "tgrsim run report");
   const bool external = !options.tracker_output.empty() || !options.tracker_command.empty();
   const double fps = scenario.world.frame_rate_hz;
   const double min_visibility = scenario.output.min_visibility;

@@ -32,9 +32,13 @@ declare -A variants=(
   [deepsort_learned]="--detections $(features learned) --tracker deepsort"
   [deepsort_builtin]="--detections $(features builtin) --tracker deepsort"
   [bytetrack]="--tracker bytetrack"
+  [ocsort]="--tracker ocsort"
+  [botsort_learned]="--detections $(features learned) --tracker botsort"
+  [botsort_builtin]="--detections $(features builtin) --tracker botsort"
   [sort]="--tracker sort"
 )
-order=(tgrmpt_learned tgrmpt_learned_wb tgrmpt_learned_hs tgrmpt_builtin deepsort_learned deepsort_builtin bytetrack sort)
+order=(tgrmpt_learned tgrmpt_learned_wb tgrmpt_learned_hs tgrmpt_builtin deepsort_learned deepsort_builtin bytetrack ocsort
+       botsort_learned botsort_builtin sort)
 for name in "${order[@]}"; do
   # shellcheck disable=SC2086  # the variant's flags are words
   "${tgrsim}" track "${seq}" ${variants[${name}]} --out "${out}/tracks/${name}.txt" >/dev/null

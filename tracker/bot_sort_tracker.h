@@ -12,6 +12,7 @@
 
 #include "assignment/linear_assignment.h"
 #include "common/name_table.h"
+#include "tracker/byte_association.h"
 #include "tracker/camera_motion.h"
 #include "tracker/detection.h"
 #include "tracker/kalman_filter.h"
@@ -74,15 +75,8 @@ class BotSortTracker final : public Tracker {
   static KalmanFilter::Gaussian Warp(const KalmanFilter::Gaussian& state, const Eigen::Matrix<double, 2, 3>& warp);
 
  private:
-  enum class State { kTracked, kLost, kRemoved };
-  struct Track {
-    int id{0};
-    KalmanFilter::Gaussian state;
-    State status{State::kTracked};
-    bool activated{false};
-    double score{0.0};
-    int frame{0};
-    int start_frame{0};
+  using State = ByteTrackState;
+  struct Track : ByteTrackRecord {
     Eigen::VectorXd feature;  // smoothed, unit length (empty without appearance)
     Tlwh Box() const;
   };

@@ -8,8 +8,23 @@
 
 #include "assignment/linear_assignment.h"
 #include "tracker/detection.h"
+#include "tracker/kalman_filter.h"
 
 namespace tgrsim::tracker {
+
+// A ByteTrack-style track's state: tracked, lost (kept for the buffer), removed.
+enum class ByteTrackState { kTracked, kLost, kRemoved };
+
+// What ByteTrack and the trackers built on it keep of a track (each adds its own box form).
+struct ByteTrackRecord {
+  int id{0};
+  KalmanFilter::Gaussian state;
+  ByteTrackState status{ByteTrackState::kTracked};
+  bool activated{false};
+  double score{0.0};
+  int frame{0};  // last frame updated
+  int start_frame{0};
+};
 
 // ByteTrack's box overlap: areas and intersections counted with +1 px (cython_bbox convention).
 double ByteIou(const Tlwh& a, const Tlwh& b);

@@ -43,15 +43,8 @@ class ByteTracker final : public Tracker {
   std::vector<TrackBox> Update(const std::vector<Detection>& detections);
 
  private:
-  enum class State { kTracked, kLost, kRemoved };
-  struct Track {
-    int id{0};
-    KalmanFilter::Gaussian state;
-    State status{State::kTracked};
-    bool activated{false};
-    double score{0.0};
-    int frame{0};        // last frame updated
-    int start_frame{0};
+  using State = ByteTrackState;
+  struct Track : ByteTrackRecord {
     Tlwh Box() const { return Tlwh::FromXyah(state.mean.head<4>()); }
   };
 
