@@ -21,6 +21,7 @@
 #include "metrics/report.h"
 #include "scenarios/generate.h"
 #include "scenarios/report_images.h"
+#include "scenarios/run_stages.h"
 #include "scenarios/sequence_files.h"
 #include "scenarios/tracking_config.h"
 #include "tracker/mot_boxes.h"
@@ -105,8 +106,15 @@ std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vect
 
 }  // namespace
 
-RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
-  const Stopwatch start;
+RunPaths RunPaths::Of(const fs::path& dir, const std::string& name) {
+  RunPaths p;
+  p.dir = dir;
+  p.sequence_dir = dir / "gt" / (std::string(kBenchmark) + "-" + kSplit) / name;
+  p.input_dir = dir / "tracker_input" / name;
+  return p;
+}
+
+void CheckRunInput(const Scenario& scenario, const RunOptions& options) {
   scenario.ValidateOrThrow();
   if (!options.tracker_output.empty() && !options.tracker_command.empty()) {
     throw InputError("run: give a tracker output or a tracker command, not both");
@@ -119,43 +127,32 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
                      " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
   }
   CheckReplaceableFolder(options.report_dir, {"metrics.json", "scenario.yaml"}, "tgrsim run report");
-  const bool external = !options.tracker_output.empty() || !options.tracker_command.empty();
+}
+
+GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& options, const RunPaths& paths) {
+  const bool external = options.External();
   const double fps = scenario.world.frame_rate_hz;
   const double min_visibility = scenario.output.min_visibility;
-  const int width = scenario.camera.width_px;
-  const int height = scenario.camera.height_px;
-
-  StagedFolder folder(options.report_dir);
-  const fs::path& dir = folder.path();
-  const fs::path sequence_dir = dir / "gt" / (std::string(kBenchmark) + "-" + kSplit) / scenario.name;
+  const tracker::SequenceContext context{scenario.camera.width_px, scenario.camera.height_px, fps};
   std::error_code error;
-  fs::create_directories(sequence_dir / "gt", error);
-  if (error) throw InputError(options.report_dir.string() + ": cannot create folders (" + error.message() + ")");
   // external trackers read frames and detections from a sequence folder of their own
-  const fs::path input_dir = dir / "tracker_input" / scenario.name;
-  if (external) fs::create_directories(input_dir / "img1", error);
-  if (external) fs::create_directories(input_dir / "det", error);
+  if (external) fs::create_directories(paths.input_dir / "img1", error);
+  if (external) fs::create_directories(paths.input_dir / "det", error);
 
-  RunResult result;
-  result.tracker_name = options.tracker_command.empty() && options.tracker_output.empty() ? scenario.tracking.tracker.name : "external";
+  GeneratedRun run;
   std::unique_ptr<tracker::SequenceTracker> tracker;
-  const tracker::SequenceContext context{width, height, fps};
   if (!external) tracker = std::make_unique<tracker::SequenceTracker>(scenario.tracking, context);
   // an external tracker gets the scenario's detections
   const std::unique_ptr<tracker::DetectionSource> detector = scenario.tracking.detector.config->Make(context);
   const bool colour = external || options.video || (tracker && tracker->NeedsImages());
   SequenceGenerator generator(scenario, colour);
-  std::vector<FrameRecord> frames;
-  std::vector<dataset::MotRow> tracks;
-  std::vector<dataset::MotRow> det_wb;
-  std::vector<dataset::MotRow> det_hs;
   {
-    Mp4 overlay(dir / "overlay.mp4", fps);
+    Mp4 overlay(paths.dir / "overlay.mp4", fps);
     OrderedWorker worker;  // after what its tasks use: it stops first
     double report_s = 0.0;
     while (generator.Next()) {
       const FrameRecord& record = generator.frame();
-      frames.push_back(record);
+      run.frames.push_back(record);
       const std::vector<tracker::TruthBox> truth = DetectorTruth(record, min_visibility);
       cv::Mat bgr;
       if (colour) cv::cvtColor(generator.images().color_rgb, bgr, cv::COLOR_RGB2BGR);
@@ -169,128 +166,123 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
           });
           report_s += draw.Seconds();
         }
-        tracks.insert(tracks.end(), rows.begin(), rows.end());
+        run.tracks.insert(run.tracks.end(), rows.begin(), rows.end());
       } else {
         const Stopwatch write;
         const tracker::FrameDetections d = detector->Detect({record.frame, truth, bgr});
-        AppendDetectionRows(record.frame, d.wb, d.wb_confidence, &det_wb);
-        AppendDetectionRows(record.frame, d.hs, d.hs_confidence, &det_hs);
+        AppendDetectionRows(record.frame, d.wb, d.wb_confidence, &run.det_wb);
+        AppendDetectionRows(record.frame, d.hs, d.hs_confidence, &run.det_hs);
         char name[32];
         std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
-        worker.Push([path = input_dir / "img1" / name, bgr]() {
+        worker.Push([path = paths.input_dir / "img1" / name, bgr]() {
           if (!cv::imwrite(path.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 95})) throw InputError(path.string() + ": cannot be written");
         });
-        result.timings.external_s += write.Seconds();
+        run.timings.external_s += write.Seconds();
       }
-      if (options.progress) options.progress(static_cast<int>(frames.size()), record.time_s, record.phase);
+      if (options.progress) options.progress(static_cast<int>(run.frames.size()), record.time_s, record.phase);
     }
     const Stopwatch wait;
     worker.Finish();
     overlay.Close();
     report_s += wait.Seconds();
-    result.timings.report_s += report_s;
+    run.timings.report_s += report_s;
   }
-  if (frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
-  const int seq_length = static_cast<int>(frames.size());
-
-  // the ground truth in TrackEval's layout
-  const std::vector<dataset::MotRow> gt = GroundTruthRows(frames, GtBox::kWholeBody, min_visibility);
-  const std::string gt_text = dataset::FormatMotText(gt, dataset::MotFileKind::kGroundTruth);
-  const std::string gt_hs_text =
-      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth);
-  WriteFileAtomically(sequence_dir / "gt" / "gt.txt", gt_text);
-  WriteFileAtomically(sequence_dir / "gt" / "gt_hs.txt", gt_hs_text);
-  dataset::SeqInfo info;
-  info.name = scenario.name;
-  info.seq_length = seq_length;
-  info.frame_rate = fps;
-  info.image_width_px = width;
-  info.image_height_px = height;
-  info.image_ext = ".jpg";
-  WriteFileAtomically(sequence_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
-  fs::create_directories(dir / "gt" / "seqmaps", error);
-  WriteFileAtomically(dir / "gt" / "seqmaps" / (std::string(kBenchmark) + "-" + kSplit + ".txt"), "name\n" + scenario.name + "\n");
-
-  // an external tracker's output
-  if (external) {
-    const Stopwatch run;
-    fs::path output = options.tracker_output;
-    if (!options.tracker_command.empty()) {
-      WriteFileAtomically(input_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
-      WriteFileAtomically(input_dir / "det" / "det_wb.txt", dataset::FormatMotText(det_wb, dataset::MotFileKind::kDetection));
-      WriteFileAtomically(input_dir / "det" / "det_hs.txt", dataset::FormatMotText(det_hs, dataset::MotFileKind::kDetection));
-      output = dir / "tracker_input" / (scenario.name + ".txt");
-      RunTrackerCommand(options.tracker_command, input_dir, output);
-    }
-    tracks = dataset::ReadMotFile(output, dataset::MotFileKind::kTracker, seq_length);
-    result.timings.external_s += run.Seconds();
-    if (options.video) {
-      const Stopwatch draw;
-      std::vector<std::vector<dataset::MotRow>> by_frame(static_cast<size_t>(seq_length) + 1);
-      for (const dataset::MotRow& row : tracks) by_frame[static_cast<size_t>(row.frame_index)].push_back(row);
-      Mp4 overlay(dir / "overlay.mp4", fps);
-      for (const FrameRecord& record : frames) {
-        char name[32];
-        std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
-        cv::Mat bgr = cv::imread((input_dir / "img1" / name).string(), cv::IMREAD_COLOR);
-        DrawRunOverlay(bgr, record, by_frame[static_cast<size_t>(record.frame)], min_visibility);
-        overlay.Write(bgr);
-      }
-      overlay.Close();
-      result.timings.report_s += draw.Seconds();
-    }
-    fs::remove_all(dir / "tracker_input", error);  // the frames are large; the report keeps the tracker's rows
-  }
-  const fs::path tracker_data = dir / "trackers" / (std::string(kBenchmark) + "-" + kSplit) / result.tracker_name / "data";
-  fs::create_directories(tracker_data, error);
-  WriteFileAtomically(tracker_data / (scenario.name + ".txt"), dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
-
-  // scores, events, criteria
-  const Stopwatch score;
-  const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", result.tracker_name);
-  const metrics::SequenceScores scores = metrics::ScoreSequence(prepared, {});
-  for (const metrics::FieldGroup& group : metrics::SummaryFields(scores)) {
-    for (const metrics::NamedValue& field : group.fields) result.figures[field.name] = field.value;
-  }
-  result.timeline = metrics::ComputeIdTimeline(prepared, scenario.events.InFrames(fps));
-  result.figures["REAPPEARANCES"] = result.timeline.reappearances;
-  result.figures["REAPPEAR_SAME_ID"] = result.timeline.ReappearSameIdShare();
-  result.figures["LOST_TRACKS"] = result.timeline.lost;
-  result.figures["EVENT_IDSW"] = result.timeline.id_switches;
-  result.figures["REAPPEAR_SAME_ID_1S"] = result.timeline.ReappearSettledSameIdShare();
-  result.figures["ENTRY_EXIT_IDSW"] = result.timeline.id_switches_near_entry_exit;
-  result.figures["SETTLED_IDSW"] = result.timeline.id_switches - result.timeline.id_switches_near_entry_exit;
-  result.verdicts = Judge(scenario.pass, result.figures);
-  result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
-  result.timings.score_s = score.Seconds();
-
-  // the report's files
-  const Stopwatch files;
-  std::vector<std::string> phases;
-  for (const FrameRecord& f : frames) phases.push_back(f.phase);
-  const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, fps,
-                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person");
-  if (!cv::imwrite((dir / "id_timeline.png").string(), timeline)) throw InputError((dir / "id_timeline.png").string() + ": cannot be written");
-  WriteFileAtomically(dir / "events.csv", FormatEventsCsv(result.timeline, frames));
-  WriteFileAtomically(dir / "scenario.yaml", FormatScenarioYaml(scenario));
+  if (run.frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
   if (tracker) {
     const tracker::TrackingReport& r = tracker->Report();
-    result.timings.detect_s = r.detect_s;
-    result.timings.embed_s = r.embed_s;
-    result.timings.track_s = r.track_s;
+    run.timings.detect_s = r.detect_s;
+    run.timings.embed_s = r.embed_s;
+    run.timings.track_s = r.track_s;
   }
-  result.timings.frames = seq_length;
-  result.timings.simulate_s = generator.simulate_s();
-  result.timings.render_s = generator.render_s();
-  result.timings.ground_truth_s = generator.ground_truth_s();
-  result.timings.report_s += files.Seconds();
-  result.timings.total_s = start.Seconds();
+  run.timings.frames = static_cast<int>(run.frames.size());
+  run.timings.simulate_s = generator.simulate_s();
+  run.timings.render_s = generator.render_s();
+  run.timings.ground_truth_s = generator.ground_truth_s();
+  return run;
+}
 
+GroundTruthLayout WriteGroundTruthLayout(const Scenario& scenario, const std::vector<FrameRecord>& frames, const RunPaths& paths) {
+  const double min_visibility = scenario.output.min_visibility;
+  std::error_code error;
+  fs::create_directories(paths.sequence_dir / "gt", error);
+  if (error) throw InputError(paths.dir.string() + ": cannot create folders (" + error.message() + ")");
+  GroundTruthLayout layout;
+  layout.gt = GroundTruthRows(frames, GtBox::kWholeBody, min_visibility);
+  WriteFileAtomically(paths.sequence_dir / "gt" / "gt.txt", dataset::FormatMotText(layout.gt, dataset::MotFileKind::kGroundTruth));
+  WriteFileAtomically(paths.sequence_dir / "gt" / "gt_hs.txt",
+                      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth));
+  dataset::SeqInfo& info = layout.info;
+  info.name = scenario.name;
+  info.seq_length = static_cast<int>(frames.size());
+  info.frame_rate = scenario.world.frame_rate_hz;
+  info.image_width_px = scenario.camera.width_px;
+  info.image_height_px = scenario.camera.height_px;
+  info.image_ext = ".jpg";
+  WriteFileAtomically(paths.sequence_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+  fs::create_directories(paths.dir / "gt" / "seqmaps", error);
+  WriteFileAtomically(paths.dir / "gt" / "seqmaps" / (std::string(kBenchmark) + "-" + kSplit + ".txt"), "name\n" + scenario.name + "\n");
+  return layout;
+}
+
+std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const RunOptions& options, const GeneratedRun& run,
+                                                const dataset::SeqInfo& info, const RunPaths& paths, RunTimings* timings) {
+  const Stopwatch stopwatch;
+  fs::path output = options.tracker_output;
+  if (!options.tracker_command.empty()) {
+    WriteFileAtomically(paths.input_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+    WriteFileAtomically(paths.input_dir / "det" / "det_wb.txt", dataset::FormatMotText(run.det_wb, dataset::MotFileKind::kDetection));
+    WriteFileAtomically(paths.input_dir / "det" / "det_hs.txt", dataset::FormatMotText(run.det_hs, dataset::MotFileKind::kDetection));
+    output = paths.dir / "tracker_input" / (scenario.name + ".txt");
+    RunTrackerCommand(options.tracker_command, paths.input_dir, output);
+  }
+  std::vector<dataset::MotRow> tracks = dataset::ReadMotFile(output, dataset::MotFileKind::kTracker, info.seq_length);
+  timings->external_s += stopwatch.Seconds();
+  if (options.video) {
+    const Stopwatch draw;
+    std::vector<std::vector<dataset::MotRow>> by_frame(static_cast<size_t>(info.seq_length) + 1);
+    for (const dataset::MotRow& row : tracks) by_frame[static_cast<size_t>(row.frame_index)].push_back(row);
+    Mp4 overlay(paths.dir / "overlay.mp4", scenario.world.frame_rate_hz);
+    for (const FrameRecord& record : run.frames) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
+      cv::Mat bgr = cv::imread((paths.input_dir / "img1" / name).string(), cv::IMREAD_COLOR);
+      DrawRunOverlay(bgr, record, by_frame[static_cast<size_t>(record.frame)], scenario.output.min_visibility);
+      overlay.Write(bgr);
+    }
+    overlay.Close();
+    timings->report_s += draw.Seconds();
+  }
+  std::error_code error;
+  fs::remove_all(paths.dir / "tracker_input", error);  // the frames are large; the report keeps the tracker's rows
+  return tracks;
+}
+
+RunScores ScoreRun(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracks, int seq_length,
+                   const metrics::IdEventConfig& events, const std::string& tracker_name) {
+  RunScores out;
+  const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", tracker_name);
+  const metrics::SequenceScores scores = metrics::ScoreSequence(prepared, {});
+  for (const metrics::FieldGroup& group : metrics::SummaryFields(scores)) {
+    for (const metrics::NamedValue& field : group.fields) out.figures[field.name] = field.value;
+  }
+  out.timeline = metrics::ComputeIdTimeline(prepared, events);
+  const metrics::IdTimeline& t = out.timeline;
+  out.figures["REAPPEARANCES"] = t.reappearances;
+  out.figures["REAPPEAR_SAME_ID"] = t.ReappearSameIdShare();
+  out.figures["LOST_TRACKS"] = t.lost;
+  out.figures["EVENT_IDSW"] = t.id_switches;
+  out.figures["REAPPEAR_SAME_ID_1S"] = t.ReappearSettledSameIdShare();
+  out.figures["ENTRY_EXIT_IDSW"] = t.id_switches_near_entry_exit;
+  out.figures["SETTLED_IDSW"] = t.id_switches - t.id_switches_near_entry_exit;
+  return out;
+}
+
+std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result) {
   nlohmann::json json;
   json["scenario"] = scenario.name;
   json["tracker"] = result.tracker_name;
   json["passed"] = result.passed;
-  json["frames"] = seq_length;
+  json["frames"] = result.timings.frames;
   nlohmann::json criteria = nlohmann::json::array();
   for (const Verdict& v : result.verdicts) {
     criteria.push_back({{"criterion", v.criterion.Text()}, {"value", NumberOrNull(v.value)}, {"passed", v.passed}});
@@ -304,9 +296,57 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
                        {"ground_truth", t.ground_truth_s}, {"detect", t.detect_s},   {"embed", t.embed_s},
                        {"track", t.track_s},     {"external_tracker", t.external_s}, {"score", t.score_s},
                        {"report", t.report_s}};
-  json["fps"] = seq_length / std::max(t.total_s, 1e-9);
-  WriteFileAtomically(dir / "metrics.json", json.dump(2) + "\n");
-  WriteFileAtomically(dir / "summary.txt", FormatRunSummary(scenario, result));
+  json["fps"] = t.frames / std::max(t.total_s, 1e-9);
+  return json.dump(2) + "\n";
+}
+
+void WriteReportImages(const Scenario& scenario, const RunResult& result, const std::vector<FrameRecord>& frames, const RunPaths& paths) {
+  std::vector<std::string> phases;
+  for (const FrameRecord& f : frames) phases.push_back(f.phase);
+  const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
+                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person");
+  if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
+    throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
+  }
+  WriteFileAtomically(paths.dir / "events.csv", FormatEventsCsv(result.timeline, frames));
+  WriteFileAtomically(paths.dir / "scenario.yaml", FormatScenarioYaml(scenario));
+}
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const Stopwatch start;
+  CheckRunInput(scenario, options);
+  StagedFolder folder(options.report_dir);
+  const RunPaths paths = RunPaths::Of(folder.path(), scenario.name);
+
+  // 1. generate and track (or collect the external tracker's input)
+  GeneratedRun run = GenerateAndTrack(scenario, options, paths);
+  RunResult result;
+  result.tracker_name = options.External() ? "external" : scenario.tracking.tracker.name;
+  result.timings = run.timings;
+  // 2. the ground truth in TrackEval's layout, and the tracker's output beside it
+  const GroundTruthLayout layout = WriteGroundTruthLayout(scenario, run.frames, paths);
+  const std::vector<dataset::MotRow> tracks =
+      options.External() ? RunExternalTracker(scenario, options, run, layout.info, paths, &result.timings) : std::move(run.tracks);
+  const fs::path tracker_data = paths.dir / "trackers" / (std::string(kBenchmark) + "-" + kSplit) / result.tracker_name / "data";
+  std::error_code error;
+  fs::create_directories(tracker_data, error);
+  WriteFileAtomically(tracker_data / (scenario.name + ".txt"), dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
+  // 3. score, 4. judge
+  const Stopwatch score;
+  RunScores scores = ScoreRun(layout.gt, tracks, layout.info.seq_length, scenario.events.InFrames(scenario.world.frame_rate_hz),
+                              result.tracker_name);
+  result.figures = std::move(scores.figures);
+  result.timeline = std::move(scores.timeline);
+  result.verdicts = Judge(scenario.pass, result.figures);
+  result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
+  result.timings.score_s = score.Seconds();
+  // 5. the report
+  const Stopwatch files;
+  WriteReportImages(scenario, result, run.frames, paths);
+  result.timings.report_s += files.Seconds();
+  result.timings.total_s = start.Seconds();
+  WriteFileAtomically(paths.dir / "metrics.json", FormatMetricsJson(scenario, result));
+  WriteFileAtomically(paths.dir / "summary.txt", FormatRunSummary(scenario, result));
   folder.Commit();
   return result;
 }

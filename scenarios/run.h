@@ -21,6 +21,9 @@ struct RunOptions {
   std::string tracker_command;           // run as: TRACKER_COMMAND SEQUENCE_DIR OUTPUT_FILE (docs/scenarios.md)
   // Called after every generated frame with (frames done, tour time, phase).
   std::function<void(int, double, const std::string&)> progress;
+
+  // Whether an external tracker is under test.
+  bool External() const { return !tracker_output.empty() || !tracker_command.empty(); }
 };
 
 // Wall time of a run's stages (s).
