@@ -47,7 +47,6 @@ std::vector<std::pair<int, int>> ByteTracker::Assign(const std::vector<double>& 
 
 std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detections) {
   ++frame_;
-  const int max_time_lost = static_cast<int>(config_.frame_rate_hz / 30.0 * config_.track_buffer);
   std::vector<const Detection*> high;
   std::vector<const Detection*> low;
   for (const Detection& d : detections) {
@@ -68,32 +67,45 @@ std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detectio
     t->state = filter_.Predict(t->state);
   }
 
-  auto update = [&](Track& t, const Detection& d) {
-    t.state = filter_.Update(t.state, d.box.ToXyah());
-    t.status = State::kTracked;
-    t.activated = true;
-    t.score = d.confidence;
-    t.frame = frame_;
-  };
-  auto iou_cost = [&](const std::vector<Track*>& tracks, const std::vector<const Detection*>& dets, bool fuse) {
-    std::vector<double> cost(tracks.size() * dets.size());
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      const Tlwh box = tracks[i]->Box();
-      for (size_t j = 0; j < dets.size(); ++j) {
-        const double iou = ByteIou(box, dets[j]->box);
-        cost[i * dets.size() + j] = fuse ? 1.0 - iou * dets[j]->confidence : 1.0 - iou;
-      }
-    }
-    return cost;
-  };
+  const std::vector<const Detection*> left = Associate(pool, unconfirmed, high, low);
+  RebuildLists(left);
+  std::vector<TrackBox> out;
+  for (const Track& t : tracked_) {
+    if (t.activated) out.push_back({t.id, t.Box()});
+  }
+  return out;
+}
 
+void ByteTracker::UpdateTrack(Track& t, const Detection& d) {
+  t.state = filter_.Update(t.state, d.box.ToXyah());
+  t.status = State::kTracked;
+  t.activated = true;
+  t.score = d.confidence;
+  t.frame = frame_;
+}
+
+std::vector<double> ByteTracker::IouCost(const std::vector<Track*>& tracks, const std::vector<const Detection*>& dets, bool fuse) const {
+  std::vector<double> cost(tracks.size() * dets.size());
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const Tlwh box = tracks[i]->Box();
+    for (size_t j = 0; j < dets.size(); ++j) {
+      const double iou = ByteIou(box, dets[j]->box);
+      cost[i * dets.size() + j] = fuse ? 1.0 - iou * dets[j]->confidence : 1.0 - iou;
+    }
+  }
+  return cost;
+}
+
+std::vector<const Detection*> ByteTracker::Associate(const std::vector<Track*>& pool, const std::vector<Track*>& unconfirmed,
+                                                     const std::vector<const Detection*>& high,
+                                                     const std::vector<const Detection*>& low) {
   // first association: high-score boxes, IoU fused with the score
   std::vector<char> pool_matched(pool.size(), 0);
   std::vector<char> high_matched(high.size(), 0);
-  for (const auto& [i, j] : Assign(iou_cost(pool, high, true), static_cast<int>(pool.size()),
+  for (const auto& [i, j] : Assign(IouCost(pool, high, true), static_cast<int>(pool.size()),
                                    static_cast<int>(high.size()), config_.match_thresh)) {
     Track& t = *pool[static_cast<size_t>(i)];
-    update(t, *high[static_cast<size_t>(j)]);
+    UpdateTrack(t, *high[static_cast<size_t>(j)]);
     pool_matched[static_cast<size_t>(i)] = 1;
     high_matched[static_cast<size_t>(j)] = 1;
   }
@@ -103,9 +115,9 @@ std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detectio
     if (!pool_matched[i] && pool[i]->status == State::kTracked) remaining.push_back(pool[i]);
   }
   std::vector<char> remaining_matched(remaining.size(), 0);
-  for (const auto& [i, j] : Assign(iou_cost(remaining, low, false), static_cast<int>(remaining.size()),
+  for (const auto& [i, j] : Assign(IouCost(remaining, low, false), static_cast<int>(remaining.size()),
                                    static_cast<int>(low.size()), config_.second_match_thresh)) {
-    update(*remaining[static_cast<size_t>(i)], *low[static_cast<size_t>(j)]);
+    UpdateTrack(*remaining[static_cast<size_t>(i)], *low[static_cast<size_t>(j)]);
     remaining_matched[static_cast<size_t>(i)] = 1;
   }
   for (size_t i = 0; i < remaining.size(); ++i) {
@@ -118,15 +130,24 @@ std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detectio
   }
   std::vector<char> unconfirmed_matched(unconfirmed.size(), 0);
   std::vector<char> left_matched(left.size(), 0);
-  for (const auto& [i, j] : Assign(iou_cost(unconfirmed, left, true), static_cast<int>(unconfirmed.size()),
+  for (const auto& [i, j] : Assign(IouCost(unconfirmed, left, true), static_cast<int>(unconfirmed.size()),
                                    static_cast<int>(left.size()), config_.unconfirmed_thresh)) {
-    update(*unconfirmed[static_cast<size_t>(i)], *left[static_cast<size_t>(j)]);
+    UpdateTrack(*unconfirmed[static_cast<size_t>(i)], *left[static_cast<size_t>(j)]);
     unconfirmed_matched[static_cast<size_t>(i)] = 1;
     left_matched[static_cast<size_t>(j)] = 1;
   }
   for (size_t i = 0; i < unconfirmed.size(); ++i) {
     if (!unconfirmed_matched[i]) unconfirmed[i]->status = State::kRemoved;
   }
+  std::vector<const Detection*> unmatched;
+  for (size_t j = 0; j < left.size(); ++j) {
+    if (!left_matched[j]) unmatched.push_back(left[j]);
+  }
+  return unmatched;
+}
+
+void ByteTracker::RebuildLists(const std::vector<const Detection*>& left) {
+  const int max_time_lost = static_cast<int>(config_.frame_rate_hz / 30.0 * config_.track_buffer);
   // lost too long: removed
   for (Track& t : lost_) {
     if (t.status == State::kLost && frame_ - t.frame > max_time_lost) t.status = State::kRemoved;
@@ -139,7 +160,7 @@ std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detectio
     if (t.status == State::kTracked) tracked.push_back(t);
   }
   for (size_t j = 0; j < left.size(); ++j) {
-    if (left_matched[j] || left[j]->confidence < config_.track_thresh + config_.new_track_margin) continue;
+    if (left[j]->confidence < config_.track_thresh + config_.new_track_margin) continue;
     Track t;
     t.id = next_id_++;
     t.state = filter_.Initiate(left[j]->box.ToXyah());
@@ -164,11 +185,6 @@ std::vector<TrackBox> ByteTracker::Update(const std::vector<Detection>& detectio
   tracked_ = std::move(tracked);
   lost_ = std::move(lost);
 
-  std::vector<TrackBox> out;
-  for (const Track& t : tracked_) {
-    if (t.activated) out.push_back({t.id, t.Box()});
-  }
-  return out;
 }
 
 }  // namespace tgrsim::tracker

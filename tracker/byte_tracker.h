@@ -48,6 +48,15 @@ class ByteTracker final : public Tracker {
     Tlwh Box() const { return Tlwh::FromXyah(state.mean.head<4>()); }
   };
 
+  void UpdateTrack(Track& track, const Detection& detection);
+  // 1 - IoU (times the score when fuse) of every track and detection, row-major.
+  std::vector<double> IouCost(const std::vector<Track*>& tracks, const std::vector<const Detection*>& dets, bool fuse) const;
+  // The three associations (high boxes, low boxes, unconfirmed tracks); returns the high boxes left.
+  std::vector<const Detection*> Associate(const std::vector<Track*>& pool, const std::vector<Track*>& unconfirmed,
+                                          const std::vector<const Detection*>& high, const std::vector<const Detection*>& low);
+  // Removes tracks lost too long, starts tracks for the confident boxes left, and rebuilds the
+  // tracked and lost lists in ByteTrack's order without duplicates.
+  void RebuildLists(const std::vector<const Detection*>& left);
   // Pairs (a, b) of a cost matrix with a per-pair cost limit (lap.lapjv's extend_cost/cost_limit).
   std::vector<std::pair<int, int>> Assign(const std::vector<double>& cost, int rows, int cols, double limit);
 

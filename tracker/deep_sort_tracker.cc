@@ -177,7 +177,18 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
     ++track.time_since_update;
   }
 
-  // association
+  const Matching matching = Associate(detections);
+  ApplyMatching(matching, detections);
+  UpdateGalleries();
+  std::vector<TrackBox> out;
+  for (const Track& track : tracks_) {
+    if (track.status != State::kConfirmed || track.time_since_update > 1) continue;
+    out.push_back({track.id, Tlwh::FromXyah(track.state.mean.head<4>())});
+  }
+  return out;
+}
+
+DeepSortTracker::Matching DeepSortTracker::Associate(const std::vector<Detection>& detections) {
   std::vector<int> confirmed;
   std::vector<int> unconfirmed;
   for (size_t k = 0; k < tracks_.size(); ++k) {
@@ -227,9 +238,12 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
   const Matching b = MinCostMatching(false, config_.max_iou_distance, iou_candidates, unmatched_detections, detections);
   matches.insert(matches.end(), b.matches.begin(), b.matches.end());
   still_unmatched.insert(still_unmatched.end(), b.unmatched_tracks.begin(), b.unmatched_tracks.end());
+  return {matches, still_unmatched, b.unmatched_detections};
 
-  // updates
-  for (const auto& [k, d] : matches) {
+}
+
+void DeepSortTracker::ApplyMatching(const Matching& matching, const std::vector<Detection>& detections) {
+  for (const auto& [k, d] : matching.matches) {
     Track& track = tracks_[static_cast<size_t>(k)];
     const Detection& det = detections[static_cast<size_t>(d)];
     track.state = filter_.Update(track.state, det.box.ToXyah());
@@ -238,7 +252,7 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
     track.time_since_update = 0;
     if (track.status == State::kTentative && track.hits >= config_.n_init) track.status = State::kConfirmed;
   }
-  for (const int k : still_unmatched) {
+  for (const int k : matching.unmatched_tracks) {
     Track& track = tracks_[static_cast<size_t>(k)];
     if (track.status == State::kTentative) {
       track.status = State::kDeleted;
@@ -246,7 +260,7 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
       track.status = State::kDeleted;
     }
   }
-  for (const int d : b.unmatched_detections) {
+  for (const int d : matching.unmatched_detections) {
     const Detection& det = detections[static_cast<size_t>(d)];
     Track track;
     track.id = next_id_++;
@@ -256,6 +270,9 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
     tracks_.push_back(std::move(track));
   }
   std::erase_if(tracks_, [](const Track& t) { return t.status == State::kDeleted; });
+}
+
+void DeepSortTracker::UpdateGalleries() {
   // galleries: confirmed tracks take their new features, keeping the last gallery_budget
   for (Track& track : tracks_) {
     if (track.status != State::kConfirmed) continue;
@@ -273,12 +290,6 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
     }
   }
 
-  std::vector<TrackBox> out;
-  for (const Track& track : tracks_) {
-    if (track.status != State::kConfirmed || track.time_since_update > 1) continue;
-    out.push_back({track.id, Tlwh::FromXyah(track.state.mean.head<4>())});
-  }
-  return out;
 }
 
 }  // namespace tgrsim::tracker

@@ -94,6 +94,13 @@ class DeepSortTracker final : public Tracker {
     std::vector<int> unmatched_detections;
   };
 
+  // The frame's matching: appearance (cascade or one stage) for confirmed tracks, then IoU for
+  // unconfirmed tracks and tracks missed for one frame (every track without appearance).
+  Matching Associate(const std::vector<Detection>& detections);
+  // Kalman updates of matched tracks, deletion of missed tentative and too old tracks, new tracks.
+  void ApplyMatching(const Matching& matching, const std::vector<Detection>& detections);
+  // Confirmed tracks take their pending features into the gallery (the last gallery_budget).
+  void UpdateGalleries();
   Matching MinCostMatching(bool appearance, double max_distance, const std::vector<int>& track_indices,
                            const std::vector<int>& detection_indices, const std::vector<Detection>& detections);
 
