@@ -278,6 +278,19 @@ std::vector<int> GroundTruthExtractor::PersonIds() const {
   return ids;
 }
 
+// What Extract gathers per person over one frame.
+struct GroundTruthExtractor::Frame {
+  explicit Frame(size_t n)
+      : truths(n), wb_amodal(n), hs_amodal(n), wb_tight(n), hs_tight(n), extended(n), cut_off(n, 0), far_m(n, 0.0),
+        wb_grid_visible(n, 0), hs_grid_visible(n, 0) {}
+  std::vector<PersonTruth> truths;
+  std::vector<BoxAccumulator> wb_amodal, hs_amodal, wb_tight, hs_tight;
+  std::vector<BoxAccumulator> extended;  // the body's samples in the extended image plane
+  std::vector<char> cut_off;             // some sample lies outside the image or the field of view
+  std::vector<double> far_m;             // the farthest any of the body's geoms reaches from the camera
+  std::vector<int> wb_grid_visible, hs_grid_visible;  // visible pixels of the visibility grid
+};
+
 std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const Eigen::Isometry3d& X_WC,
                                                        const cv::Mat& geom_id, const cv::Mat& range_m) const {
   const camera_model::CameraIntrinsics& in = camera_.intrinsics();
@@ -288,22 +301,43 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
   }
   const double width = in.width_px;
   const double height = in.height_px;
-  const Eigen::Isometry3d X_CW = X_WC.inverse();
   const Eigen::Matrix3d R_WC = X_WC.linear();
   const Eigen::Vector3d p_WC = X_WC.translation();
-  const size_t n = people_.size();
+  Frame f(people_.size());
+  ProjectSamples(data, X_WC.inverse(), f);
+  CountPixels(geom_id, f);
+  for (size_t k = 0; k < people_.size(); ++k) {
+    PersonTruth& truth = f.truths[k];
+    truth.wb_tight = f.wb_tight[k].Clipped(width, height);
+    truth.hs_tight = f.hs_tight[k].Clipped(width, height);
+    if (config_.amodal_includes_tight) {
+      f.wb_amodal[k].AddBox(truth.wb_tight);
+      f.hs_amodal[k].AddBox(truth.hs_tight);
+    }
+    truth.wb_amodal = f.wb_amodal[k].Clipped(width, height);
+    truth.hs_amodal = f.hs_amodal[k].Clipped(width, height);
+    truth.in_view = !truth.wb_amodal.Empty();
+    if (!truth.in_view) continue;
+    const auto [wb_occluded, hs_occluded] = CountOccluded(data, k, geom_id, range_m, p_WC, R_WC, f);
+    const auto [wb_truncated, hs_truncated] = CountTruncated(data, k, p_WC, R_WC, f);
+    const double wb_total = f.wb_grid_visible[k] + wb_occluded + wb_truncated;
+    const double hs_total = f.hs_grid_visible[k] + hs_occluded + hs_truncated;
+    truth.visibility = wb_total > 0.0 ? f.wb_grid_visible[k] / wb_total : 0.0;
+    truth.hs_visibility = hs_total > 0.0 ? f.hs_grid_visible[k] / hs_total : 0.0;
+  }
+  return f.truths;
+}
 
-  std::vector<PersonTruth> truths(n);
-  std::vector<BoxAccumulator> wb_amodal(n), hs_amodal(n), wb_tight(n), hs_tight(n);
-  std::vector<BoxAccumulator> extended(n);  // the body's samples in the extended image plane
-  std::vector<char> cut_off(n, 0);          // some sample lies outside the image or the field of view
-  std::vector<double> far_m(n, 0.0);
-
+void GroundTruthExtractor::ProjectSamples(const mjData& data, const Eigen::Isometry3d& X_CW, Frame& f) const {
+  const camera_model::CameraIntrinsics& in = camera_.intrinsics();
   // amodal boxes: every surface sample through the camera model
   std::vector<char> valid;
+  const size_t n = people_.size();
+  const double width = in.width_px;
+  const double height = in.height_px;
   for (size_t k = 0; k < n; ++k) {
     const PersonGeoms& person = people_[k];
-    PersonTruth& truth = truths[k];
+    PersonTruth& truth = f.truths[k];
     truth.id = person.id;
     if (person.root_body >= 0) {
       truth.p_W = Vec3(data.xpos + 3 * person.root_body);
@@ -314,15 +348,15 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
       const Eigen::Vector3d p_WG = Vec3(data.geom_xpos + 3 * geom.geom);
       const Eigen::Matrix3d R_CG = X_CW.linear() * Mat3(data.geom_xmat + 9 * geom.geom);
       const Eigen::Vector3d p_CG = X_CW * p_WG;
-      far_m[k] = std::max(far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
+      f.far_m[k] = std::max(f.far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
       // returns whether the projection lies inside the image
       auto add = [&](const camera_model::Projection& projection) {
         // pixel centre i is at u = i: edge coordinates are u + 0.5
         const double x = projection.uv_px.x() + 0.5;
         const double y = projection.uv_px.y() + 0.5;
         if (x < 0.0 || y < 0.0 || x > width || y > height) return false;
-        wb_amodal[k].AddPoint(x, y);
-        if (geom.head_shoulder) hs_amodal[k].AddPoint(x, y);
+        f.wb_amodal[k].AddPoint(x, y);
+        if (geom.head_shoulder) f.hs_amodal[k].AddPoint(x, y);
         return true;
       };
       valid.assign(geom.samples_G.size(), 0);
@@ -331,14 +365,14 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
         const Eigen::Vector3d p_CQ = p_CG + R_CG * geom.samples_G[i];
         const camera_model::Projection projection = camera_.Project(p_CQ);
         const camera_model::Projection wide = projection.valid ? projection : extended_camera_.Project(p_CQ);
-        if (wide.valid) extended[k].AddPoint(wide.uv_px.x() + 0.5, wide.uv_px.y() + 0.5);
+        if (wide.valid) f.extended[k].AddPoint(wide.uv_px.x() + 0.5, wide.uv_px.y() + 0.5);
         if (!projection.valid) {
-          cut_off[k] = 1;
+          f.cut_off[k] = 1;
           continue;
         }
         valid[i] = 1;
         ++valid_count;
-        if (!add(projection)) cut_off[k] = 1;
+        if (!add(projection)) f.cut_off[k] = 1;
       }
       if (valid_count == 0 || valid_count == geom.samples_G.size()) continue;
       // the geom crosses the border of the field of view: add the border points between
@@ -363,9 +397,11 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
     }
   }
 
-  // tight boxes and visible pixels from the instance image
+}
+
+void GroundTruthExtractor::CountPixels(const cv::Mat& geom_id, Frame& f) const {
   const int s = config_.visibility_stride_px;
-  std::vector<int> wb_grid_visible(n, 0), hs_grid_visible(n, 0);
+  // tight boxes and visible pixels from the instance image
   for (int j = 0; j < geom_id.rows; ++j) {
     const int* row = geom_id.ptr<int>(j);
     const bool grid_row = (j % s) == s / 2;
@@ -376,94 +412,85 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
       if (k < 0) continue;
       const bool hs = hs_of_geom_[static_cast<size_t>(g)] != 0;
       const auto uk = static_cast<size_t>(k);
-      wb_tight[uk].AddPixel(i, j);
-      ++truths[uk].wb_pixels;
+      f.wb_tight[uk].AddPixel(i, j);
+      ++f.truths[uk].wb_pixels;
       if (hs) {
-        hs_tight[uk].AddPixel(i, j);
-        ++truths[uk].hs_pixels;
+        f.hs_tight[uk].AddPixel(i, j);
+        ++f.truths[uk].hs_pixels;
       }
       if (grid_row && (i % s) == s / 2) {
-        ++wb_grid_visible[uk];
-        if (hs) ++hs_grid_visible[uk];
+        ++f.wb_grid_visible[uk];
+        if (hs) ++f.hs_grid_visible[uk];
       }
     }
   }
 
-  for (size_t k = 0; k < n; ++k) {
-    PersonTruth& truth = truths[k];
-    truth.wb_tight = wb_tight[k].Clipped(width, height);
-    truth.hs_tight = hs_tight[k].Clipped(width, height);
-    if (config_.amodal_includes_tight) {
-      wb_amodal[k].AddBox(truth.wb_tight);
-      hs_amodal[k].AddBox(truth.hs_tight);
-    }
-    truth.wb_amodal = wb_amodal[k].Clipped(width, height);
-    truth.hs_amodal = hs_amodal[k].Clipped(width, height);
-    truth.in_view = !truth.wb_amodal.Empty();
-    if (!truth.in_view) continue;
+}
 
-    // occluded grid pixels inside the amodal box: something else nearer, and the ray meets the body
-    const PersonGeoms& person = people_[k];
-    int wb_occluded = 0;
-    int hs_occluded = 0;
-    const int c0 = std::max(0, static_cast<int>(std::floor((truth.wb_amodal.left_px - s / 2) / s)));
-    const int c1 = std::min(grid_cols_ - 1, static_cast<int>(std::ceil((truth.wb_amodal.right_px - s / 2) / s)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((truth.wb_amodal.top_px - s / 2) / s)));
-    const int r1 = std::min(grid_rows_ - 1, static_cast<int>(std::ceil((truth.wb_amodal.bottom_px - s / 2) / s)));
-    for (int r = r0; r <= r1; ++r) {
-      const int j = r * s + s / 2;
-      const int* ids = geom_id.ptr<int>(j);
-      const float* range = range_m.ptr<float>(j);
-      for (int c = c0; c <= c1; ++c) {
-        const int i = c * s + s / 2;
-        const int g = ids[i];
-        if (g < 0) continue;  // nothing seen (outside the fov or open sky): nothing can hide the body there
-        if (person_of_geom_[static_cast<size_t>(g)] == static_cast<int>(k)) continue;  // visible
-        if (!(range[i] > 0.0f) || range[i] >= far_m[k]) continue;  // what is seen lies beyond the body
-        const Eigen::Vector3f& ray_C = grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)];
-        if (ray_C.isZero()) continue;
-        const RayHit hit = CastRay(data, person, p_WC, R_WC * ray_C.cast<double>().normalized());
-        if (std::isfinite(hit.distance_m) && hit.distance_m > range[i]) {
-          ++wb_occluded;
-          if (hit.head_shoulder) ++hs_occluded;
-        }
+std::pair<int, int> GroundTruthExtractor::CountOccluded(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m,
+                                                        const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC,
+                                                        const Frame& f) const {
+  const int s = config_.visibility_stride_px;
+  const PersonGeoms& person = people_[k];
+  int wb_occluded = 0;
+  int hs_occluded = 0;
+  const int c0 = std::max(0, static_cast<int>(std::floor((f.truths[k].wb_amodal.left_px - s / 2) / s)));
+  const int c1 = std::min(grid_cols_ - 1, static_cast<int>(std::ceil((f.truths[k].wb_amodal.right_px - s / 2) / s)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((f.truths[k].wb_amodal.top_px - s / 2) / s)));
+  const int r1 = std::min(grid_rows_ - 1, static_cast<int>(std::ceil((f.truths[k].wb_amodal.bottom_px - s / 2) / s)));
+  for (int r = r0; r <= r1; ++r) {
+    const int j = r * s + s / 2;
+    const int* ids = geom_id.ptr<int>(j);
+    const float* range = range_m.ptr<float>(j);
+    for (int c = c0; c <= c1; ++c) {
+      const int i = c * s + s / 2;
+      const int g = ids[i];
+      if (g < 0) continue;  // nothing seen (outside the fov or open sky): nothing can hide the body there
+      if (person_of_geom_[static_cast<size_t>(g)] == static_cast<int>(k)) continue;  // visible
+      if (!(range[i] > 0.0f) || range[i] >= f.far_m[k]) continue;  // what is seen lies beyond the body
+      const Eigen::Vector3f& ray_C = grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)];
+      if (ray_C.isZero()) continue;
+      const RayHit hit = CastRay(data, person, p_WC, R_WC * ray_C.cast<double>().normalized());
+      if (std::isfinite(hit.distance_m) && hit.distance_m > range[i]) {
+        ++wb_occluded;
+        if (hit.head_shoulder) ++hs_occluded;
       }
     }
-
-    // truncated grid pixels: the same lattice continued over the extended image plane, where a
-    // pixel outside the image or the field of view shows the body (a ray in the extended model)
-    double wb_truncated = 0.0;
-    double hs_truncated = 0.0;
-    if (cut_off[k] && !extended[k].Empty()) {
-      const BoxAccumulator& box = extended[k];
-      const int e_c0 = static_cast<int>(std::floor((box.left - s / 2) / s));
-      const int e_c1 = static_cast<int>(std::ceil((box.right - s / 2) / s));
-      const int e_r0 = static_cast<int>(std::floor((box.top - s / 2) / s));
-      const int e_r1 = static_cast<int>(std::ceil((box.bottom - s / 2) / s));
-      const double points = (e_c1 - e_c0 + 1.0) * (e_r1 - e_r0 + 1.0);
-      const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(points / kMaxTruncationRays))));
-      const double weight = static_cast<double>(step) * step;
-      for (int r = e_r0; r <= e_r1; r += step) {
-        for (int c = e_c0; c <= e_c1; c += step) {
-          if (c >= 0 && c < grid_cols_ && r >= 0 && r < grid_rows_ &&
-              !grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)].isZero()) {
-            continue;  // inside the image and the field of view: visible or occluded, counted above
-          }
-          const auto ray_C = extended_camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
-          if (!ray_C) continue;
-          const RayHit hit = CastRay(data, person, p_WC, R_WC * *ray_C);
-          if (!std::isfinite(hit.distance_m)) continue;
-          wb_truncated += weight;
-          if (hit.head_shoulder) hs_truncated += weight;
-        }
-      }
-    }
-    const double wb_total = wb_grid_visible[k] + wb_occluded + wb_truncated;
-    const double hs_total = hs_grid_visible[k] + hs_occluded + hs_truncated;
-    truth.visibility = wb_total > 0.0 ? wb_grid_visible[k] / wb_total : 0.0;
-    truth.hs_visibility = hs_total > 0.0 ? hs_grid_visible[k] / hs_total : 0.0;
   }
-  return truths;
+  return {wb_occluded, hs_occluded};
+}
+
+std::pair<double, double> GroundTruthExtractor::CountTruncated(const mjData& data, size_t k, const Eigen::Vector3d& p_WC,
+                                                               const Eigen::Matrix3d& R_WC, const Frame& f) const {
+  const int s = config_.visibility_stride_px;
+  const PersonGeoms& person = people_[k];
+  double wb_truncated = 0.0;
+  double hs_truncated = 0.0;
+  if (f.cut_off[k] && !f.extended[k].Empty()) {
+    const BoxAccumulator& box = f.extended[k];
+    const int e_c0 = static_cast<int>(std::floor((box.left - s / 2) / s));
+    const int e_c1 = static_cast<int>(std::ceil((box.right - s / 2) / s));
+    const int e_r0 = static_cast<int>(std::floor((box.top - s / 2) / s));
+    const int e_r1 = static_cast<int>(std::ceil((box.bottom - s / 2) / s));
+    const double points = (e_c1 - e_c0 + 1.0) * (e_r1 - e_r0 + 1.0);
+    const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(points / kMaxTruncationRays))));
+    const double weight = static_cast<double>(step) * step;
+    for (int r = e_r0; r <= e_r1; r += step) {
+      for (int c = e_c0; c <= e_c1; c += step) {
+        if (c >= 0 && c < grid_cols_ && r >= 0 && r < grid_rows_ &&
+            !grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)].isZero()) {
+          continue;  // inside the image and the field of view: visible or occluded, counted above
+        }
+        const auto ray_C = extended_camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
+        if (!ray_C) continue;
+        const RayHit hit = CastRay(data, person, p_WC, R_WC * *ray_C);
+        if (!std::isfinite(hit.distance_m)) continue;
+        wb_truncated += weight;
+        if (hit.head_shoulder) hs_truncated += weight;
+      }
+    }
+  }
+  return {wb_truncated, hs_truncated};
 }
 
 }  // namespace tgrsim::sim

@@ -110,6 +110,17 @@ class GroundTruthExtractor {
   RayHit CastRay(const mjData& data, const PersonGeoms& person, const Eigen::Vector3d& p_WC,
                  const Eigen::Vector3d& ray_W) const;
 
+  // Extract's steps: amodal boxes from the geoms' surface samples (and where the field of view cuts
+  // them), tight boxes and visible grid pixels from the instance image, then per person the grid
+  // pixels something nearer hides and those the image or the field of view cuts off (ray casts).
+  struct Frame;
+  void ProjectSamples(const mjData& data, const Eigen::Isometry3d& X_CW, Frame& f) const;
+  void CountPixels(const cv::Mat& geom_id, Frame& f) const;
+  std::pair<int, int> CountOccluded(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m,
+                                    const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC, const Frame& f) const;
+  std::pair<double, double> CountTruncated(const mjData& data, size_t k, const Eigen::Vector3d& p_WC,
+                                           const Eigen::Matrix3d& R_WC, const Frame& f) const;
+
   const mjModel& model_;
   const camera_model::CameraModel& camera_;
   camera_model::CameraModel extended_camera_;  // the same model, continued beyond the field of view
