@@ -99,8 +99,7 @@ void RunEval(const EvalArguments& args) {
       throw InputError("eval: --seq-length must be at least 1, got " + std::to_string(*seq_length));
     }
     // MOTChallenge layout: <seq>/gt/gt.txt beside <seq>/seqinfo.ini
-    const std::filesystem::path seqinfo =
-        std::filesystem::absolute(args.gt).parent_path().parent_path() / "seqinfo.ini";
+    const std::filesystem::path seqinfo = std::filesystem::absolute(args.gt).parent_path().parent_path() / "seqinfo.ini";
     std::error_code error;
     double frame_rate_hz = 25.0;  // without seqinfo.ini
     if (std::filesystem::is_regular_file(seqinfo, error)) {
@@ -152,8 +151,7 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--trackers-folder", args->trackers_folder, "TrackEval TRACKERS_FOLDER");
   eval->add_option("--benchmark", args->benchmark, "benchmark name, e.g. MOT17, TUD, TGRDB");
   eval->add_option("--split", args->split, "split to evaluate")->capture_default_str();
-  eval->add_option("--trackers", args->trackers, "trackers to evaluate (default: every tracker folder)")
-      ->delimiter(',');
+  eval->add_option("--trackers", args->trackers, "trackers to evaluate (default: every tracker folder)")->delimiter(',');
   eval->add_option("--seqmap", args->seqmap, "seqmap file (default: GT_FOLDER/seqmaps/<BENCH>-<SPLIT>.txt)");
   eval->add_option("--gt-file", args->gt_file, "GT file inside each sequence folder (TGRDB: gt/gt_body.txt)")
       ->capture_default_str();
@@ -163,8 +161,7 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--pred", args->pred, "one-sequence form: tracker file");
   eval->add_option("--seq-length", args->seq_length,
                    "one-sequence form: number of frames (default: ../seqinfo.ini beside gt/, else the last frame)");
-  eval->add_option("--metrics", args->metrics, "comma-separated: HOTA,CLEAR,Identity,TGR_HOTA,TGRP_HOTA")
-      ->capture_default_str();
+  eval->add_option("--metrics", args->metrics, "comma-separated: HOTA,CLEAR,Identity,TGR_HOTA,TGRP_HOTA")->capture_default_str();
   eval->add_flag("--preproc", args->preproc, "MOTChallenge distractor preprocessing (TrackEval DO_PREPROC)");
   eval->add_option("--json", args->json, "write {tracker: {sequence|COMBINED: {field: value}}} to this file");
   eval->add_flag("--events", args->events,

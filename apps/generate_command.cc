@@ -49,8 +49,8 @@ struct ReidDataArguments : PlanArguments {
 };
 
 // The plan options of `dataset` and `reid-data`; the help texts say what each writes.
-void AddPlanOptions(CLI::App* cmd, PlanArguments& args, const char* scenario_help, const char* out_help,
-                    const char* groups_help, const char* shard_help) {
+void AddPlanOptions(CLI::App* cmd, PlanArguments& args, const char* scenario_help, const char* out_help, const char* groups_help,
+                    const char* shard_help) {
   cmd->add_option("scenario", args.scenario, scenario_help)->required();
   cmd->add_option("--out", args.out, out_help)->required();
   cmd->add_option("--groups", args.groups, groups_help);
@@ -76,7 +76,8 @@ std::vector<scenarios::DatasetEntry> Plan(const scenarios::Scenario& base, const
                                           const std::optional<double>& duration_s, const char* command) {
   std::vector<scenarios::DatasetEntry> plan = scenarios::PlanDataset(base, config);
   if (duration_s) {
-    if (!(*duration_s > 0.0)) throw InputError(std::string(command) + ": --duration must be positive, got " + ShortestText(*duration_s));
+    if (!(*duration_s > 0.0))
+      throw InputError(std::string(command) + ": --duration must be positive, got " + ShortestText(*duration_s));
     for (scenarios::DatasetEntry& entry : plan) entry.scenario.duration_s = *duration_s;
   }
   return plan;
@@ -163,8 +164,8 @@ void RunDataset(const DatasetArguments& args) {
     ++done;
     std::cout << entry.split << "/" << entry.name << ": " << Summary(report) << "\n";
   }
-  std::cout << "Dataset shard " << config.shard_index << "/" << config.shard_count << ": " << done << " of "
-            << plan.size() << " sequences written into " << out.string() << "\n";
+  std::cout << "Dataset shard " << config.shard_index << "/" << config.shard_count << ": " << done << " of " << plan.size()
+            << " sequences written into " << out.string() << "\n";
 }
 
 void RunReidData(const ReidDataArguments& args) {
@@ -177,10 +178,11 @@ void RunReidData(const ReidDataArguments& args) {
         if (terminal && frame % 50 == 0) std::fprintf(stderr, "\rreid-data %s: frame %d   ", name.c_str(), frame);
       });
   EndProgress();
-  std::printf("reid-data shard %d/%d: %d sequences, %d of %d frames rendered, %ld train / %ld query / %ld gallery crops "
-              "(wb + hs) in %.1f s; wrote %s\n",
-              config.shard_index, config.shard_count, report.sequences, report.frames_rendered, report.frames_simulated,
-              report.train_crops, report.query_crops, report.gallery_crops, report.total_s, args.out.c_str());
+  std::printf(
+      "reid-data shard %d/%d: %d sequences, %d of %d frames rendered, %ld train / %ld query / %ld gallery crops "
+      "(wb + hs) in %.1f s; wrote %s\n",
+      config.shard_index, config.shard_count, report.sequences, report.frames_rendered, report.frames_simulated,
+      report.train_crops, report.query_crops, report.gallery_crops, report.total_s, args.out.c_str());
 }
 
 }  // namespace

@@ -18,8 +18,8 @@
 #include "metrics/reid_metrics.h"
 #include "scenarios/reid_data.h"
 #include "scenarios/report_images.h"
-#include "tracker/deep_sort_tracker.h"
 #include "tracker/appearance.h"
+#include "tracker/deep_sort_tracker.h"
 #include "tracker/onnx_embedder.h"
 
 namespace tgrsim::apps {
@@ -126,7 +126,8 @@ void RunReidEval(const ReidEvalArguments& args) {
   } else {
     throw InputError("reid-eval: --embedder must be builtin, learned or onnx:PATH, got '" + args.embedder + "'");
   }
-  if (!(args.tau >= 0.0 && args.tau <= 2.0)) throw InputError("reid-eval: --tau must lie in [0, 2], got " + std::to_string(args.tau));
+  if (!(args.tau >= 0.0 && args.tau <= 2.0))
+    throw InputError("reid-eval: --tau must lie in [0, 2], got " + std::to_string(args.tau));
   std::map<std::string, std::pair<std::vector<metrics::ReidSample>, std::vector<metrics::ReidSample>>> parts;  // query, gallery
   parts["wb"] = {EmbedFolder(dir / "wb" / "query", *wb_embedder), EmbedFolder(dir / "wb" / "bounding_box_test", *wb_embedder)};
   parts["hs"] = {EmbedFolder(dir / "hs" / "query", *hs_embedder), EmbedFolder(dir / "hs" / "bounding_box_test", *hs_embedder)};
@@ -154,8 +155,8 @@ void RunReidEval(const ReidEvalArguments& args) {
       json[part][rounds]["within_round"] = ToJson(within);
       std::printf("  %-6s %-11s %-22s %-9d %-9.3f %-9.3f %-9.3f %-9.3f\n", part, rounds, "cross-round (fast-reid)", cross.queries,
                   cross.rank1, cross.rank5, cross.map, cross.minp);
-      std::printf("  %-6s %-11s %-22s %-9d %-9.3f %-9.3f %-9s %-9s\n", part, rounds, "within a round", within.queries, within.rank1,
-                  within.rank5, "-", "-");
+      std::printf("  %-6s %-11s %-22s %-9d %-9.3f %-9.3f %-9s %-9s\n", part, rounds, "within a round", within.queries,
+                  within.rank1, within.rank5, "-", "-");
     }
   }
   // what TGRMPT's threshold sees: fused features, mean distance over a gallery of 50, per round kind

@@ -1,6 +1,5 @@
 #include "apps/render_command.h"
 
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,9 +14,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "apps/commands.h"
 #include "camera_model/camera_intrinsics.h"
 #include "camera_model/cube_map.h"
-#include "apps/commands.h"
 #include "common/input_error.h"
 #include "common/staged_folder.h"
 #include "sim/fisheye_renderer.h"
@@ -126,9 +125,9 @@ void RunRender(const RenderArguments& args) {
   }
   folder.Commit();
   char line[160];
-  std::snprintf(line, sizeof(line), "Rendered %d x %d fisheye (%s, %.0f deg) in %.1f ms; wrote %s\n",
-                intrinsics.width_px, intrinsics.height_px, std::string(camera_model::ModelName(intrinsics.model)).c_str(),
-                intrinsics.fov_deg, render_ms, out.string().c_str());
+  std::snprintf(line, sizeof(line), "Rendered %d x %d fisheye (%s, %.0f deg) in %.1f ms; wrote %s\n", intrinsics.width_px,
+                intrinsics.height_px, std::string(camera_model::ModelName(intrinsics.model)).c_str(), intrinsics.fov_deg,
+                render_ms, out.string().c_str());
   std::cout << line;
 }
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "apps/tracking_flags.h"
 #include "apps/commands.h"
+#include "apps/tracking_flags.h"
 #include "common/input_error.h"
 #include "scenarios/run.h"
 #include "scenarios/scenario.h"
@@ -48,11 +48,12 @@ std::function<void(int, double, const std::string&)> Progress(const scenarios::S
       const int width = 24;
       const int filled = std::min(width, frames * width / expected);
       std::snprintf(line, sizeof(line), "%s [%s%s] %d/%d frames, %.1f fps, %.0f s left (%s)", name.c_str(),
-                    std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(width - filled), '.').c_str(),
-                    frames, expected, fps, std::max(0, expected - frames) / std::max(fps, 1e-9), phase.c_str());
+                    std::string(static_cast<size_t>(filled), '#').c_str(),
+                    std::string(static_cast<size_t>(width - filled), '.').c_str(), frames, expected, fps,
+                    std::max(0, expected - frames) / std::max(fps, 1e-9), phase.c_str());
     } else {
-      std::snprintf(line, sizeof(line), "%s: %d frames, %.1f fps, tour time %.0f s (%s; the whole tour)", name.c_str(), frames, fps,
-                    time_s, phase.c_str());
+      std::snprintf(line, sizeof(line), "%s: %d frames, %.1f fps, tour time %.0f s (%s; the whole tour)", name.c_str(), frames,
+                    fps, time_s, phase.c_str());
     }
     std::fprintf(stderr, terminal ? "\r%-110s" : "%s\n", line);
   };
@@ -80,8 +81,8 @@ void RunRun(const RunArguments& args) {
   std::snprintf(line, sizeof(line),
                 "%d frames in %.1f s (%.1f fps): simulate %.1f s, render %.1f s, ground truth %.1f s, detect %.1f s, "
                 "appearance %.1f s, track %.1f s, external tracker %.1f s, score %.1f s, report %.1f s\n",
-                t.frames, t.total_s, t.frames / std::max(t.total_s, 1e-9), t.simulate_s, t.render_s, t.ground_truth_s,
-                t.detect_s, t.embed_s, t.track_s, t.external_s, t.score_s, t.report_s);
+                t.frames, t.total_s, t.frames / std::max(t.total_s, 1e-9), t.simulate_s, t.render_s, t.ground_truth_s, t.detect_s,
+                t.embed_s, t.track_s, t.external_s, t.score_s, t.report_s);
   std::cout << line << "Report: " << options.report_dir.string() << " (metrics.json, summary.txt, events.csv, id_timeline.png"
             << (options.video ? ", overlay.mp4" : "") << ")\n";
   if (!result.passed) throw ScenarioFailed(scenario.name + ": a pass criterion failed");

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/tracking_flags.h"
 #include "common/input_error.h"
 #include "dataset/mot_file.h"
-#include "apps/tracking_flags.h"
 #include "tracker/sequence_tracking.h"
 
 namespace tgrsim::apps {
@@ -50,7 +50,8 @@ void RunTrack(const TrackArguments& args) {
     std::error_code error;
     fs::create_directories(args.out, error);
     if (error) throw InputError(args.out + ": cannot create the output folder (" + error.message() + ")");
-    for (const fs::path& sequence : sequences) jobs.emplace_back(sequence, fs::path(args.out) / (sequence.filename().string() + ".txt"));
+    for (const fs::path& sequence : sequences)
+      jobs.emplace_back(sequence, fs::path(args.out) / (sequence.filename().string() + ".txt"));
   } else {
     throw InputError(input.string() + "/seqinfo.ini: no such file");
   }

@@ -39,7 +39,9 @@ void TrackingFlags::AddTo(CLI::App* cmd, const std::string& config_help) {
                   "sim (simulated from the ground truth), files (det/det_wb.txt, det/det_hs.txt), hog (OpenCV's "
                   "HOG on the frames) or features:WB,HS (deep_sort files with features, .npy or text; relative "
                   "to the sequence folder)");
-  cmd->add_option("--embedder", embedder_spec, "learned (the default: the shipped wb and hs models), builtin (colour descriptor) or onnx:PATH (a re-id model; input size and output_dim via --config)");
+  cmd->add_option("--embedder", embedder_spec,
+                  "learned (the default: the shipped wb and hs models), builtin (colour descriptor) or onnx:PATH (a re-id model; "
+                  "input size and output_dim via --config)");
   cmd->add_option("--detector", detector_model, "simulated detector: default or perfect");
   cmd->add_option("--detector-seed", detector_seed, "seed of the simulated detector");
   cmd->add_option("--tau", tau, "appearance threshold (max cosine distance)");
@@ -75,7 +77,8 @@ tracker::TrackingOptions TrackingFlags::Apply(const tracker::TrackingOptions& ba
       SetKey(*options.detector.config, "detection source features", "--detections", "features_hs", files.substr(comma + 1));
     } else {
       std::vector<std::string> names;
-      for (const std::string& name : tracker::DetectionSourceNames()) names.push_back(name == "features" ? "features:WB,HS" : name);
+      for (const std::string& name : tracker::DetectionSourceNames())
+        names.push_back(name == "features" ? "features:WB,HS" : name);
       CheckChoice("--detections", d, names);
       options.detector = tracker::MakeDetectionSourceSpec(d);
     }

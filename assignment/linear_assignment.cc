@@ -16,8 +16,7 @@ const Assignment& LinearAssignmentSolver::Solve(std::span<const double> cost, in
   return SolveImpl(cost, num_rows, num_cols, /*maximize=*/false);
 }
 
-const Assignment& LinearAssignmentSolver::SolveMaximize(std::span<const double> score, int num_rows,
-                                                        int num_cols) {
+const Assignment& LinearAssignmentSolver::SolveMaximize(std::span<const double> score, int num_rows, int num_cols) {
   return SolveImpl(score, num_rows, num_cols, /*maximize=*/true);
 }
 
@@ -67,12 +66,10 @@ int LinearAssignmentSolver::AugmentingPath(int nc, const double* cost, int row) 
   return sink;
 }
 
-const Assignment& LinearAssignmentSolver::SolveImpl(std::span<const double> cost_in, int num_rows, int num_cols,
-                                                    bool maximize) {
-  if (num_rows < 0 || num_cols < 0 ||
-      cost_in.size() != static_cast<size_t>(num_rows) * static_cast<size_t>(num_cols)) {
-    throw std::invalid_argument("linear assignment: matrix of " + std::to_string(cost_in.size()) +
-                                " entries is not " + std::to_string(num_rows) + " x " + std::to_string(num_cols));
+const Assignment& LinearAssignmentSolver::SolveImpl(std::span<const double> cost_in, int num_rows, int num_cols, bool maximize) {
+  if (num_rows < 0 || num_cols < 0 || cost_in.size() != static_cast<size_t>(num_rows) * static_cast<size_t>(num_cols)) {
+    throw std::invalid_argument("linear assignment: matrix of " + std::to_string(cost_in.size()) + " entries is not " +
+                                std::to_string(num_rows) + " x " + std::to_string(num_cols));
   }
   result_.row_indices.clear();
   result_.col_indices.clear();

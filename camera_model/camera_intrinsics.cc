@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <vector>
 #include <numbers>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -37,12 +37,13 @@ double DoubleSphereMaxTheta(double xi, double alpha) {
 }
 
 constexpr const char* kKnownKeys[] = {"model", "width_px", "height_px", "fx_px", "fy_px", "cx_px",
-                                      "cy_px", "fov_deg", "kb", "xi", "alpha"};
+                                      "cy_px", "fov_deg",  "kb",        "xi",    "alpha"};
 
 ModelType ParseModel(const std::string& name, std::string_view label, int line) {
   const NameTable<ModelType>& names = NamesOf(ModelType{});
   if (const std::optional<ModelType> type = names.Find(name)) return *type;
-  throw InputError(LocatedMessage(label, line, "model '" + name + "' is unknown (expected pinhole, equidistant, kannala_brandt, double_sphere)"));
+  throw InputError(LocatedMessage(
+      label, line, "model '" + name + "' is unknown (expected pinhole, equidistant, kannala_brandt, double_sphere)"));
 }
 
 }  // namespace
@@ -63,8 +64,7 @@ void CameraIntrinsics::ValidateOrThrow() const {
   if (width_px < 1) throw InputError("camera: width_px must be at least 1, got " + std::to_string(width_px));
   if (height_px < 1) throw InputError("camera: height_px must be at least 1, got " + std::to_string(height_px));
   if (width_px > kMaxImageSidePx) {
-    throw InputError("camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
-                     std::to_string(width_px));
+    throw InputError("camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " + std::to_string(width_px));
   }
   if (height_px > kMaxImageSidePx) {
     throw InputError("camera: height_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
@@ -131,12 +131,8 @@ CameraIntrinsics WidestFieldOfView(const CameraIntrinsics& intrinsics) {
   intrinsics.ValidateOrThrow();
   CameraIntrinsics wide = intrinsics;
   switch (intrinsics.model) {
-    case ModelType::kPinhole:
-      wide.fov_deg = 178.0;
-      break;
-    case ModelType::kEquidistant:
-      wide.fov_deg = 350.0;
-      break;
+    case ModelType::kPinhole: wide.fov_deg = 178.0; break;
+    case ModelType::kEquidistant: wide.fov_deg = 350.0; break;
     case ModelType::kKannalaBrandt: {
       // the first theta (up to 175 degrees) where r'(theta) stops being positive, less a margin
       constexpr double kLimitDeg = 175.0;
@@ -253,9 +249,7 @@ CameraIntrinsics ParseCameraYaml(std::string_view text, std::string_view file_la
   return in;
 }
 
-CameraIntrinsics ReadCameraYaml(const std::filesystem::path& path) {
-  return ParseCameraYaml(ReadTextFile(path), path.string());
-}
+CameraIntrinsics ReadCameraYaml(const std::filesystem::path& path) { return ParseCameraYaml(ReadTextFile(path), path.string()); }
 
 std::string FormatCameraYaml(const CameraIntrinsics& in) {
   YAML::Emitter out;

@@ -34,10 +34,10 @@ struct CameraIntrinsics {
   double fy_px{0.0};  // focal length along v (px)
   double cx_px{0.0};  // principal point (px)
   double cy_px{0.0};
-  double fov_deg{180.0};  // full field of view: rays up to fov_deg / 2 off the optical axis are valid
+  double fov_deg{180.0};       // full field of view: rays up to fov_deg / 2 off the optical axis are valid
   std::array<double, 4> kb{};  // Kannala-Brandt k1..k4 (unused by other models)
-  double xi{0.0};     // double sphere xi
-  double alpha{0.0};  // double sphere alpha in [0, 1]
+  double xi{0.0};              // double sphere xi
+  double alpha{0.0};           // double sphere alpha in [0, 1]
 
   // Throws InputError naming the first bad value: sizes outside 1..8192, focal lengths below 1 px
   // or not finite, a principal point outside the image, a field of view below 1 degree or above

@@ -10,9 +10,7 @@ constexpr double kFovTolerance = 1e-12;     // rays this close to the fov edge c
                                             // fov_deg >= 1 keeps it negligible
 }  // namespace
 
-double AngleFromAxis(const Eigen::Vector3d& ray_C) {
-  return std::atan2(std::hypot(ray_C.x(), ray_C.y()), ray_C.z());
-}
+double AngleFromAxis(const Eigen::Vector3d& ray_C) { return std::atan2(std::hypot(ray_C.x(), ray_C.y()), ray_C.z()); }
 
 CameraModel::CameraModel(const CameraIntrinsics& intrinsics) : intrinsics_(intrinsics) {
   intrinsics_.ValidateOrThrow();
@@ -43,7 +41,7 @@ Projection CameraModel::Project(const Eigen::Vector3d& p_CQ) const {
   const double r_xy = std::hypot(x, y);
   const double theta = std::atan2(r_xy, z);
   const bool in_fov = theta <= max_theta_ + kFovTolerance;  // the same edge as Unproject
-  double mx = 0.0;  // normalised image coordinates before the focal length
+  double mx = 0.0;                                          // normalised image coordinates before the focal length
   double my = 0.0;
   switch (in.model) {
     case ModelType::kPinhole:
@@ -83,9 +81,7 @@ std::optional<Eigen::Vector3d> CameraModel::Unproject(const Eigen::Vector2d& uv_
   const double r = std::hypot(mx, my);
   Eigen::Vector3d ray = Eigen::Vector3d::UnitZ();
   switch (in.model) {
-    case ModelType::kPinhole:
-      ray = Eigen::Vector3d(mx, my, 1.0).normalized();
-      break;
+    case ModelType::kPinhole: ray = Eigen::Vector3d(mx, my, 1.0).normalized(); break;
     case ModelType::kEquidistant:
     case ModelType::kKannalaBrandt: {
       double theta = r;
@@ -97,7 +93,10 @@ std::optional<Eigen::Vector3d> CameraModel::Unproject(const Eigen::Vector2d& uv_
         theta = std::min(r, max_theta_);
         for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
           const double error = KbRadius(theta) - r;
-          if (error > 0.0) hi = theta; else lo = theta;
+          if (error > 0.0)
+            hi = theta;
+          else
+            lo = theta;
           double next = theta - error / KbRadiusDerivative(theta);
           if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
           if (std::fabs(next - theta) < kNewtonTolerance) {

@@ -40,7 +40,7 @@ class CameraModel {
   double KbRadiusDerivative(double theta) const;
 
   CameraIntrinsics intrinsics_;
-  double max_theta_{0.0};     // fov / 2 (rad)
+  double max_theta_{0.0};      // fov / 2 (rad)
   double kb_max_radius_{0.0};  // KbRadius(max_theta_)
 };
 

@@ -23,9 +23,7 @@ Eigen::Matrix3d FaceRotation(CubeFace face) {
   // columns: the face's x (right), y (down) and z (forward) axes in C
   Eigen::Matrix3d R_CF;
   switch (face) {
-    case CubeFace::kFront:
-      R_CF << 1, 0, 0, 0, 1, 0, 0, 0, 1;
-      break;
+    case CubeFace::kFront: R_CF << 1, 0, 0, 0, 1, 0, 0, 0, 1; break;
     case CubeFace::kRight:  // looks along +Cx; its right is -Cz
       R_CF << 0, 0, 1, 0, 1, 0, -1, 0, 0;
       break;
@@ -62,10 +60,8 @@ CubeAtlasLayout MakeCubeAtlasLayout(double fov_deg, int face_size_px) {
     layout.width_px = 2 * w;
     layout.height_px = w + half;
     layout.viewports = {
-        {CubeFace::kLeft, 0, 0, half, w, 0.0, 1.0, -1.0, 1.0},
-        {CubeFace::kFront, half, 0, w, w, -1.0, 1.0, -1.0, 1.0},
-        {CubeFace::kRight, half + w, 0, half, w, -1.0, 0.0, -1.0, 1.0},
-        {CubeFace::kUp, 0, w, w, half, -1.0, 1.0, 0.0, 1.0},
+        {CubeFace::kLeft, 0, 0, half, w, 0.0, 1.0, -1.0, 1.0},          {CubeFace::kFront, half, 0, w, w, -1.0, 1.0, -1.0, 1.0},
+        {CubeFace::kRight, half + w, 0, half, w, -1.0, 0.0, -1.0, 1.0}, {CubeFace::kUp, 0, w, w, half, -1.0, 1.0, 0.0, 1.0},
         {CubeFace::kDown, w, w, w, half, -1.0, 1.0, -1.0, 0.0},
     };
   } else {

@@ -23,8 +23,8 @@ Eigen::Matrix3d FaceRotation(CubeFace face);
 // are (Fx . r, Fy . r) / (Fz . r) in [-1, 1]; a viewport covers [a_min, a_max] x [b_min, b_max].
 struct FaceViewport {
   CubeFace face{CubeFace::kFront};
-  int x_px{0};       // left column in the atlas (rows counted from the top)
-  int y_px{0};       // top row in the atlas
+  int x_px{0};  // left column in the atlas (rows counted from the top)
+  int y_px{0};  // top row in the atlas
   int width_px{0};
   int height_px{0};
   double a_min{-1.0}, a_max{1.0}, b_min{-1.0}, b_max{1.0};
@@ -46,12 +46,12 @@ CubeAtlasLayout MakeCubeAtlasLayout(double fov_deg, int face_size_px);
 // For every output pixel of a camera model, where to sample the atlas.
 struct CubeMapLut {
   CubeAtlasLayout layout;
-  int width_px{0};   // output image size
+  int width_px{0};  // output image size
   int height_px{0};
-  std::vector<float> map_x;     // atlas column to sample (linear interpolation), -1 outside the fov
-  std::vector<float> map_y;     // atlas row (from the top), -1 outside the fov
-  std::vector<int> nearest;     // atlas index y * width + x of the nearest texel of the same face, -1 outside
-  std::vector<float> inv_cos;   // 1 / (Fz . r): multiplies the face's depth z into range along the ray
+  std::vector<float> map_x;           // atlas column to sample (linear interpolation), -1 outside the fov
+  std::vector<float> map_y;           // atlas row (from the top), -1 outside the fov
+  std::vector<int> nearest;           // atlas index y * width + x of the nearest texel of the same face, -1 outside
+  std::vector<float> inv_cos;         // 1 / (Fz . r): multiplies the face's depth z into range along the ray
   std::vector<signed char> viewport;  // index into layout.viewports, -1 outside the fov
 };
 

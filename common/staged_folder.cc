@@ -56,8 +56,7 @@ void StagedFolder::Commit() {
   if (replacing) fs::remove_all(old, error);
 }
 
-void CheckReplaceableFolder(const std::filesystem::path& out, std::initializer_list<const char*> markers,
-                            std::string_view kind) {
+void CheckReplaceableFolder(const std::filesystem::path& out, std::initializer_list<const char*> markers, std::string_view kind) {
   namespace fs = std::filesystem;
   std::error_code error;
   const fs::path target = fs::absolute(out).lexically_normal();

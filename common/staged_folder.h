@@ -38,7 +38,6 @@ class StagedFolder {
 // output of the same kind (it holds every one of `markers`); refuses the working directory and
 // its parents. `kind` names the output in the message ("tgrsim sequence", "tgrsim run report").
 // Throws InputError naming the folder.
-void CheckReplaceableFolder(const std::filesystem::path& out, std::initializer_list<const char*> markers,
-                            std::string_view kind);
+void CheckReplaceableFolder(const std::filesystem::path& out, std::initializer_list<const char*> markers, std::string_view kind);
 
 }  // namespace tgrsim

@@ -85,22 +85,22 @@ std::vector<FeatureDetection> ParseFeatureText(std::string_view text, std::strin
       const auto [ptr, error] = std::from_chars(field.data(), field.data() + field.size(), value);
       if (error != std::errc() || ptr != field.data() + field.size() || !std::isfinite(value)) {
         const std::string shown = field.size() > 40 ? std::string(field.substr(0, 40)) + "..." : std::string(field);
-        throw InputError(LocatedMessage(file_label, line_number,
-                                        "column " + std::to_string(values.size() + 1) + " is '" + shown + "', not a finite number"));
+        throw InputError(LocatedMessage(
+            file_label, line_number, "column " + std::to_string(values.size() + 1) + " is '" + shown + "', not a finite number"));
       }
       values.push_back(value);
       at = stop;
     }
     if (values.size() <= static_cast<size_t>(kBoxColumns)) {
-      throw InputError(LocatedMessage(file_label, line_number,
-                                      std::to_string(values.size()) +
-                                          " columns; deep_sort's layout has the 10 detection columns and then the feature"));
+      throw InputError(LocatedMessage(
+          file_label, line_number,
+          std::to_string(values.size()) + " columns; deep_sort's layout has the 10 detection columns and then the feature"));
     }
     if (expected_columns == 0) expected_columns = values.size();
     if (values.size() != expected_columns) {
       throw InputError(LocatedMessage(file_label, line_number,
-                                      std::to_string(values.size()) + " columns, the first row has " + std::to_string(expected_columns) +
-                                          " (every feature must have one dimension)"));
+                                      std::to_string(values.size()) + " columns, the first row has " +
+                                          std::to_string(expected_columns) + " (every feature must have one dimension)"));
     }
     boxes.emplace_back(values.begin(), values.begin() + kBoxColumns);
     features.emplace_back(values.begin() + kBoxColumns, values.end());
@@ -130,7 +130,8 @@ std::string FormatFeatureNpy(const std::vector<FeatureDetection>& detections) {
                                   std::to_string(dimension));
     }
     const MotRow& r = d.row;
-    for (const double v : {static_cast<double>(r.frame_index), -1.0, r.x, r.y, r.width, r.height, r.confidence, -1.0, -1.0, -1.0}) {
+    for (const double v :
+         {static_cast<double>(r.frame_index), -1.0, r.x, r.y, r.width, r.height, r.confidence, -1.0, -1.0, -1.0}) {
       matrix.values.push_back(v);
     }
     matrix.values.insert(matrix.values.end(), d.feature.begin(), d.feature.end());

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
 
@@ -117,8 +117,8 @@ std::string Unquoted(std::string_view field) {
 }
 
 const char* ColumnName(int column, MotFileKind kind) {
-  static constexpr const char* kGroundTruthNames[] = {
-      "frame", "id", "x", "y", "width", "height", "consider flag", "class", "visibility"};
+  static constexpr const char* kGroundTruthNames[] = {"frame",         "id",    "x",         "y", "width", "height",
+                                                      "consider flag", "class", "visibility"};
   static constexpr const char* kTrackerNames[] = {"frame", "id", "x", "y", "width", "height", "confidence"};
   if (kind == MotFileKind::kGroundTruth && column < 9) return kGroundTruthNames[column];
   if (kind != MotFileKind::kGroundTruth && column < 7) return kTrackerNames[column];
@@ -188,12 +188,10 @@ class LineParser {
 void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser) {
   std::vector<size_t> order(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) order[i] = i;
-  const bool sorted = std::is_sorted(rows.begin(), rows.end(), [](const MotRow& a, const MotRow& b) {
-    return a.frame_index < b.frame_index;
-  });
+  const bool sorted =
+      std::is_sorted(rows.begin(), rows.end(), [](const MotRow& a, const MotRow& b) { return a.frame_index < b.frame_index; });
   if (!sorted) {
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t b) { return rows[a].frame_index < rows[b].frame_index; });
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rows[a].frame_index < rows[b].frame_index; });
   }
   std::vector<size_t> frame_rows;
   for (size_t begin = 0; begin < order.size();) {
@@ -201,9 +199,8 @@ void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser) {
     while (end < order.size() && rows[order[end]].frame_index == rows[order[begin]].frame_index) ++end;
     // one frame: sort its rows by id (then by line), so a repeated id sits next to its first use
     frame_rows.assign(order.begin() + static_cast<std::ptrdiff_t>(begin), order.begin() + static_cast<std::ptrdiff_t>(end));
-    std::sort(frame_rows.begin(), frame_rows.end(), [&](size_t a, size_t b) {
-      return rows[a].id != rows[b].id ? rows[a].id < rows[b].id : a < b;
-    });
+    std::sort(frame_rows.begin(), frame_rows.end(),
+              [&](size_t a, size_t b) { return rows[a].id != rows[b].id ? rows[a].id < rows[b].id : a < b; });
     // report the repeat that comes first in the file, with the first row of its id
     const MotRow* repeated = nullptr;
     const MotRow* first = nullptr;
@@ -221,8 +218,8 @@ void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser) {
     }
     if (repeated != nullptr) {
       parser.Fail(repeated->line, "id " + std::to_string(repeated->id) + " appears twice in frame " +
-                                      std::to_string(repeated->frame_index) + " (also on line " +
-                                      std::to_string(first->line) + ")");
+                                      std::to_string(repeated->frame_index) + " (also on line " + std::to_string(first->line) +
+                                      ")");
     }
     begin = end;
   }
@@ -230,8 +227,7 @@ void CheckUniqueIds(const std::vector<MotRow>& rows, const LineParser& parser) {
 
 }  // namespace
 
-std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_label, MotFileKind kind,
-                                 int seq_length) {
+std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_label, MotFileKind kind, int seq_length) {
   const LineParser parser(file_label, kind);
   const int min_columns = kind == MotFileKind::kGroundTruth ? kGroundTruthMinColumns
                           : kind == MotFileKind::kDetection ? kDetectionMinColumns
@@ -261,12 +257,11 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
       parser.Fail(line_number, ColumnLabel(missing_field - 1, kind) + " is missing (empty field)");
     }
     if (count > kMaxColumns) {
-      parser.Fail(line_number, "has " + std::to_string(count) + " columns; MOTChallenge rows have at most " +
-                                   std::to_string(kMaxColumns));
+      parser.Fail(line_number,
+                  "has " + std::to_string(count) + " columns; MOTChallenge rows have at most " + std::to_string(kMaxColumns));
     }
     if (count < min_columns) {
-      parser.Fail(line_number, "has " + std::to_string(count) + " columns, expected at least " +
-                                   std::to_string(min_columns) +
+      parser.Fail(line_number, "has " + std::to_string(count) + " columns, expected at least " + std::to_string(min_columns) +
                                    (kind == MotFileKind::kGroundTruth ? " for ground truth"
                                     : kind == MotFileKind::kDetection ? " for detections"
                                                                       : " for a tracker"));
@@ -288,14 +283,13 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
     if (row.width < 0.0) parser.Fail(line_number, "width " + Unquoted(fields[4]) + " is negative");
     if (row.height < 0.0) parser.Fail(line_number, "height " + Unquoted(fields[5]) + " is negative");
     // the IoU needs x + w, y + h and w * h: all must stay finite
-    if (!std::isfinite(row.x + row.width) || !std::isfinite(row.y + row.height) ||
-        !std::isfinite(row.width * row.height)) {
-      parser.Fail(line_number, "box " + Unquoted(fields[2]) + "," + Unquoted(fields[3]) + "," + Unquoted(fields[4]) +
-                                   "," + Unquoted(fields[5]) + " is too large (its corners or area overflow)");
+    if (!std::isfinite(row.x + row.width) || !std::isfinite(row.y + row.height) || !std::isfinite(row.width * row.height)) {
+      parser.Fail(line_number, "box " + Unquoted(fields[2]) + "," + Unquoted(fields[3]) + "," + Unquoted(fields[4]) + "," +
+                                   Unquoted(fields[5]) + " is too large (its corners or area overflow)");
     }
     if (row.frame_index < 1 || row.frame_index > seq_length) {
-      parser.Fail(line_number, "frame " + std::to_string(row.frame_index) + " is outside 1.." +
-                                   std::to_string(seq_length) + " (seqLength)");
+      parser.Fail(line_number,
+                  "frame " + std::to_string(row.frame_index) + " is outside 1.." + std::to_string(seq_length) + " (seqLength)");
     }
     if (kind == MotFileKind::kGroundTruth) {
       row.confidence = values[6];

@@ -111,7 +111,8 @@ NpyMatrix ParseNpy(std::string_view bytes, std::string_view file_label) {
   const size_t available = bytes.size() - data_start;
   const auto count = static_cast<size_t>(matrix.rows * matrix.cols);
   if (matrix.cols != 0 && static_cast<size_t>(matrix.rows) > available / static_cast<size_t>(matrix.cols)) {
-    throw fail("shape (" + std::to_string(matrix.rows) + ", " + std::to_string(matrix.cols) + ") needs more data than the file has");
+    throw fail("shape (" + std::to_string(matrix.rows) + ", " + std::to_string(matrix.cols) +
+               ") needs more data than the file has");
   }
   if (count * static_cast<size_t>(dtype.bytes) != available) {
     throw fail("shape (" + std::to_string(matrix.rows) + ", " + std::to_string(matrix.cols) + ") of " +
@@ -122,9 +123,9 @@ NpyMatrix ParseNpy(std::string_view bytes, std::string_view file_label) {
   const char* data = bytes.data() + data_start;
   for (size_t k = 0; k < count; ++k) {
     // element k of the file; in Fortran order it is (k % rows, k / rows)
-    const size_t target = fortran && matrix.rows > 0
-                              ? (k % static_cast<size_t>(matrix.rows)) * static_cast<size_t>(matrix.cols) + k / static_cast<size_t>(matrix.rows)
-                              : k;
+    const size_t target = fortran && matrix.rows > 0 ? (k % static_cast<size_t>(matrix.rows)) * static_cast<size_t>(matrix.cols) +
+                                                           k / static_cast<size_t>(matrix.rows)
+                                                     : k;
     const char* p = data + k * static_cast<size_t>(dtype.bytes);
     double value = 0.0;
     if (dtype.kind == 'f' && dtype.bytes == 8) {

@@ -12,8 +12,7 @@ namespace {
 
 std::string Lower(std::string_view text) {
   std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return lower;
 }
 
@@ -21,8 +20,8 @@ int PositiveInt(std::string_view value, std::string_view key, std::string_view f
   int parsed = 0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed);
   if (error != std::errc() || end != value.data() + value.size() || parsed < 1) {
-    throw InputError(LocatedMessage(file_label, line,
-                                    std::string(key) + " must be a positive integer, got '" + std::string(value) + "'"));
+    throw InputError(
+        LocatedMessage(file_label, line, std::string(key) + " must be a positive integer, got '" + std::string(value) + "'"));
   }
   return parsed;
 }
@@ -67,8 +66,8 @@ SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label) {
       double rate = 0.0;
       const auto [end_ptr, error] = std::from_chars(value.data(), value.data() + value.size(), rate);
       if (error != std::errc() || end_ptr != value.data() + value.size() || !(rate > 0.0) || !std::isfinite(rate)) {
-        throw InputError(LocatedMessage(file_label, line_number,
-                                        "frameRate must be a positive number, got '" + std::string(value) + "'"));
+        throw InputError(
+            LocatedMessage(file_label, line_number, "frameRate must be a positive number, got '" + std::string(value) + "'"));
       }
       info.frame_rate = rate;
     } else if (key == "imwidth") {
@@ -90,9 +89,7 @@ SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label) {
   return info;
 }
 
-SeqInfo ReadSeqInfo(const std::filesystem::path& path) {
-  return ParseSeqInfo(ReadTextFile(path), path.string());
-}
+SeqInfo ReadSeqInfo(const std::filesystem::path& path) { return ParseSeqInfo(ReadTextFile(path), path.string()); }
 
 std::string FormatSeqInfo(const SeqInfo& info) {
   std::string text = "[Sequence]\n";

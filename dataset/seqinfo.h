@@ -9,13 +9,13 @@ namespace tgrsim::dataset {
 
 // The [Sequence] section of a MOTChallenge seqinfo.ini.
 struct SeqInfo {
-  std::string name;                 // sequence name (may be empty when the file has none)
-  int seq_length{0};                // number of frames, >= 1
-  std::optional<double> frame_rate;  // frames per second (frameRate), when given
+  std::string name;                    // sequence name (may be empty when the file has none)
+  int seq_length{0};                   // number of frames, >= 1
+  std::optional<double> frame_rate;    // frames per second (frameRate), when given
   std::optional<int> image_width_px;   // imWidth, when given
   std::optional<int> image_height_px;  // imHeight, when given
-  std::string image_dir{"img1"};    // imDir
-  std::string image_ext{".jpg"};    // imExt
+  std::string image_dir{"img1"};       // imDir
+  std::string image_ext{".jpg"};       // imExt
 };
 
 // Parses seqinfo.ini text; keys are case-insensitive as Python's configparser reads them.

@@ -46,12 +46,11 @@ std::vector<std::string> ReadSeqmap(const std::filesystem::path& path) {
     std::string_view name = TrimSpaces(line.substr(0, line.find(',')));
     if (name.empty()) continue;
     if (!IsPlainName(name)) {
-      throw InputError(LocatedMessage(path.string(), line_number,
-                                      "sequence name '" + std::string(name) + "' is not a plain folder name"));
+      throw InputError(
+          LocatedMessage(path.string(), line_number, "sequence name '" + std::string(name) + "' is not a plain folder name"));
     }
     if (!seen.insert(std::string(name)).second) {
-      throw InputError(LocatedMessage(path.string(), line_number,
-                                      "sequence '" + std::string(name) + "' is listed twice"));
+      throw InputError(LocatedMessage(path.string(), line_number, "sequence '" + std::string(name) + "' is listed twice"));
     }
     names.emplace_back(name);
   }
@@ -81,8 +80,7 @@ EvalPlan ResolveEvalPlan(const EvalLayoutConfig& config) {
   RequireDirectory(config.gt_folder, "GT");
   RequireDirectory(sequences_folder, "GT split");
 
-  const std::filesystem::path seqmap =
-      config.seqmap_file.value_or(config.gt_folder / "seqmaps" / (split_name + ".txt"));
+  const std::filesystem::path seqmap = config.seqmap_file.value_or(config.gt_folder / "seqmaps" / (split_name + ".txt"));
   RequireFile(seqmap, "seqmap");
 
   EvalPlan plan;

@@ -17,14 +17,14 @@ std::vector<std::string> ReadSeqmap(const std::filesystem::path& path);
 //   gt_folder/seqmaps/<benchmark>-<split>.txt
 //   trackers_folder/<benchmark>-<split>/<tracker>/<tracker_sub_folder>/<seq>.txt
 struct EvalLayoutConfig {
-  std::filesystem::path gt_folder;        // TrackEval's GT_FOLDER
-  std::filesystem::path trackers_folder;  // TrackEval's TRACKERS_FOLDER
-  std::string benchmark;                  // e.g. "MOT17", "TUD", "TGRDB"
-  std::string split{"train"};             // SPLIT_TO_EVAL
-  std::vector<std::string> trackers;      // empty: every folder under trackers_folder/<benchmark>-<split>
+  std::filesystem::path gt_folder;                   // TrackEval's GT_FOLDER
+  std::filesystem::path trackers_folder;             // TrackEval's TRACKERS_FOLDER
+  std::string benchmark;                             // e.g. "MOT17", "TUD", "TGRDB"
+  std::string split{"train"};                        // SPLIT_TO_EVAL
+  std::vector<std::string> trackers;                 // empty: every folder under trackers_folder/<benchmark>-<split>
   std::optional<std::filesystem::path> seqmap_file;  // empty: gt_folder/seqmaps/<benchmark>-<split>.txt
-  std::string gt_file{"gt/gt.txt"};       // GT file inside a sequence folder (TGRDB: gt/gt_body.txt)
-  std::string tracker_sub_folder{"data"};  // TRACKER_SUB_FOLDER
+  std::string gt_file{"gt/gt.txt"};                  // GT file inside a sequence folder (TGRDB: gt/gt_body.txt)
+  std::string tracker_sub_folder{"data"};            // TRACKER_SUB_FOLDER
 
   // Throws InputError naming the first empty or malformed value.
   void ValidateOrThrow() const;
@@ -35,15 +35,15 @@ struct EvalLayoutConfig {
 
 // One ground-truth sequence to evaluate.
 struct SequenceSpec {
-  std::string name;                 // sequence name from the seqmap
-  std::filesystem::path gt_file;    // its ground-truth file
-  int seq_length{0};                // frames, from its seqinfo.ini
+  std::string name;               // sequence name from the seqmap
+  std::filesystem::path gt_file;  // its ground-truth file
+  int seq_length{0};              // frames, from its seqinfo.ini
 };
 
 // One tracker to evaluate: its results, one file per sequence.
 struct TrackerSpec {
-  std::string name;                     // tracker folder name
-  std::filesystem::path data_folder;    // folder holding <seq>.txt
+  std::string name;                   // tracker folder name
+  std::filesystem::path data_folder;  // folder holding <seq>.txt
 };
 
 // Every file an evaluation reads, checked to exist before anything is evaluated.

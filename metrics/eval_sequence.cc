@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "assignment/linear_assignment.h"
 #include "common/input_error.h"
 #include "metrics/box_iou.h"
-#include "assignment/linear_assignment.h"
 
 namespace tgrsim::metrics {
 
@@ -21,7 +21,7 @@ constexpr int kNonMotVehicleClass = 6;
 constexpr int kMinValidClass = 1;
 constexpr int kMaxValidClass = 13;
 constexpr int kDistractorClasses[] = {2, 7, 8, 12};  // person_on_vehicle, static_person, distractor, reflection
-constexpr double kPreprocIouThreshold = 0.5;       // TrackEval: tracker boxes matched at IoU >= 0.5
+constexpr double kPreprocIouThreshold = 0.5;         // TrackEval: tracker boxes matched at IoU >= 0.5
 
 // Rows grouped by stored frame (the frames that hold a gt or tracker row), file order kept inside a
 // frame: stored frame t holds rows[begin[t]..begin[t+1]).
@@ -66,8 +66,7 @@ FrameBuckets BucketByFrame(std::span<const MotRow> rows, const std::vector<int>&
 
 bool IsDistractor(int class_id, bool mot20) {
   if (mot20 && class_id == kNonMotVehicleClass) return true;
-  return std::find(std::begin(kDistractorClasses), std::end(kDistractorClasses), class_id) !=
-         std::end(kDistractorClasses);
+  return std::find(std::begin(kDistractorClasses), std::end(kDistractorClasses), class_id) != std::end(kDistractorClasses);
 }
 
 // Maps each id to its rank among the sorted distinct ids (numpy.unique order).
@@ -87,21 +86,20 @@ FrameView EvalSequence::Frame(int t) const {
   const auto frame = static_cast<size_t>(t);
   FrameView view;
   view.gt_ids = std::span<const int>(gt_ids).subspan(gt_begin[frame], gt_begin[frame + 1] - gt_begin[frame]);
-  view.tracker_ids = std::span<const int>(tracker_ids)
-                         .subspan(tracker_begin[frame], tracker_begin[frame + 1] - tracker_begin[frame]);
-  view.similarity = std::span<const double>(similarity)
-                        .subspan(similarity_begin[frame], similarity_begin[frame + 1] - similarity_begin[frame]);
+  view.tracker_ids =
+      std::span<const int>(tracker_ids).subspan(tracker_begin[frame], tracker_begin[frame + 1] - tracker_begin[frame]);
+  view.similarity =
+      std::span<const double>(similarity).subspan(similarity_begin[frame], similarity_begin[frame + 1] - similarity_begin[frame]);
   return view;
 }
 
 EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow> tracker, int seq_length,
-                             const PreprocConfig& preproc, std::string_view gt_label,
-                             std::string_view tracker_label) {
+                             const PreprocConfig& preproc, std::string_view gt_label, std::string_view tracker_label) {
   for (const MotRow& row : tracker) {
     if (row.class_id > kPedestrianClass) {
-      throw InputError(LocatedMessage(
-          tracker_label, row.line,
-          "class " + std::to_string(row.class_id) + " is not pedestrian (1); only pedestrians can be evaluated"));
+      throw InputError(
+          LocatedMessage(tracker_label, row.line,
+                         "class " + std::to_string(row.class_id) + " is not pedestrian (1); only pedestrians can be evaluated"));
     }
   }
   const bool class_preproc = preproc.enabled && preproc.benchmark != "MOT15";
@@ -112,9 +110,7 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   const int num_stored = sequence.NumStoredFrames();
   const FrameBuckets gt_frames = BucketByFrame(gt, sequence.frame_numbers);
   const FrameBuckets tracker_frames = BucketByFrame(tracker, sequence.frame_numbers);
-  auto keep_gt = [&](const MotRow& row) {
-    return row.zero_marked != 0 && (!class_preproc || row.class_id == kPedestrianClass);
-  };
+  auto keep_gt = [&](const MotRow& row) { return row.zero_marked != 0 && (!class_preproc || row.class_id == kPedestrianClass); };
 
   // distractor preprocessing: drop tracker boxes matched to gt of a distractor class
   std::vector<char> tracker_removed(tracker.size(), 0);
@@ -129,18 +125,17 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
       // TrackEval checks gt classes only in frames it preprocesses: those with both kinds of box
       for (const MotRow* row : frame_gt) {
         if (row->class_id < kMinValidClass || row->class_id > kMaxValidClass) {
-          throw InputError(LocatedMessage(
-              gt_label, row->line,
-              "class " + std::to_string(row->class_id) +
-                  " is not a MOTChallenge class (1..13); fix the gt or evaluate without --preproc"));
+          throw InputError(LocatedMessage(gt_label, row->line,
+                                          "class " + std::to_string(row->class_id) +
+                                              " is not a MOTChallenge class (1..13); fix the gt or evaluate without --preproc"));
         }
       }
       ComputeBoxIou(frame_gt, frame_tracker, scores);
       for (double& score : scores) {
         if (score < kPreprocIouThreshold - std::numeric_limits<double>::epsilon()) score = 0.0;
       }
-      const Assignment& matches = solver.SolveMaximize(scores, static_cast<int>(frame_gt.size()),
-                                                       static_cast<int>(frame_tracker.size()));
+      const Assignment& matches =
+          solver.SolveMaximize(scores, static_cast<int>(frame_gt.size()), static_cast<int>(frame_tracker.size()));
       for (size_t k = 0; k < matches.row_indices.size(); ++k) {
         const auto i = static_cast<size_t>(matches.row_indices[k]);
         const auto j = static_cast<size_t>(matches.col_indices[k]);

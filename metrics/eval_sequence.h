@@ -12,14 +12,14 @@ namespace tgrsim::metrics {
 
 // TrackEval's optional MOTChallenge preprocessing (off by default: synthetic data has one class).
 struct PreprocConfig {
-  bool enabled{false};        // TrackEval's DO_PREPROC
-  std::string benchmark;      // "MOT15" disables the class handling; "MOT20" adds class 6 to the distractors
+  bool enabled{false};    // TrackEval's DO_PREPROC
+  std::string benchmark;  // "MOT15" disables the class handling; "MOT20" adds class 6 to the distractors
 };
 
 // One frame of a prepared sequence.
 struct FrameView {
-  std::span<const int> gt_ids;       // contiguous gt ids (0..num_gt_ids-1), in file order
-  std::span<const int> tracker_ids;  // contiguous tracker ids, in file order
+  std::span<const int> gt_ids;         // contiguous gt ids (0..num_gt_ids-1), in file order
+  std::span<const int> tracker_ids;    // contiguous tracker ids, in file order
   std::span<const double> similarity;  // IoU, row-major gt x tracker
 
   // Returns the IoU of the frame's gt box i and tracker box j.
@@ -34,13 +34,13 @@ struct EvalSequence {
   int num_frames{0};  // seqLength (CLEAR's CLR_Frames)
   int num_gt_ids{0};
   int num_tracker_ids{0};
-  std::vector<int> frame_numbers;  // per stored frame, its 1-based frame number
-  std::vector<int> gt_begin;       // size stored + 1; stored frame t holds gt boxes [gt_begin[t], gt_begin[t+1])
-  std::vector<int> tracker_begin;  // size stored + 1
-  std::vector<int> gt_ids;         // per kept gt box, its contiguous id
-  std::vector<int> tracker_ids;    // per kept tracker box, its contiguous id
-  std::vector<size_t> similarity_begin;  // size stored + 1
-  std::vector<double> similarity;  // per stored frame, row-major gt x tracker IoU
+  std::vector<int> frame_numbers;         // per stored frame, its 1-based frame number
+  std::vector<int> gt_begin;              // size stored + 1; stored frame t holds gt boxes [gt_begin[t], gt_begin[t+1])
+  std::vector<int> tracker_begin;         // size stored + 1
+  std::vector<int> gt_ids;                // per kept gt box, its contiguous id
+  std::vector<int> tracker_ids;           // per kept tracker box, its contiguous id
+  std::vector<size_t> similarity_begin;   // size stored + 1
+  std::vector<double> similarity;         // per stored frame, row-major gt x tracker IoU
   std::vector<int> gt_original_ids;       // contiguous gt id -> id in the file
   std::vector<int> tracker_original_ids;  // contiguous tracker id -> id in the file
 
@@ -58,8 +58,7 @@ struct EvalSequence {
 // whose consider flag is 0, optionally applies the distractor preprocessing, relabels ids.
 // Throws InputError naming tracker_label and the line for a tracker class other than pedestrian
 // (TrackEval's check), or gt_label for an unknown gt class when preprocessing is on.
-EvalSequence PrepareSequence(std::span<const dataset::MotRow> gt, std::span<const dataset::MotRow> tracker,
-                             int seq_length, const PreprocConfig& preproc, std::string_view gt_label,
-                             std::string_view tracker_label);
+EvalSequence PrepareSequence(std::span<const dataset::MotRow> gt, std::span<const dataset::MotRow> tracker, int seq_length,
+                             const PreprocConfig& preproc, std::string_view gt_label, std::string_view tracker_label);
 
 }  // namespace tgrsim::metrics

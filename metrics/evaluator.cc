@@ -21,8 +21,7 @@ constexpr int kMaxInferredLength = std::numeric_limits<int>::max();
 
 std::string Upper(std::string_view text) {
   std::string upper(text);
-  std::transform(upper.begin(), upper.end(), upper.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   return upper;
 }
 
@@ -63,7 +62,7 @@ MetricSelection MetricSelection::Parse(std::string_view list) {
       // always computed
     } else {
       throw InputError("--metrics: unknown metric '" + std::string(item) +
-                                "' (expected HOTA, CLEAR, Identity, TGR_HOTA, TGRP_HOTA)");
+                       "' (expected HOTA, CLEAR, Identity, TGR_HOTA, TGRP_HOTA)");
     }
     any = true;
   }
@@ -73,8 +72,7 @@ MetricSelection MetricSelection::Parse(std::string_view list) {
 
 SequenceScores ScoreSequence(const EvalSequence& sequence, const MetricSelection& metrics) {
   SequenceScores scores;
-  scores.count = CountResult{sequence.NumTrackerDets(), sequence.NumGtDets(), sequence.num_tracker_ids,
-                             sequence.num_gt_ids};
+  scores.count = CountResult{sequence.NumTrackerDets(), sequence.NumGtDets(), sequence.num_tracker_ids, sequence.num_gt_ids};
   if (metrics.hota || metrics.tgr_hota || metrics.tgrp_hota) {
     const HotaMatching matching = ComputeHotaMatching(sequence);
     HotaResult hota = ScoreHota(matching);
@@ -111,8 +109,7 @@ EvalSequence PrepareFiles(const std::filesystem::path& gt_file, const std::files
                           std::optional<int> seq_length_option, const PreprocConfig& preproc) {
   const int max_length = seq_length_option.value_or(kMaxInferredLength);
   const std::vector<dataset::MotRow> gt = dataset::ReadMotFile(gt_file, dataset::MotFileKind::kGroundTruth, max_length);
-  const std::vector<dataset::MotRow> tracker =
-      dataset::ReadMotFile(tracker_file, dataset::MotFileKind::kTracker, max_length);
+  const std::vector<dataset::MotRow> tracker = dataset::ReadMotFile(tracker_file, dataset::MotFileKind::kTracker, max_length);
   int seq_length = max_length;
   if (!seq_length_option) {
     seq_length = 1;
@@ -139,15 +136,15 @@ std::vector<TrackerEvaluation> EvaluatePlan(const dataset::EvalPlan& plan, const
       const dataset::TrackerSpec& tracker = plan.trackers[task / num_sequences];
       const dataset::SequenceSpec& sequence = plan.sequences[task % num_sequences];
       try {
-        results[task] = EvaluateFiles(sequence.gt_file, dataset::EvalPlan::TrackerFile(tracker, sequence),
-                                      sequence.seq_length, options);
+        results[task] =
+            EvaluateFiles(sequence.gt_file, dataset::EvalPlan::TrackerFile(tracker, sequence), sequence.seq_length, options);
       } catch (...) {
         errors[task] = std::current_exception();
       }
     }
   };
-  size_t num_threads = options.num_threads > 0 ? static_cast<size_t>(options.num_threads)
-                                               : std::max(1u, std::thread::hardware_concurrency());
+  size_t num_threads =
+      options.num_threads > 0 ? static_cast<size_t>(options.num_threads) : std::max(1u, std::thread::hardware_concurrency());
   num_threads = std::min(num_threads, std::max<size_t>(1, num_tasks));
   {
     std::vector<std::jthread> threads;  // joined when this block ends

@@ -15,13 +15,12 @@ using assignment::LinearAssignmentSolver;
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();  // numpy.finfo(float).eps
-constexpr double kLocAFloor = 1e-10;                            // TrackEval: max(1e-10, ...) in LocA
+constexpr double kLocAFloor = 1e-10;                             // TrackEval: max(1e-10, ...) in LocA
 
 }  // namespace
 
 PairTable::PairTable(int num_gt_ids, int num_tracker_ids)
-    : num_tracker_ids_(num_tracker_ids),
-      slot_(static_cast<size_t>(num_gt_ids) * static_cast<size_t>(num_tracker_ids), -1) {}
+    : num_tracker_ids_(num_tracker_ids), slot_(static_cast<size_t>(num_gt_ids) * static_cast<size_t>(num_tracker_ids), -1) {}
 
 PairTpCounts& PairTable::Slot(int gt_id, int tracker_id) {
   int& slot = slot_[static_cast<size_t>(gt_id) * static_cast<size_t>(num_tracker_ids_) + static_cast<size_t>(tracker_id)];

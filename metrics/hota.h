@@ -24,40 +24,40 @@ int NumAlphasMatched(double similarity);
 // same struct: their detection part (hota_tp/fn/fp, DetA, LocA) is HOTA's, their association part
 // (ass_*) counts only the TPs they keep (assoc_tp).
 struct HotaResult {
-  AlphaArray hota_tp{};   // HOTA_TP
-  AlphaArray hota_fn{};   // HOTA_FN
-  AlphaArray hota_fp{};   // HOTA_FP
-  AlphaArray assoc_tp{};  // TPs the association part counts: HOTA_TP for HOTA, TGR_TP for TGRHOTA
-  AlphaArray assoc_fn{};  // TGR_FN (TGRHOTA only; else equal to hota_fn)
-  AlphaArray assoc_fp{};  // TGR_FP (TGRHOTA only; else equal to hota_fp)
-  AlphaArray ass_a{};     // AssA
-  AlphaArray ass_re{};    // AssRe
-  AlphaArray ass_pr{};    // AssPr
-  AlphaArray loc_a{};     // LocA
-  AlphaArray det_re{};    // DetRe
-  AlphaArray det_pr{};    // DetPr
-  AlphaArray det_a{};     // DetA
-  AlphaArray hota{};      // HOTA
-  AlphaArray owta{};      // OWTA (the TGRMPT authors call it RHOTA)
-  double hota_0{0.0};     // HOTA(0): HOTA at alpha 0.05
-  double loc_a_0{0.0};    // LocA(0)
+  AlphaArray hota_tp{};      // HOTA_TP
+  AlphaArray hota_fn{};      // HOTA_FN
+  AlphaArray hota_fp{};      // HOTA_FP
+  AlphaArray assoc_tp{};     // TPs the association part counts: HOTA_TP for HOTA, TGR_TP for TGRHOTA
+  AlphaArray assoc_fn{};     // TGR_FN (TGRHOTA only; else equal to hota_fn)
+  AlphaArray assoc_fp{};     // TGR_FP (TGRHOTA only; else equal to hota_fp)
+  AlphaArray ass_a{};        // AssA
+  AlphaArray ass_re{};       // AssRe
+  AlphaArray ass_pr{};       // AssPr
+  AlphaArray loc_a{};        // LocA
+  AlphaArray det_re{};       // DetRe
+  AlphaArray det_pr{};       // DetPr
+  AlphaArray det_a{};        // DetA
+  AlphaArray hota{};         // HOTA
+  AlphaArray owta{};         // OWTA (the TGRMPT authors call it RHOTA)
+  double hota_0{0.0};        // HOTA(0): HOTA at alpha 0.05
+  double loc_a_0{0.0};       // LocA(0)
   double hota_loc_a_0{0.0};  // HOTALocA(0)
 };
 
 // One pair of HOTA's per-frame assignment.
 struct MatchedPair {
-  int frame_index{0};   // 0-based frame
-  int gt_id{0};         // contiguous gt id
-  int tracker_id{0};    // contiguous tracker id
+  int frame_index{0};      // 0-based frame
+  int gt_id{0};            // contiguous gt id
+  int tracker_id{0};       // contiguous tracker id
   double similarity{0.0};  // IoU
-  int num_alphas{0};    // NumAlphasMatched(similarity)
+  int num_alphas{0};       // NumAlphasMatched(similarity)
 };
 
 // HOTA's matching of one sequence: the alignment-weighted assignment of every frame (shared by all
 // alphas), and the per-id box counts. TGRP_HOTA reuses it; TGR_HOTA reuses its detection part.
 struct HotaMatching {
-  std::vector<MatchedPair> pairs;       // assigned pairs with IoU >= alpha_0 - eps, in frame order
-  std::vector<double> gt_id_count;      // boxes per gt id
+  std::vector<MatchedPair> pairs;        // assigned pairs with IoU >= alpha_0 - eps, in frame order
+  std::vector<double> gt_id_count;       // boxes per gt id
   std::vector<double> tracker_id_count;  // boxes per tracker id
   int num_gt_dets{0};
   int num_tracker_dets{0};

@@ -60,7 +60,8 @@ IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& 
     const int frame = sequence.frame_numbers[static_cast<size_t>(t)];
     const auto n_gt = static_cast<int>(view.gt_ids.size());
     const auto n_tr = static_cast<int>(view.tracker_ids.size());
-    for (int i = 0; i < n_gt; ++i) out.assigned[static_cast<size_t>(view.gt_ids[static_cast<size_t>(i)])][static_cast<size_t>(frame - 1)] = -1;
+    for (int i = 0; i < n_gt; ++i)
+      out.assigned[static_cast<size_t>(view.gt_ids[static_cast<size_t>(i)])][static_cast<size_t>(frame - 1)] = -1;
     if (n_gt == 0 || n_tr == 0) {
       continue;
     }
@@ -70,7 +71,8 @@ IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& 
       for (int j = 0; j < n_tr; ++j) {
         const double iou = view.Similarity(static_cast<size_t>(i), static_cast<size_t>(j));
         if (iou < config.iou_threshold - std::numeric_limits<double>::epsilon()) continue;
-        const bool continued = previous_match[static_cast<size_t>(view.gt_ids[static_cast<size_t>(i)])] == view.tracker_ids[static_cast<size_t>(j)];
+        const bool continued =
+            previous_match[static_cast<size_t>(view.gt_ids[static_cast<size_t>(i)])] == view.tracker_ids[static_cast<size_t>(j)];
         score[static_cast<size_t>(i * n_tr + j)] = iou + (continued ? 1000.0 : 0.0);
       }
     }
@@ -81,7 +83,8 @@ IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& 
       if (score[static_cast<size_t>(i * n_tr + j)] <= 0.0) continue;
       const int g = view.gt_ids[static_cast<size_t>(i)];
       const int tracker = view.tracker_ids[static_cast<size_t>(j)];
-      out.assigned[static_cast<size_t>(g)][static_cast<size_t>(frame - 1)] = sequence.tracker_original_ids[static_cast<size_t>(tracker)];
+      out.assigned[static_cast<size_t>(g)][static_cast<size_t>(frame - 1)] =
+          sequence.tracker_original_ids[static_cast<size_t>(tracker)];
     }
     for (int g = 0; g < people; ++g) previous_match[static_cast<size_t>(g)] = -1;
     for (size_t k = 0; k < pairs.row_indices.size(); ++k) {
@@ -95,9 +98,9 @@ IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& 
   for (int g = 0; g < people; ++g) {
     const std::vector<int>& row = out.assigned[static_cast<size_t>(g)];
     const int gt_id = out.gt_ids[static_cast<size_t>(g)];
-    int last_id = -1;        // last matched tracker id
-    int absent_run = 0;      // frames out of the ground truth so far
-    bool seen = false;       // in the ground truth before
+    int last_id = -1;    // last matched tracker id
+    int absent_run = 0;  // frames out of the ground truth so far
+    bool seen = false;   // in the ground truth before
     int previous_state = -2;
     for (int f = 0; f < frames; ++f) {
       const int state = row[static_cast<size_t>(f)];
@@ -152,9 +155,8 @@ IdTimeline ComputeIdTimeline(const EvalSequence& sequence, const IdEventConfig& 
       previous_state = state;
     }
   }
-  std::stable_sort(out.events.begin(), out.events.end(), [](const IdEvent& a, const IdEvent& b) {
-    return a.frame != b.frame ? a.frame < b.frame : a.gt_id < b.gt_id;
-  });
+  std::stable_sort(out.events.begin(), out.events.end(),
+                   [](const IdEvent& a, const IdEvent& b) { return a.frame != b.frame ? a.frame < b.frame : a.gt_id < b.gt_id; });
   return out;
 }
 

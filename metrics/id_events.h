@@ -24,16 +24,17 @@ enum class IdEventKind { kIdSwitch, kLost, kReappearance };
 
 struct IdEvent {
   IdEventKind kind{IdEventKind::kIdSwitch};
-  int frame{0};              // 1-based
-  int gt_id{0};              // as in the gt file
-  int previous_tracker_id{-1};  // switch: the id before; lost: the id lost; re-appearance: the last id before the absence (-1: none)
-  int tracker_id{-1};        // switch: the new id; re-appearance: the first id within the grace frames (-1: none)
-  bool recovered{false};     // re-appearance: tracker_id == previous_tracker_id
-  int absent_frames{0};      // re-appearance: frames out of the ground truth before it
-  int settled_tracker_id{-1};   // re-appearance: the last id matched up to settle_frames after it (-1: none)
+  int frame{0};  // 1-based
+  int gt_id{0};  // as in the gt file
+  int previous_tracker_id{
+      -1};                // switch: the id before; lost: the id lost; re-appearance: the last id before the absence (-1: none)
+  int tracker_id{-1};     // switch: the new id; re-appearance: the first id within the grace frames (-1: none)
+  bool recovered{false};  // re-appearance: tracker_id == previous_tracker_id
+  int absent_frames{0};   // re-appearance: frames out of the ground truth before it
+  int settled_tracker_id{-1};     // re-appearance: the last id matched up to settle_frames after it (-1: none)
   bool settled_recovered{false};  // re-appearance: settled_tracker_id == previous_tracker_id
-  bool near_entry_exit{false};  // switch: within entry_exit_frames after the person entered the ground
-                                // truth or before it left it (a transient at the border of the view)
+  bool near_entry_exit{false};    // switch: within entry_exit_frames after the person entered the ground
+                                  // truth or before it left it (a transient at the border of the view)
 };
 
 // Per gt person and frame: -2 not in the (considered) ground truth, -1 in it but unmatched, else
@@ -41,10 +42,10 @@ struct IdEvent {
 // out of it (not the first frame of the sequence), an exit a frame in it before one out of it (not
 // the last).
 struct IdTimeline {
-  std::vector<int> gt_ids;                // as in the gt file, ascending
+  std::vector<int> gt_ids;                 // as in the gt file, ascending
   std::vector<std::vector<int>> assigned;  // [person][frame - 1]
-  std::vector<IdEvent> events;            // in frame order, then gt id
-  int reappearances{0};          // re-appearances of people who had a tracker id before
+  std::vector<IdEvent> events;             // in frame order, then gt id
+  int reappearances{0};                    // re-appearances of people who had a tracker id before
   int reappearances_recovered{0};
   int reappearances_settled_recovered{0};  // held their earlier id settle_frames after the re-appearance
   int id_switches{0};

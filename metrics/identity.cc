@@ -67,16 +67,14 @@ IdentityResult ComputeIdentity(const EvalSequence& sequence) {
     std::vector<double> score(rows.size() * cols.size());
     for (size_t i = 0; i < rows.size(); ++i) {
       for (size_t j = 0; j < cols.size(); ++j) {
-        score[i * cols.size() + j] =
-            potential[static_cast<size_t>(rows[i]) * num_tracker_ids + static_cast<size_t>(cols[j])];
+        score[i * cols.size() + j] = potential[static_cast<size_t>(rows[i]) * num_tracker_ids + static_cast<size_t>(cols[j])];
       }
     }
     LinearAssignmentSolver solver;
-    const Assignment& assignment =
-        solver.SolveMaximize(score, static_cast<int>(rows.size()), static_cast<int>(cols.size()));
+    const Assignment& assignment = solver.SolveMaximize(score, static_cast<int>(rows.size()), static_cast<int>(cols.size()));
     for (size_t k = 0; k < assignment.row_indices.size(); ++k) {
-      matched += score[static_cast<size_t>(assignment.row_indices[k]) * cols.size() +
-                       static_cast<size_t>(assignment.col_indices[k])];
+      matched +=
+          score[static_cast<size_t>(assignment.row_indices[k]) * cols.size() + static_cast<size_t>(assignment.col_indices[k])];
     }
   }
   r.idtp = static_cast<int>(matched);

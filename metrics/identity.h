@@ -8,9 +8,9 @@ namespace tgrsim::metrics {
 
 // Identity fields as TrackEval's identity.py computes them (threshold IoU 0.5).
 struct IdentityResult {
-  int idtp{0};  // IDTP
-  int idfn{0};  // IDFN
-  int idfp{0};  // IDFP
+  int idtp{0};       // IDTP
+  int idfn{0};       // IDFN
+  int idfp{0};       // IDFP
   double idf1{0.0};  // IDF1
   double idr{0.0};   // IDR
   double idp{0.0};   // IDP

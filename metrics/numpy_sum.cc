@@ -4,8 +4,8 @@
 
 namespace tgrsim::metrics {
 namespace {
-constexpr size_t kUnroll = 8;        // numpy's partial sums
-constexpr size_t kBlockSize = 128;   // numpy's PW_BLOCKSIZE
+constexpr size_t kUnroll = 8;       // numpy's partial sums
+constexpr size_t kBlockSize = 128;  // numpy's PW_BLOCKSIZE
 // The sparse twin of NumpyPairwiseSum over positions [begin, begin + n): same tree, zeros skipped.
 double SparseSum(std::span<const SparseEntry> entries, size_t begin, size_t n) {
   if (entries.empty()) return 0.0;
@@ -19,7 +19,8 @@ double SparseSum(std::span<const SparseEntry> entries, size_t begin, size_t n) {
     const size_t unrolled_end = begin + n - (n % kUnroll);
     double r[kUnroll] = {0, 0, 0, 0, 0, 0, 0, 0};
     size_t k = 0;
-    for (; k < entries.size() && entries[k].index < unrolled_end; ++k) r[(entries[k].index - begin) % kUnroll] += entries[k].value;
+    for (; k < entries.size() && entries[k].index < unrolled_end; ++k)
+      r[(entries[k].index - begin) % kUnroll] += entries[k].value;
     double sum = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
     for (; k < entries.size(); ++k) sum += entries[k].value;
     return sum;
@@ -57,8 +58,6 @@ double NumpyPairwiseSum(const double* values, size_t n, size_t stride) {
   return NumpyPairwiseSum(values, half, stride) + NumpyPairwiseSum(values + half * stride, n - half, stride);
 }
 
-double NumpyPairwiseSumSparse(std::span<const SparseEntry> entries, size_t n) {
-  return SparseSum(entries, 0, n);
-}
+double NumpyPairwiseSumSparse(std::span<const SparseEntry> entries, size_t n) { return SparseSum(entries, 0, n); }
 
 }  // namespace tgrsim::metrics

@@ -61,7 +61,8 @@ std::vector<RoundGallery> SplitRounds(const std::vector<ReidSample>& samples, in
   for (auto& [key, crops] : by_round) {
     RoundGallery r;
     r.crops = std::move(crops);
-    std::stable_sort(r.crops.begin(), r.crops.end(), [](const ReidSample* a, const ReidSample* b) { return a->frame < b->frame; });
+    std::stable_sort(r.crops.begin(), r.crops.end(),
+                     [](const ReidSample* a, const ReidSample* b) { return a->frame < b->frame; });
     r.middle = r.crops[r.crops.size() / 2]->frame;
     for (const ReidSample* s : r.crops) {
       if (s->frame >= r.middle) continue;

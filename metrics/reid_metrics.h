@@ -18,7 +18,7 @@ struct ReidSample {
 
 // Ranking figures over the queries that have at least one true match in their gallery.
 struct ReidScores {
-  int queries{0};   // queries scored (with a true match)
+  int queries{0};  // queries scored (with a true match)
   double rank1{0.0};
   double rank5{0.0};
   double map{0.0};   // mean average precision

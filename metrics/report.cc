@@ -15,39 +15,58 @@ double Mean(const AlphaArray& values) {
 
 std::vector<NamedValue> HotaFields(const HotaResult& r, const std::string& prefix) {
   return {
-      {prefix + "HOTA", Mean(r.hota)},       {prefix + "DetA", Mean(r.det_a)},
-      {prefix + "AssA", Mean(r.ass_a)},      {prefix + "DetRe", Mean(r.det_re)},
-      {prefix + "DetPr", Mean(r.det_pr)},    {prefix + "AssRe", Mean(r.ass_re)},
-      {prefix + "AssPr", Mean(r.ass_pr)},    {prefix + "LocA", Mean(r.loc_a)},
-      {prefix + "OWTA", Mean(r.owta)},       {prefix + "HOTA(0)", r.hota_0},
-      {prefix + "LocA(0)", r.loc_a_0},       {prefix + "HOTALocA(0)", r.hota_loc_a_0},
+      {prefix + "HOTA", Mean(r.hota)},    {prefix + "DetA", Mean(r.det_a)},   {prefix + "AssA", Mean(r.ass_a)},
+      {prefix + "DetRe", Mean(r.det_re)}, {prefix + "DetPr", Mean(r.det_pr)}, {prefix + "AssRe", Mean(r.ass_re)},
+      {prefix + "AssPr", Mean(r.ass_pr)}, {prefix + "LocA", Mean(r.loc_a)},   {prefix + "OWTA", Mean(r.owta)},
+      {prefix + "HOTA(0)", r.hota_0},     {prefix + "LocA(0)", r.loc_a_0},    {prefix + "HOTALocA(0)", r.hota_loc_a_0},
   };
 }
 
 std::vector<NamedValue> ClearFields(const ClearResult& r) {
   return {
-      {"MOTA", r.mota},      {"MOTP", r.motp},      {"MODA", r.moda},          {"CLR_Re", r.clr_re},
-      {"CLR_Pr", r.clr_pr},  {"MTR", r.mtr},        {"PTR", r.ptr},            {"MLR", r.mlr},
-      {"sMOTA", r.smota},    {"CLR_TP", double(r.clr_tp), true}, {"CLR_FN", double(r.clr_fn), true},
-      {"CLR_FP", double(r.clr_fp), true}, {"IDSW", double(r.idsw), true}, {"MT", double(r.mt), true},
-      {"PT", double(r.pt), true}, {"ML", double(r.ml), true}, {"Frag", double(r.frag), true},
+      {"MOTA", r.mota},
+      {"MOTP", r.motp},
+      {"MODA", r.moda},
+      {"CLR_Re", r.clr_re},
+      {"CLR_Pr", r.clr_pr},
+      {"MTR", r.mtr},
+      {"PTR", r.ptr},
+      {"MLR", r.mlr},
+      {"sMOTA", r.smota},
+      {"CLR_TP", double(r.clr_tp), true},
+      {"CLR_FN", double(r.clr_fn), true},
+      {"CLR_FP", double(r.clr_fp), true},
+      {"IDSW", double(r.idsw), true},
+      {"MT", double(r.mt), true},
+      {"PT", double(r.pt), true},
+      {"ML", double(r.ml), true},
+      {"Frag", double(r.frag), true},
   };
 }
 
 // CLEAR's extra fields: in the JSON, not in the table (as TrackEval).
 std::vector<NamedValue> ClearExtraFields(const ClearResult& r) {
-  return {{"CLR_F1", r.clr_f1}, {"FP_per_frame", r.fp_per_frame}, {"MOTAL", r.motal},
-          {"MOTP_sum", r.motp_sum}, {"CLR_Frames", double(r.clr_frames), true}};
+  return {{"CLR_F1", r.clr_f1},
+          {"FP_per_frame", r.fp_per_frame},
+          {"MOTAL", r.motal},
+          {"MOTP_sum", r.motp_sum},
+          {"CLR_Frames", double(r.clr_frames), true}};
 }
 
 std::vector<NamedValue> IdentityFields(const IdentityResult& r) {
-  return {{"IDF1", r.idf1}, {"IDR", r.idr}, {"IDP", r.idp},
-          {"IDTP", double(r.idtp), true}, {"IDFN", double(r.idfn), true}, {"IDFP", double(r.idfp), true}};
+  return {{"IDF1", r.idf1},
+          {"IDR", r.idr},
+          {"IDP", r.idp},
+          {"IDTP", double(r.idtp), true},
+          {"IDFN", double(r.idfn), true},
+          {"IDFP", double(r.idfp), true}};
 }
 
 std::vector<NamedValue> CountFields(const CountResult& r) {
-  return {{"Dets", double(r.dets), true}, {"GT_Dets", double(r.gt_dets), true},
-          {"IDs", double(r.ids), true}, {"GT_IDs", double(r.gt_ids), true}};
+  return {{"Dets", double(r.dets), true},
+          {"GT_Dets", double(r.gt_dets), true},
+          {"IDs", double(r.ids), true},
+          {"GT_IDs", double(r.gt_ids), true}};
 }
 
 nlohmann::json ValueJson(const NamedValue& field) {
@@ -64,9 +83,9 @@ nlohmann::json AlphaJson(const AlphaArray& values, bool is_count) {
 }
 
 void AddPerAlpha(const HotaResult& r, const std::string& prefix, bool with_assoc_counts, nlohmann::json& out) {
-  const std::pair<const char*, const AlphaArray*> fractions[] = {
-      {"HOTA", &r.hota},   {"DetA", &r.det_a}, {"AssA", &r.ass_a}, {"DetRe", &r.det_re}, {"DetPr", &r.det_pr},
-      {"AssRe", &r.ass_re}, {"AssPr", &r.ass_pr}, {"LocA", &r.loc_a}, {"OWTA", &r.owta}};
+  const std::pair<const char*, const AlphaArray*> fractions[] = {{"HOTA", &r.hota},    {"DetA", &r.det_a},   {"AssA", &r.ass_a},
+                                                                 {"DetRe", &r.det_re}, {"DetPr", &r.det_pr}, {"AssRe", &r.ass_re},
+                                                                 {"AssPr", &r.ass_pr}, {"LocA", &r.loc_a},   {"OWTA", &r.owta}};
   for (const auto& [name, values] : fractions) out[prefix + name] = AlphaJson(*values, false);
   out[prefix + "HOTA_TP"] = AlphaJson(r.hota_tp, true);
   out[prefix + "HOTA_FN"] = AlphaJson(r.hota_fn, true);

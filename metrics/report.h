@@ -18,7 +18,7 @@ struct NamedValue {
 
 // One metric family's summary fields, in TrackEval's column order.
 struct FieldGroup {
-  std::string metric;              // "HOTA", "CLEAR", "Identity", "Count", "TGR_HOTA", "TGRP_HOTA"
+  std::string metric;  // "HOTA", "CLEAR", "Identity", "Count", "TGR_HOTA", "TGRP_HOTA"
   std::vector<NamedValue> fields;
 };
 

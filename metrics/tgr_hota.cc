@@ -41,8 +41,8 @@ HotaResult ScoreTgrHota(const EvalSequence& sequence, const HotaMatching& matchi
   for (int t = 0; t < sequence.NumStoredFrames(); ++t) {
     const FrameView frame = sequence.Frame(t);
     if (frame.gt_ids.empty() || frame.tracker_ids.empty()) continue;
-    const Assignment& assignment = solver.SolveMaximize(frame.similarity, static_cast<int>(frame.gt_ids.size()),
-                                                        static_cast<int>(frame.tracker_ids.size()));
+    const Assignment& assignment =
+        solver.SolveMaximize(frame.similarity, static_cast<int>(frame.gt_ids.size()), static_cast<int>(frame.tracker_ids.size()));
     for (size_t k = 0; k < assignment.row_indices.size(); ++k) {
       const auto i = static_cast<size_t>(assignment.row_indices[k]);
       const auto j = static_cast<size_t>(assignment.col_indices[k]);

@@ -9,7 +9,8 @@ namespace tgrsim::metrics {
 // Association: each frame's maximum-IoU assignment (raw IoU, no threshold) binds a gt id and a
 // tracker id to each other the first time either is assigned, for the rest of the sequence, even at
 // IoU 0; an assigned pair counts only if it is the bound pair. AssA' divides by the kept TPs (TGR_TP)
-// and uses HOTA's per-id counts; `hota` is ScoreHota(matching), whose detection part is reused. Combine with CombineHota (weights: HOTA_TP, as the authors do).
+// and uses HOTA's per-id counts; `hota` is ScoreHota(matching), whose detection part is reused. Combine with CombineHota
+// (weights: HOTA_TP, as the authors do).
 HotaResult ScoreTgrHota(const EvalSequence& sequence, const HotaMatching& matching, const HotaResult& hota);
 
 // TGRHOTA as the paper's equation 2 reads: at each alpha, a HOTA TP (g, p) counts only if no TP at an

@@ -63,7 +63,8 @@ std::vector<DatasetEntry> PlanDataset(const Scenario& base, const DatasetConfig&
       world.seed = Derive(config.seed, 3, static_cast<uint64_t>(g) * 8 + static_cast<uint64_t>(round));
       world.same_cloth = round > 0;
       world.shared_outfit = round > 0 ? outfits[static_cast<size_t>(round - 1)] : 0;
-      entry.name = std::string(group_name) + "_" + (round == 0 ? std::string("original") : shared[static_cast<size_t>(world.shared_outfit)].name);
+      entry.name = std::string(group_name) + "_" +
+                   (round == 0 ? std::string("original") : shared[static_cast<size_t>(world.shared_outfit)].name);
       entry.scenario.name = entry.name;
       plan.push_back(std::move(entry));
     }

@@ -13,8 +13,8 @@ namespace tgrsim::scenarios {
 // round. Groups are split into train and test as TGRDB's 10 / 8.
 struct DatasetConfig {
   int groups{18};
-  uint64_t seed{1};       // every group's and round's seed is derived from this
-  int shard_index{1};     // generate the sequences k with k % shard_count == shard_index - 1
+  uint64_t seed{1};    // every group's and round's seed is derived from this
+  int shard_index{1};  // generate the sequences k with k % shard_count == shard_index - 1
   int shard_count{1};
 
   // Throws InputError naming a bad value.
@@ -23,11 +23,11 @@ struct DatasetConfig {
 
 // One sequence of a dataset.
 struct DatasetEntry {
-  int group{0};            // 1-based
-  int round{0};            // 0 = casual, 1..4 = shared outfits
-  std::string split;       // "train" or "test"
-  std::string name;        // "G02_original", "G02_blue_black", ... (TGRDB's <group>_<outfit>)
-  Scenario scenario;       // the base scenario with this group's people and this round's seed
+  int group{0};       // 1-based
+  int round{0};       // 0 = casual, 1..4 = shared outfits
+  std::string split;  // "train" or "test"
+  std::string name;   // "G02_original", "G02_blue_black", ... (TGRDB's <group>_<outfit>)
+  Scenario scenario;  // the base scenario with this group's people and this round's seed
 };
 
 // Returns whether group g (1-based) of n is a test group: 8 of 18 as TGRDB (groups 2, 4, ..., 16),

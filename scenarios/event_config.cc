@@ -14,8 +14,10 @@ void EventConfig::ValidateOrThrow() const {
   if (!(min_absence_s > 0.0 && min_absence_s < 3600.0)) {
     throw InputError("events.min_absence_s must lie in (0, 3600), got " + ShortestText(min_absence_s));
   }
-  if (!(grace_s >= 0.0 && grace_s < 3600.0)) throw InputError("events.grace_s must lie in [0, 3600), got " + ShortestText(grace_s));
-  if (!(settle_s >= 0.0 && settle_s < 3600.0)) throw InputError("events.settle_s must lie in [0, 3600), got " + ShortestText(settle_s));
+  if (!(grace_s >= 0.0 && grace_s < 3600.0))
+    throw InputError("events.grace_s must lie in [0, 3600), got " + ShortestText(grace_s));
+  if (!(settle_s >= 0.0 && settle_s < 3600.0))
+    throw InputError("events.settle_s must lie in [0, 3600), got " + ShortestText(settle_s));
   if (!(entry_exit_s >= 0.0 && entry_exit_s < 3600.0)) {
     throw InputError("events.entry_exit_s must lie in [0, 3600), got " + ShortestText(entry_exit_s));
   }

@@ -1,7 +1,5 @@
 #include "scenarios/generate.h"
 
-#include "scenarios/report_images.h"
-
 #include <chrono>
 
 #include <opencv2/imgcodecs.hpp>
@@ -9,17 +7,16 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/input_error.h"
-#include "common/stopwatch.h"
 #include "common/ordered_worker.h"
 #include "common/staged_folder.h"
+#include "common/stopwatch.h"
 #include "dataset/seqinfo.h"
+#include "scenarios/report_images.h"
 
 namespace tgrsim::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
-
-
 
 constexpr double kMaxTourSeconds = 3600.0;
 
@@ -109,8 +106,8 @@ bool SequenceGenerator::Next(bool measure) {
   const sim::TourState& tour = world_.tour();
   if (scenario_.duration_s > 0.0 && tour.time_s >= scenario_.duration_s - 1e-9) return false;
   if (tour.time_s > kMaxTourSeconds) {
-    throw InputError("scenario '" + scenario_.name + "': the tour did not finish within " +
-                     ShortestText(kMaxTourSeconds) + " s (is the group able to follow the robot?)");
+    throw InputError("scenario '" + scenario_.name + "': the tour did not finish within " + ShortestText(kMaxTourSeconds) +
+                     " s (is the group able to follow the robot?)");
   }
   const Eigen::Isometry3d X_WC = world_.CameraPose();
   Stopwatch stopwatch;
@@ -132,7 +129,6 @@ bool SequenceGenerator::Next(bool measure) {
   ground_truth_s_ += stopwatch.Lap();
   return true;
 }
-
 
 WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const WriteOptions& options) {
   const Stopwatch start;
@@ -183,9 +179,9 @@ WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const W
       dataset::FormatMotText(GroundTruthRows(frames, GtBox::kWholeBody, min_visibility), dataset::MotFileKind::kGroundTruth);
   WriteFileAtomically(dir / "gt" / "gt.txt", gt_body);
   WriteFileAtomically(dir / "gt" / "gt_body.txt", gt_body);
-  WriteFileAtomically(dir / "gt" / "gt_hs.txt",
-                      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility),
-                                             dataset::MotFileKind::kGroundTruth));
+  WriteFileAtomically(
+      dir / "gt" / "gt_hs.txt",
+      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth));
   WriteFileAtomically(dir / "gt" / "ground_truth.csv", FormatTruthCsv(frames));
   WriteFileAtomically(dir / "gt" / "frames.csv", FormatFramesCsv(frames));
   dataset::SeqInfo info;

@@ -54,7 +54,7 @@ class SequenceGenerator {
 
 // What WriteSequence writes besides the ground truth.
 struct WriteOptions {
-  bool images{true};   // img1/ (false: ground truth only, nothing rendered in colour)
+  bool images{true};    // img1/ (false: ground truth only, nothing rendered in colour)
   bool overlay{false};  // overlay.mp4 with boxes and ids (needs images)
   bool video{false};    // video.mp4 of the frames (needs images)
   // Called after every frame with (frames done, tour time, tour length when known or 0).
@@ -75,6 +75,5 @@ struct WriteReport {
 // docs/sequences.md), written into a staging folder and moved into place when complete. An existing
 // folder is replaced only when it is a tgrsim sequence (or empty); anything else is refused.
 WriteReport WriteSequence(const Scenario& scenario, const std::filesystem::path& out, const WriteOptions& options);
-
 
 }  // namespace tgrsim::scenarios

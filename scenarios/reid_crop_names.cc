@@ -23,7 +23,8 @@ ReidCropKey ParseReidCropName(const std::string& file_name) {
                                   &key.frame, &key.box_index, extension, &consumed) == 6;
   if (!parsed || consumed != static_cast<int>(file_name.size()) || std::string(extension) != "jpg" || file_name.size() < 20 ||
       file_name[4] != '_' || key.identity < 0 || key.camera < 1 || key.sequence < 1 || key.frame < 0 || key.box_index < 0) {
-    throw InputError(file_name + ": not a Market-1501 crop name (expected PPPP_cCsS_FFFFFF_KK.jpg, e.g. 0123_c2s1_000451_03.jpg)");
+    throw InputError(file_name +
+                     ": not a Market-1501 crop name (expected PPPP_cCsS_FFFFFF_KK.jpg, e.g. 0123_c2s1_000451_03.jpg)");
   }
   return key;
 }

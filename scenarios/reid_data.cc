@@ -55,8 +55,8 @@ int MatchTruth(const tracker::Tlwh& box, const std::vector<tracker::TruthBox>& t
 }
 
 uint64_t QuerySeed(uint64_t seed, int group, int round, int part, int identity) {
-  std::seed_seq sequence{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(group),
-                         static_cast<uint32_t>(round), static_cast<uint32_t>(part), static_cast<uint32_t>(identity)};
+  std::seed_seq sequence{static_cast<uint32_t>(seed),  static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(group),
+                         static_cast<uint32_t>(round), static_cast<uint32_t>(part),       static_cast<uint32_t>(identity)};
   std::mt19937_64 generator(sequence);
   return generator();
 }
@@ -73,7 +73,8 @@ void ReidDataConfig::ValidateOrThrow() const {
   if (!(min_height_px >= 0.0 && min_height_px < 100000.0)) {
     throw InputError("reid-data: the minimum crop height must lie in [0, 100000), got " + ShortestText(min_height_px));
   }
-  if (!(chunk_s > 0.0 && chunk_s < 100000.0)) throw InputError("reid-data: chunk_s must be positive, got " + ShortestText(chunk_s));
+  if (!(chunk_s > 0.0 && chunk_s < 100000.0))
+    throw InputError("reid-data: chunk_s must be positive, got " + ShortestText(chunk_s));
   for (const int size : {wb_width_px, wb_height_px, hs_width_px, hs_height_px}) {
     if (size < 8 || size > 1024) throw InputError("reid-data: crop sizes must lie in 8..1024 px, got " + std::to_string(size));
   }
@@ -85,9 +86,8 @@ void ReidDataConfig::ValidateOrThrow() const {
   }
 }
 
-ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const DatasetConfig& dataset,
-                             const ReidDataConfig& config, const fs::path& out,
-                             const std::function<void(const std::string&, int)>& progress) {
+ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const DatasetConfig& dataset, const ReidDataConfig& config,
+                             const fs::path& out, const std::function<void(const std::string&, int)>& progress) {
   config.ValidateOrThrow();
   dataset.ValidateOrThrow();
   const Clock::time_point start = Clock::now();
@@ -109,10 +109,11 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
     const Scenario& scenario = entry.scenario;
     SequenceGenerator generator(scenario, /*colour=*/true);
     if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
-      throw InputError(entry.name + ": detector.source " + scenario.tracking.detector.name + " reads files; crops need a source that detects (sim, hog)");
+      throw InputError(entry.name + ": detector.source " + scenario.tracking.detector.name +
+                       " reads files; crops need a source that detects (sim, hog)");
     }
-    const std::unique_ptr<tracker::DetectionSource> detector =
-        scenario.tracking.detector.config->Make({scenario.camera.width_px, scenario.camera.height_px, scenario.world.frame_rate_hz});
+    const std::unique_ptr<tracker::DetectionSource> detector = scenario.tracking.detector.config->Make(
+        {scenario.camera.width_px, scenario.camera.height_px, scenario.world.frame_rate_hz});
     std::vector<CropRecord> crops;
     cv::Mat bgr;
     cv::Mat resized;
@@ -130,8 +131,8 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
       for (int part = 0; part < 2; ++part) {
         const bool hs = part == 1;
         const std::vector<tracker::Tlwh>& boxes = hs ? detections.hs : detections.wb;
-        const cv::Size size = hs ? cv::Size(config.hs_width_px, config.hs_height_px)
-                                 : cv::Size(config.wb_width_px, config.wb_height_px);
+        const cv::Size size =
+            hs ? cv::Size(config.hs_width_px, config.hs_height_px) : cv::Size(config.wb_width_px, config.wb_height_px);
         const double min_height = hs ? 0.25 * config.min_height_px : config.min_height_px;
         for (size_t b = 0; b < boxes.size(); ++b) {
           const int j = MatchTruth(boxes[b], truth, hs);
@@ -179,8 +180,8 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
     for (size_t c = 0; c < crops.size(); ++c) {
       const CropRecord& crop = crops[c];
       const char* folder = entry.split == "train" ? "bounding_box_train" : is_query[c] ? "query" : "bounding_box_test";
-      const fs::path relative = fs::path(kParts[crop.part]) / folder /
-                                ReidCropName(crop.identity, entry.round, crop.chunk, crop.frame, crop.box_index);
+      const fs::path relative =
+          fs::path(kParts[crop.part]) / folder / ReidCropName(crop.identity, entry.round, crop.chunk, crop.frame, crop.box_index);
       WriteFileAtomically(out / relative, std::string_view(reinterpret_cast<const char*>(crop.jpeg.data()), crop.jpeg.size()));
       manifest += relative.string() + "\n";
       (entry.split == "train" ? report.train_crops : is_query[c] ? report.query_crops : report.gallery_crops) += 1;

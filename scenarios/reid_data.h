@@ -12,15 +12,15 @@ namespace tgrsim::scenarios {
 
 // How `tgrsim reid-data` samples re-identification crops from a dataset plan.
 struct ReidDataConfig {
-  int every_frames{10};          // render and crop every K-th frame (the others are only simulated)
-  double min_visibility{0.3};    // crops of people at least this visible (wb: visibility, hs: hs_visibility)
-  double min_height_px{24.0};    // ... whose detected wb box is at least this high (hs: a quarter of it)
-  double chunk_s{20.0};          // sequence id S of the file names: the tour time in chunks of this length
-  int wb_width_px{64};           // crops are stored resized to these sizes (the embedder's input)
+  int every_frames{10};        // render and crop every K-th frame (the others are only simulated)
+  double min_visibility{0.3};  // crops of people at least this visible (wb: visibility, hs: hs_visibility)
+  double min_height_px{24.0};  // ... whose detected wb box is at least this high (hs: a quarter of it)
+  double chunk_s{20.0};        // sequence id S of the file names: the tour time in chunks of this length
+  int wb_width_px{64};         // crops are stored resized to these sizes (the embedder's input)
   int wb_height_px{128};
   int hs_width_px{64};
   int hs_height_px{64};
-  int queries_per_camera{2};     // test groups: query crops per identity, round and part (one chunk)
+  int queries_per_camera{2};  // test groups: query crops per identity, round and part (one chunk)
   int jpeg_quality{95};
 
   // Throws InputError naming a bad value.
@@ -38,7 +38,6 @@ struct ReidDataReport {
   double total_s{0.0};
 };
 
-
 // Writes re-identification crops for every sequence of the plan in the configured shard, in the
 // Market-1501 layout, one tree per part: OUT/wb/{bounding_box_train,query,bounding_box_test}/ and
 // OUT/hs/... Crops come from the simulated detector's boxes (the scenario's detector config), each
@@ -48,8 +47,7 @@ struct ReidDataReport {
 // atomically; OUT/manifests/<sequence>.txt, listing the sequence's files, is written last, so a
 // sequence without a manifest is incomplete. Progress is called after every frame with
 // (sequence name, frames done). Throws InputError for a scenario without a camera image.
-ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const DatasetConfig& dataset,
-                             const ReidDataConfig& config, const std::filesystem::path& out,
-                             const std::function<void(const std::string&, int)>& progress = {});
+ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const DatasetConfig& dataset, const ReidDataConfig& config,
+                             const std::filesystem::path& out, const std::function<void(const std::string&, int)>& progress = {});
 
 }  // namespace tgrsim::scenarios

@@ -113,8 +113,7 @@ metrics::IdEvent Reappearance(bool recovered, bool settled_recovered) {
 
 }  // namespace
 
-void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks,
-                    double min_visibility) {
+void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility) {
   const double scale = bgr.cols / 1024.0;
   const int thin = std::max(1, static_cast<int>(std::lround(1.0 * scale)));
   const int thick = std::max(2, static_cast<int>(std::lround(3.0 * scale)));
@@ -125,20 +124,23 @@ void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<da
     cv::rectangle(bgr, PixelRect(person.wb_amodal), colour, thin);
     char label[48];
     std::snprintf(label, sizeof(label), "P%d %.0f%%", person.id, 100.0 * person.visibility);
-    OutlinedText(bgr, label,
-                 cv::Point(static_cast<int>(person.wb_amodal.left_px) + 2, std::max(14, static_cast<int>(person.wb_amodal.top_px) - 5)),
-                 0.5 * scale, colour, thin);
+    OutlinedText(
+        bgr, label,
+        cv::Point(static_cast<int>(person.wb_amodal.left_px) + 2, std::max(14, static_cast<int>(person.wb_amodal.top_px) - 5)),
+        0.5 * scale, colour, thin);
   }
   for (const dataset::MotRow& t : tracks) {
     const cv::Scalar colour = IdColour(t.id);
     const cv::Rect r(cv::Point(static_cast<int>(std::lround(t.x - 1.0)), static_cast<int>(std::lround(t.y - 1.0))),
                      cv::Size(static_cast<int>(std::lround(t.width)), static_cast<int>(std::lround(t.height))));
     cv::rectangle(bgr, r, colour, thick);
-    OutlinedText(bgr, "T" + std::to_string(t.id), cv::Point(r.x + thick + 1, r.y + r.height - thick - 2), 0.6 * scale, colour, thin + 1);
+    OutlinedText(bgr, "T" + std::to_string(t.id), cv::Point(r.x + thick + 1, r.y + r.height - thick - 2), 0.6 * scale, colour,
+                 thin + 1);
   }
   char text[96];
   std::snprintf(text, sizeof(text), "frame %d  t %.1f s  %s", frame.frame, frame.time_s, frame.phase.c_str());
-  OutlinedText(bgr, text, cv::Point(static_cast<int>(10 * scale), static_cast<int>(30 * scale)), 0.7 * scale, cv::Scalar(255, 255, 255), thin + 1);
+  OutlinedText(bgr, text, cv::Point(static_cast<int>(10 * scale), static_cast<int>(30 * scale)), 0.7 * scale,
+               cv::Scalar(255, 255, 255), thin + 1);
   OutlinedText(bgr, "white: ground truth P<id>   colour: tracker T<id>",
                cv::Point(static_cast<int>(10 * scale), bgr.rows - static_cast<int>(14 * scale)), 0.55 * scale,
                cv::Scalar(255, 255, 255), thin);
@@ -146,8 +148,8 @@ void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<da
 
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
                        const std::string& title) {
-  const int frames = timeline.assigned.empty() ? static_cast<int>(phases.size())
-                                               : static_cast<int>(timeline.assigned.front().size());
+  const int frames =
+      timeline.assigned.empty() ? static_cast<int>(phases.size()) : static_cast<int>(timeline.assigned.front().size());
   const int people = static_cast<int>(timeline.gt_ids.size());
   const int left = 80;
   const int right = 20;
@@ -168,21 +170,25 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   // phases: one band per run of equal labels
   for (int f = 0; f < frames && f < static_cast<int>(phases.size());) {
     int end = f;
-    while (end < static_cast<int>(phases.size()) && end < frames && phases[static_cast<size_t>(end)] == phases[static_cast<size_t>(f)]) ++end;
+    while (end < static_cast<int>(phases.size()) && end < frames &&
+           phases[static_cast<size_t>(end)] == phases[static_cast<size_t>(f)])
+      ++end;
     const cv::Rect band(cv::Point(x_of(f), title_h), cv::Point(std::max(x_of(f) + 1, x_of(end)), title_h + phase_h));
     cv::rectangle(image, band, PhaseColour(phases[static_cast<size_t>(f)]), cv::FILLED);
     cv::line(image, band.tl(), cv::Point(band.x, top + people * row_h), cv::Scalar(200, 200, 200), 1);
     const std::string label = PhaseShort(phases[static_cast<size_t>(f)]);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
-    if (size.width + 4 < band.width) Text(image, label, cv::Point(band.x + (band.width - size.width) / 2, title_h + 16), 0.4, cv::Scalar(40, 40, 40));
+    if (size.width + 4 < band.width)
+      Text(image, label, cv::Point(band.x + (band.width - size.width) / 2, title_h + 16), 0.4, cv::Scalar(40, 40, 40));
     f = end;
   }
   Text(image, "phase", cv::Point(8, title_h + 16), 0.45, cv::Scalar(0, 0, 0));
   // one row per person: the state at each column's first frame
   for (int p = 0; p < people; ++p) {
     const int y0 = top + p * row_h;
-    Text(image, "person " + std::to_string(timeline.gt_ids[static_cast<size_t>(p)]), cv::Point(8, y0 + 17), 0.45, cv::Scalar(0, 0, 0));
+    Text(image, "person " + std::to_string(timeline.gt_ids[static_cast<size_t>(p)]), cv::Point(8, y0 + 17), 0.45,
+         cv::Scalar(0, 0, 0));
     const std::vector<int>& row = timeline.assigned[static_cast<size_t>(p)];
     for (int x = 0; x < plot_w; ++x) {
       const auto f0 = static_cast<int>(static_cast<long long>(x) * frames / plot_w);
@@ -197,7 +203,9 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
         }
         state = std::max(state, s);
       }
-      const cv::Scalar colour = state >= 0 ? IdColour(state) : state == -1 ? cv::Scalar(170, 170, 170) : cv::Scalar(250, 250, 250);
+      const cv::Scalar colour = state >= 0    ? IdColour(state)
+                                : state == -1 ? cv::Scalar(170, 170, 170)
+                                              : cv::Scalar(250, 250, 250);
       cv::line(image, cv::Point(left + x, y0 + 3), cv::Point(left + x, y0 + row_h - 4), colour, 1);
     }
     cv::rectangle(image, cv::Rect(left, y0 + 2, plot_w, row_h - 5), cv::Scalar(210, 210, 210), 1);
@@ -209,7 +217,8 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
     const int y0 = top + static_cast<int>(it - timeline.gt_ids.begin()) * row_h;
     const int x = x_of(e.frame - 1);
     if (e.kind == metrics::IdEventKind::kIdSwitch) {
-      cv::line(image, cv::Point(x, y0 + 1), cv::Point(x, y0 + row_h - 2), e.near_entry_exit ? kBorderSwitchColour : cv::Scalar(0, 0, 0), 2);
+      cv::line(image, cv::Point(x, y0 + 1), cv::Point(x, y0 + row_h - 2),
+               e.near_entry_exit ? kBorderSwitchColour : cv::Scalar(0, 0, 0), 2);
     } else if (e.kind == metrics::IdEventKind::kReappearance) {
       const cv::Scalar colour = ReappearanceColour(e);
       const std::vector<cv::Point> triangle = {{x - 6, y0 + 1}, {x + 6, y0 + 1}, {x, y0 + 11}};
@@ -249,11 +258,10 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   }
   lx = left;
   const int ly2 = ly + 20;
-  const std::pair<metrics::IdEvent, std::string> kinds[] = {
-      {Reappearance(true, true), "back with its old id"},
-      {Reappearance(false, true), "old id only after a transient"},
-      {Reappearance(true, false), "old id lost again"},
-      {Reappearance(false, false), "another id"}};
+  const std::pair<metrics::IdEvent, std::string> kinds[] = {{Reappearance(true, true), "back with its old id"},
+                                                            {Reappearance(false, true), "old id only after a transient"},
+                                                            {Reappearance(true, false), "old id lost again"},
+                                                            {Reappearance(false, false), "another id"}};
   for (const auto& [event, label] : kinds) {
     const std::vector<cv::Point> triangle = {{lx, ly2 - 10}, {lx + 12, ly2 - 10}, {lx + 6, ly2}};
     cv::fillConvexPoly(image, triangle, ReappearanceColour(event), cv::LINE_AA);
@@ -312,7 +320,8 @@ cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double t
       for (int b = 0; b < kBins; ++b) {
         const double share = (*h)[static_cast<size_t>(b)];
         if (share <= 0.0) continue;
-        cv::rectangle(layer, cv::Point(x_of(b * bin_w), y_of(share)), cv::Point(x_of((b + 1) * bin_w) - 1, y0), colour, cv::FILLED);
+        cv::rectangle(layer, cv::Point(x_of(b * bin_w), y_of(share)), cv::Point(x_of((b + 1) * bin_w) - 1, y0), colour,
+                      cv::FILLED);
       }
       cv::addWeighted(layer, 0.45, image, 0.55, 0.0, image);
     }

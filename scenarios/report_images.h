@@ -21,15 +21,14 @@ void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibili
 // Draws one frame of a run's overlay video onto a BGR image: the ground truth thin in white (id
 // and visibility above the box, grey below the consider threshold), the tracker's boxes thick in
 // their id's colour with "T<id>" inside the bottom edge, and the frame, time and phase.
-void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks,
-                    double min_visibility);
+void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility);
 
 // Draws the id timeline of a run (BGR): one row per ground-truth person over the frames, coloured by
 // the tracker id assigned (white: not in the ground truth, grey: in it without a track), tour
 // phases marked above, id switches as black ticks, re-appearances as triangles (green: the old id
 // came back, red: it did not), a time axis and a legend. phases[k] is frame k + 1's phase label.
-cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases,
-                       double frame_rate_hz, const std::string& title);
+cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
+                       const std::string& title);
 
 // One panel of a distance histogram: the distances of same-person and different-person pairs.
 struct DistancePanel {

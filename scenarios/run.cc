@@ -1,7 +1,5 @@
 #include "scenarios/run.h"
 
-#include <sys/wait.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +9,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <sys/wait.h>
 
 #include "common/input_error.h"
-#include "common/stopwatch.h"
 #include "common/ordered_worker.h"
 #include "common/staged_folder.h"
+#include "common/stopwatch.h"
 #include "dataset/seqinfo.h"
 #include "metrics/evaluator.h"
 #include "metrics/report.h"
@@ -30,7 +29,6 @@ namespace tgrsim::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
-
 
 constexpr const char* kBenchmark = "TGRSIM";
 constexpr const char* kSplit = "test";
@@ -175,7 +173,8 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
         char name[32];
         std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
         worker.Push([path = paths.input_dir / "img1" / name, bgr]() {
-          if (!cv::imwrite(path.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 95})) throw InputError(path.string() + ": cannot be written");
+          if (!cv::imwrite(path.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 95}))
+            throw InputError(path.string() + ": cannot be written");
         });
         run.timings.external_s += write.Seconds();
       }
@@ -201,16 +200,19 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
   return run;
 }
 
-GroundTruthLayout WriteGroundTruthLayout(const Scenario& scenario, const std::vector<FrameRecord>& frames, const RunPaths& paths) {
+GroundTruthLayout WriteGroundTruthLayout(const Scenario& scenario, const std::vector<FrameRecord>& frames,
+                                         const RunPaths& paths) {
   const double min_visibility = scenario.output.min_visibility;
   std::error_code error;
   fs::create_directories(paths.sequence_dir / "gt", error);
   if (error) throw InputError(paths.dir.string() + ": cannot create folders (" + error.message() + ")");
   GroundTruthLayout layout;
   layout.gt = GroundTruthRows(frames, GtBox::kWholeBody, min_visibility);
-  WriteFileAtomically(paths.sequence_dir / "gt" / "gt.txt", dataset::FormatMotText(layout.gt, dataset::MotFileKind::kGroundTruth));
-  WriteFileAtomically(paths.sequence_dir / "gt" / "gt_hs.txt",
-                      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth));
+  WriteFileAtomically(paths.sequence_dir / "gt" / "gt.txt",
+                      dataset::FormatMotText(layout.gt, dataset::MotFileKind::kGroundTruth));
+  WriteFileAtomically(
+      paths.sequence_dir / "gt" / "gt_hs.txt",
+      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth));
   dataset::SeqInfo& info = layout.info;
   info.name = scenario.name;
   info.seq_length = static_cast<int>(frames.size());
@@ -220,7 +222,8 @@ GroundTruthLayout WriteGroundTruthLayout(const Scenario& scenario, const std::ve
   info.image_ext = ".jpg";
   WriteFileAtomically(paths.sequence_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
   fs::create_directories(paths.dir / "gt" / "seqmaps", error);
-  WriteFileAtomically(paths.dir / "gt" / "seqmaps" / (std::string(kBenchmark) + "-" + kSplit + ".txt"), "name\n" + scenario.name + "\n");
+  WriteFileAtomically(paths.dir / "gt" / "seqmaps" / (std::string(kBenchmark) + "-" + kSplit + ".txt"),
+                      "name\n" + scenario.name + "\n");
   return layout;
 }
 
@@ -230,8 +233,10 @@ std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const 
   fs::path output = options.tracker_output;
   if (!options.tracker_command.empty()) {
     WriteFileAtomically(paths.input_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
-    WriteFileAtomically(paths.input_dir / "det" / "det_wb.txt", dataset::FormatMotText(run.det_wb, dataset::MotFileKind::kDetection));
-    WriteFileAtomically(paths.input_dir / "det" / "det_hs.txt", dataset::FormatMotText(run.det_hs, dataset::MotFileKind::kDetection));
+    WriteFileAtomically(paths.input_dir / "det" / "det_wb.txt",
+                        dataset::FormatMotText(run.det_wb, dataset::MotFileKind::kDetection));
+    WriteFileAtomically(paths.input_dir / "det" / "det_hs.txt",
+                        dataset::FormatMotText(run.det_hs, dataset::MotFileKind::kDetection));
     output = paths.dir / "tracker_input" / (scenario.name + ".txt");
     RunTrackerCommand(options.tracker_command, paths.input_dir, output);
   }
@@ -292,15 +297,16 @@ std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result)
   for (const auto& [name, value] : result.figures) figures[name] = NumberOrNull(value);
   json["metrics"] = figures;
   const RunTimings& t = result.timings;
-  json["timings_s"] = {{"total", t.total_s},     {"simulate", t.simulate_s}, {"render", t.render_s},
-                       {"ground_truth", t.ground_truth_s}, {"detect", t.detect_s},   {"embed", t.embed_s},
-                       {"track", t.track_s},     {"external_tracker", t.external_s}, {"score", t.score_s},
-                       {"report", t.report_s}};
+  json["timings_s"] = {
+      {"total", t.total_s},   {"simulate", t.simulate_s}, {"render", t.render_s}, {"ground_truth", t.ground_truth_s},
+      {"detect", t.detect_s}, {"embed", t.embed_s},       {"track", t.track_s},   {"external_tracker", t.external_s},
+      {"score", t.score_s},   {"report", t.report_s}};
   json["fps"] = t.frames / std::max(t.total_s, 1e-9);
   return json.dump(2) + "\n";
 }
 
-void WriteReportImages(const Scenario& scenario, const RunResult& result, const std::vector<FrameRecord>& frames, const RunPaths& paths) {
+void WriteReportImages(const Scenario& scenario, const RunResult& result, const std::vector<FrameRecord>& frames,
+                       const RunPaths& paths) {
   std::vector<std::string> phases;
   for (const FrameRecord& f : frames) phases.push_back(f.phase);
   const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
@@ -326,7 +332,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   // 2. the ground truth in TrackEval's layout, and the tracker's output beside it
   const GroundTruthLayout layout = WriteGroundTruthLayout(scenario, run.frames, paths);
   const std::vector<dataset::MotRow> tracks =
-      options.External() ? RunExternalTracker(scenario, options, run, layout.info, paths, &result.timings) : std::move(run.tracks);
+      options.External() ? RunExternalTracker(scenario, options, run, layout.info, paths, &result.timings)
+                         : std::move(run.tracks);
   const fs::path tracker_data = paths.dir / "trackers" / (std::string(kBenchmark) + "-" + kSplit) / result.tracker_name / "data";
   std::error_code error;
   fs::create_directories(tracker_data, error);
@@ -364,9 +371,10 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
   std::snprintf(line, sizeof(line), "  %-9s %-9s %-9s %-9s %-9s %-6s %-6s %-13s %-13s %-9s %-6s\n", "HOTA", "TGR_HOTA", "MOTA",
                 "IDF1", "AssA", "IDSW", "Frag", "re-id back", "held at 1 s", "IDSW e/x", "lost");
   out += line;
-  std::snprintf(line, sizeof(line), "  %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-6.0f %-6.0f %3.0f of %-6.0f %3.0f of %-6.0f %-9.0f %-6.0f\n",
-                figure("HOTA"), figure("TGR_HOTA"), figure("MOTA"), figure("IDF1"), figure("AssA"), figure("IDSW"), figure("Frag"),
-                static_cast<double>(result.timeline.reappearances_recovered), figure("REAPPEARANCES"),
+  std::snprintf(line, sizeof(line),
+                "  %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-6.0f %-6.0f %3.0f of %-6.0f %3.0f of %-6.0f %-9.0f %-6.0f\n",
+                figure("HOTA"), figure("TGR_HOTA"), figure("MOTA"), figure("IDF1"), figure("AssA"), figure("IDSW"),
+                figure("Frag"), static_cast<double>(result.timeline.reappearances_recovered), figure("REAPPEARANCES"),
                 static_cast<double>(result.timeline.reappearances_settled_recovered), figure("REAPPEARANCES"),
                 figure("ENTRY_EXIT_IDSW"), figure("LOST_TRACKS"));
   out += line;
@@ -376,7 +384,9 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
     out += line;
   }
   std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(),
-                result.verdicts.empty() ? "no criteria (passes)" : result.passed ? "PASSED" : "FAILED");
+                result.verdicts.empty() ? "no criteria (passes)"
+                : result.passed         ? "PASSED"
+                                        : "FAILED");
   out += line;
   return out;
 }

@@ -37,16 +37,16 @@ struct RunTimings {
   double track_s{0.0};
   double external_s{0.0};  // the external tracker command, or writing its input
   double score_s{0.0};
-  double report_s{0.0};    // overlay drawing and encoding waits, timeline, files
+  double report_s{0.0};  // overlay drawing and encoding waits, timeline, files
   double total_s{0.0};
 };
 
 // What a run found.
 struct RunResult {
-  std::string tracker_name;                // "tgrmpt", "bytetrack", "external", ...
-  std::map<std::string, double> figures;   // every evaluator field and harness figure by name
-  std::vector<Verdict> verdicts;           // the scenario's criteria, in order
-  bool passed{false};                      // every criterion holds
+  std::string tracker_name;               // "tgrmpt", "bytetrack", "external", ...
+  std::map<std::string, double> figures;  // every evaluator field and harness figure by name
+  std::vector<Verdict> verdicts;          // the scenario's criteria, in order
+  bool passed{false};                     // every criterion holds
   metrics::IdTimeline timeline;
   RunTimings timings;
 };

@@ -35,7 +35,7 @@ struct GeneratedRun {
   std::vector<dataset::MotRow> tracks;  // the built-in tracker's rows (empty with an external tracker)
   std::vector<dataset::MotRow> det_wb;  // an external tracker's input detections
   std::vector<dataset::MotRow> det_hs;
-  RunTimings timings;                   // frames, simulate, render, ground truth, detect, embed, track, report so far
+  RunTimings timings;  // frames, simulate, render, ground truth, detect, embed, track, report so far
 };
 
 // Generates the sequence in memory and tracks it frame by frame with the scenario's tracker (with

@@ -32,7 +32,6 @@ const std::vector<std::string>& OutfitNames() {
   return names;
 }
 
-
 // The scenario's fields, once, for both reading and writing: `v` is a Reader or a Writer.
 template <class V>
 void VisitScenario(V& v, Scenario& s) {

@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-
 #include <vector>
 
 #include "camera_model/camera_intrinsics.h"
@@ -38,7 +37,6 @@ struct OutputConfig {
   void ValidateOrThrow() const;
 };
 
-
 // One scenario: the world of one tour round, the camera and renderer, what is written, and (for
 // `tgrsim run`) the tracker under test, its detections and the criteria it must pass.
 struct Scenario {
@@ -52,8 +50,8 @@ struct Scenario {
   tracker::TrackingOptions tracking;  // sections detector, embedder, tracker
   std::vector<Criterion> pass;        // all must hold for the run to pass
   EventConfig events;
-  bool long_run{false};               // key `long`: a full-length run, ctest label `full` as well
-  int timeout_s{900};                 // ctest's timeout for the scenario's test
+  bool long_run{false};  // key `long`: a full-length run, ctest label `full` as well
+  int timeout_s{900};    // ctest's timeout for the scenario's test
 
   // Throws InputError naming the first bad value (dotted key names, as in the YAML file).
   void ValidateOrThrow() const;

@@ -13,11 +13,11 @@ namespace tgrsim::scenarios {
 
 // Everything known about one generated frame.
 struct FrameRecord {
-  int frame{0};          // 1-based, as img1/000001.jpg
-  double time_s{0.0};    // tour time
-  std::string phase;     // "greeting", "transit_E1", "dwell_E1", ... (sim::PhaseLabel)
+  int frame{0};                                           // 1-based, as img1/000001.jpg
+  double time_s{0.0};                                     // tour time
+  std::string phase;                                      // "greeting", "transit_E1", "dwell_E1", ... (sim::PhaseLabel)
   Eigen::Isometry3d X_WC{Eigen::Isometry3d::Identity()};  // optical camera pose in the world
-  Eigen::Vector2d base_p_W{0.0, 0.0};                      // robot base on the floor
+  Eigen::Vector2d base_p_W{0.0, 0.0};                     // robot base on the floor
   double base_heading_rad{0.0};
   double pan_rad{0.0};
   double tilt_rad{0.0};

@@ -19,7 +19,8 @@ tracker::TrackingOptions ParseTrackingConfigYaml(std::string_view text, std::str
 
 tracker::TrackingOptions ReadTrackingConfigFile(const std::filesystem::path& path) {
   tracker::TrackingOptions options = ParseTrackingConfigYaml(ReadTextFile(path), path.string());
-  if (!options.onnx.model.empty() && options.onnx.model.is_relative()) options.onnx.model = path.parent_path() / options.onnx.model;
+  if (!options.onnx.model.empty() && options.onnx.model.is_relative())
+    options.onnx.model = path.parent_path() / options.onnx.model;
   for (tracker::OnnxEmbedderConfig* c : {&options.learned_wb, &options.learned_hs}) {
     if (!c->model.empty() && c->model.is_relative()) c->model = path.parent_path() / c->model;
   }

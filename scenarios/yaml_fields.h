@@ -94,7 +94,7 @@ class YamlReader {
   }
   // An enum key, spelled as its name table (NamesOf) has it.
   template <class E>
-    requires std::is_enum_v<E>
+  requires std::is_enum_v<E>
   void Choice(const char* key, E& value) {
     const auto& table = NamesOf(value);
     std::string name = table.Name(value);
@@ -324,10 +324,8 @@ class YamlWriter {
     out_ << YAML::Key << key << YAML::Value << name;
   }
   template <class E>
-    requires std::is_enum_v<E>
-  void Choice(const char* key, E value) {
-    out_ << YAML::Key << key << YAML::Value << NamesOf(value).Name(value);
-  }
+  requires std::is_enum_v<E>
+  void Choice(const char* key, E value) { out_ << YAML::Key << key << YAML::Value << NamesOf(value).Name(value); }
   void Section(const char* key, const std::function<void()>& body) {
     out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
     body();
@@ -357,7 +355,6 @@ class YamlWriter {
 
   YAML::Emitter out_;
 };
-
 
 // A FieldVisitor over a YamlReader or a YamlWriter: the keys a module's config visits through the
 // interface (tracker and detection-source configs) read and written like the rest of the file.

@@ -19,14 +19,14 @@ namespace {
 using camera_model::FaceViewport;
 
 constexpr int kMinFaceSizePx = 16;
-constexpr int kMaxFaceSizePx = 2048;     // the 3W x 2W atlas stays within llvmpipe's 8192 buffer limit
-constexpr int kMinSceneGeoms = 1000;     // mjvScene capacity at least, and room for decor beyond the model's geoms
-constexpr float kOutsideMap = -10.0f;    // remap coordinate that samples only the black border
-constexpr double kFarDepth = 1.0;        // depth-buffer value where nothing was drawn
+constexpr int kMaxFaceSizePx = 2048;   // the 3W x 2W atlas stays within llvmpipe's 8192 buffer limit
+constexpr int kMinSceneGeoms = 1000;   // mjvScene capacity at least, and room for decor beyond the model's geoms
+constexpr float kOutsideMap = -10.0f;  // remap coordinate that samples only the black border
+constexpr double kFarDepth = 1.0;      // depth-buffer value where nothing was drawn
 
 // Sets both eyes of the scene camera to a view from p_WC along the face frame R_WF.
-void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WF, double near_m,
-                 double far_m, double center, double bottom, double top) {
+void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WF, double near_m, double far_m,
+                 double center, double bottom, double top) {
   // the GL camera looks along -Gz with +Gy up: forward = +Fz, up = -Fy
   const Eigen::Matrix3d R_WG = R_WF * OpticalToGlRotation().transpose();
   for (mjvGLCamera& eye : scene.camera) {
@@ -82,8 +82,8 @@ struct FisheyeRenderer::Impl {
     m.vis.map.znear = static_cast<float>(config.znear_m / m.stat.extent);
     far_m = static_cast<double>(m.vis.map.zfar) * m.stat.extent;
     if (!(far_m > near_m) || !std::isfinite(far_m)) {
-      throw InputError("model: far clip <map zfar> x extent = " + ShortestText(far_m) +
-                       " m must exceed the near clip " + ShortestText(near_m) + " m");
+      throw InputError("model: far clip <map zfar> x extent = " + ShortestText(far_m) + " m must exceed the near clip " +
+                       ShortestText(near_m) + " m");
     }
 
     mjv_defaultOption(&option);
@@ -137,8 +137,8 @@ struct FisheyeRenderer::Impl {
     for (const FaceViewport& vp : lut.layout.viewports) {
       const Eigen::Matrix3d R_WF = R_WC * camera_model::FaceRotation(vp.face);
       // face coordinates (a, b) at the near plane; GL's +y is -b
-      SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m,
-                  -vp.b_max * near_m, -vp.b_min * near_m);
+      SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m, -vp.b_max * near_m,
+                  -vp.b_min * near_m);
       const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
       GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
     }
@@ -146,8 +146,7 @@ struct FisheyeRenderer::Impl {
 
   // One scene update; a full geom buffer would silently drop geoms, so it is an error.
   void UpdateScene(mjData& data) {
-    GuardMujoco("mjv_updateScene",
-                [&] { mjv_updateScene(model, &data, &option, nullptr, &free_camera, mjCAT_ALL, &scene); });
+    GuardMujoco("mjv_updateScene", [&] { mjv_updateScene(model, &data, &option, nullptr, &free_camera, mjCAT_ALL, &scene); });
     if (scene.ngeom >= scene.maxgeom) {
       throw MujocoError("renderer: the scene needs more than " + std::to_string(scene.maxgeom) + " visual geoms");
     }
@@ -167,7 +166,7 @@ struct FisheyeRenderer::Impl {
   int atlas_height{0};
   double near_m{0.0};  // near clip plane (m)
   double far_m{0.0};   // far clip plane (m)
-  OsMesaContext gl;  // must be current before mjr_makeContext
+  OsMesaContext gl;    // must be current before mjr_makeContext
   mjvOption option{};
   mjvCamera free_camera{};
   mjvScene scene{};
@@ -180,8 +179,7 @@ struct FisheyeRenderer::Impl {
   std::vector<unsigned char> atlas_ids;
 };
 
-FisheyeRenderer::FisheyeRenderer(mjModel& model, const camera_model::CameraIntrinsics& intrinsics,
-                                 const RendererConfig& config)
+FisheyeRenderer::FisheyeRenderer(mjModel& model, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& config)
     : impl_(std::make_unique<Impl>(model, intrinsics, config)) {}
 
 FisheyeRenderer::~FisheyeRenderer() = default;
@@ -207,16 +205,14 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
     s.RenderFaces(X_WC);
     const bool depth = outputs.range && !range_from_segmentation;
     GuardMujoco("mjr_readPixels", [&] {
-      mjr_readPixels(outputs.color ? s.atlas_rgb.data() : nullptr, depth ? s.atlas_depth.data() : nullptr, atlas,
-                     &s.context);
+      mjr_readPixels(outputs.color ? s.atlas_rgb.data() : nullptr, depth ? s.atlas_depth.data() : nullptr, atlas, &s.context);
     });
   }
   if (outputs.instance) {
     s.SetSegmentation(true);
     s.RenderFaces(X_WC);
-    GuardMujoco("mjr_readPixels", [&] {
-      mjr_readPixels(s.atlas_ids.data(), outputs.range ? s.atlas_depth.data() : nullptr, atlas, &s.context);
-    });
+    GuardMujoco("mjr_readPixels",
+                [&] { mjr_readPixels(s.atlas_ids.data(), outputs.range ? s.atlas_depth.data() : nullptr, atlas, &s.context); });
     s.SetSegmentation(false);
   }
 
@@ -285,8 +281,7 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
 cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px,
                                        int height_px) {
   Impl& s = *impl_;
-  if (width_px < 1 || height_px < 1 || width_px > s.model->vis.global.offwidth ||
-      height_px > s.model->vis.global.offheight) {
+  if (width_px < 1 || height_px < 1 || width_px > s.model->vis.global.offwidth || height_px > s.model->vis.global.offheight) {
     throw InputError("renderer: pinhole size " + std::to_string(width_px) + " x " + std::to_string(height_px) +
                      " does not fit the off-screen buffer");
   }

@@ -13,10 +13,10 @@ namespace tgrsim::sim {
 
 // Renderer settings; defaults are the measured speed/quality trade-off on 2 cores (llvmpipe).
 struct RendererConfig {
-  int face_size_px{512};            // cube face W: 1024 x 1024 fisheye output from W = 512 faces
-  bool shadows{false};              // shadow-casting lights cost about 2x render time
-  float headlight_ambient{0.45f};   // the headlight is ambient only: a lit one follows the faces, seams
-  double znear_m{0.05};             // near clip plane (m); the far plane is the model's (zfar * extent)
+  int face_size_px{512};           // cube face W: 1024 x 1024 fisheye output from W = 512 faces
+  bool shadows{false};             // shadow-casting lights cost about 2x render time
+  float headlight_ambient{0.45f};  // the headlight is ambient only: a lit one follows the faces, seams
+  double znear_m{0.05};            // near clip plane (m); the far plane is the model's (zfar * extent)
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
@@ -60,8 +60,7 @@ class FisheyeRenderer {
 
   // Renders one pinhole RGB image (CV_8UC3, R, G, B) of width x height pixels with the given
   // vertical field of view, for comparison and debugging; sizes must fit the off-screen buffer.
-  cv::Mat RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px,
-                        int height_px);
+  cv::Mat RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px, int height_px);
 
   // Returns the camera model.
   const camera_model::CameraModel& camera() const;

@@ -12,9 +12,7 @@ Eigen::Matrix3d ForwardLookingOpticalRotation() {
   return R_XC;
 }
 
-Eigen::Quaterniond QuaternionFromMujoco(const mjtNum wxyz[4]) {
-  return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
-}
+Eigen::Quaterniond QuaternionFromMujoco(const mjtNum wxyz[4]) { return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]); }
 
 void QuaternionToMujoco(const Eigen::Quaterniond& q, mjtNum wxyz[4]) {
   wxyz[0] = q.w();

@@ -10,15 +10,17 @@
 namespace tgrsim::sim {
 namespace {
 constexpr double kMaxSpeedScale = 1.2;
-constexpr double kMinStrideScale = 0.4;        // short steps when strolling
+constexpr double kMinStrideScale = 0.4;                    // short steps when strolling
 constexpr double kKneePhaseLead = std::numbers::pi / 3.0;  // the knee flexes early in the swing
 }  // namespace
 
 void GaitConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> positive[] = {
-      {"gait.step_length_ratio", step_length_ratio}, {"gait.normal_speed_mps", normal_speed_mps},
-      {"gait.hip_amplitude_rad", hip_amplitude_rad}, {"gait.knee_amplitude_rad", knee_amplitude_rad},
-      {"gait.arm_ratio", arm_ratio}, {"gait.standing_speed_mps", standing_speed_mps}};
+  const std::pair<const char*, double> positive[] = {{"gait.step_length_ratio", step_length_ratio},
+                                                     {"gait.normal_speed_mps", normal_speed_mps},
+                                                     {"gait.hip_amplitude_rad", hip_amplitude_rad},
+                                                     {"gait.knee_amplitude_rad", knee_amplitude_rad},
+                                                     {"gait.arm_ratio", arm_ratio},
+                                                     {"gait.standing_speed_mps", standing_speed_mps}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0) || !std::isfinite(value)) {
       throw InputError(std::string(name) + " must be positive, got " + ShortestText(value));

@@ -83,12 +83,8 @@ std::vector<Eigen::Vector3d> GeomSamples(int type, const mjtNum* size, int n) {
   std::vector<Eigen::Vector3d> out;
   const std::vector<Eigen::Vector2d> ring = Circle(n);
   switch (type) {
-    case mjGEOM_SPHERE:
-      SampleEllipsoid(Eigen::Vector3d::Constant(size[0]), 0.0, 0, n, out);
-      break;
-    case mjGEOM_ELLIPSOID:
-      SampleEllipsoid(Eigen::Vector3d(size[0], size[1], size[2]), 0.0, 0, n, out);
-      break;
+    case mjGEOM_SPHERE: SampleEllipsoid(Eigen::Vector3d::Constant(size[0]), 0.0, 0, n, out); break;
+    case mjGEOM_ELLIPSOID: SampleEllipsoid(Eigen::Vector3d(size[0], size[1], size[2]), 0.0, 0, n, out); break;
     case mjGEOM_CAPSULE: {
       const double r = size[0];
       const double h = size[1];
@@ -133,8 +129,7 @@ std::vector<Eigen::Vector3d> GeomSamples(int type, const mjtNum* size, int n) {
       }
       break;
     }
-    default:
-      throw InputError("ground truth: person geom of unsupported type " + std::to_string(type));
+    default: throw InputError("ground truth: person geom of unsupported type " + std::to_string(type));
   }
   return out;
 }
@@ -194,16 +189,12 @@ bool PixelBox::Contains(const PixelBox& inner, double tolerance_px) const {
 }
 
 bool PixelBox::Contains(const Eigen::Vector2d& point_px) const {
-  return !Empty() && point_px.x() >= left_px && point_px.x() <= right_px && point_px.y() >= top_px &&
-         point_px.y() <= bottom_px;
+  return !Empty() && point_px.x() >= left_px && point_px.x() <= right_px && point_px.y() >= top_px && point_px.y() <= bottom_px;
 }
 
 GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_model::CameraModel& camera,
                                            const GroundTruthConfig& config)
-    : model_(model),
-      camera_(camera),
-      extended_camera_(camera_model::WidestFieldOfView(camera.intrinsics())),
-      config_(config) {
+    : model_(model), camera_(camera), extended_camera_(camera_model::WidestFieldOfView(camera.intrinsics())), config_(config) {
   config_.ValidateOrThrow();
   person_of_geom_.assign(static_cast<size_t>(model.ngeom), -1);
   hs_of_geom_.assign(static_cast<size_t>(model.ngeom), 0);
@@ -246,14 +237,14 @@ GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_mo
   for (int r = 0; r < grid_rows_; ++r) {
     for (int c = 0; c < grid_cols_; ++c) {
       const auto ray = camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
-      if (ray) grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)] = ray->cast<float>();
+      if (ray)
+        grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)] = ray->cast<float>();
     }
   }
 }
 
 GroundTruthExtractor::RayHit GroundTruthExtractor::CastRay(const mjData& data, const PersonGeoms& person,
-                                                          const Eigen::Vector3d& p_WC,
-                                                          const Eigen::Vector3d& ray_W) const {
+                                                           const Eigen::Vector3d& p_WC, const Eigen::Vector3d& ray_W) const {
   RayHit hit{std::numeric_limits<double>::infinity(), false};
   for (const BodyGeom& geom : person.geoms) {
     // bounding sphere first: most rays miss most geoms
@@ -262,8 +253,7 @@ GroundTruthExtractor::RayHit GroundTruthExtractor::CastRay(const mjData& data, c
     const double radius = model_.geom_rbound[geom.geom];
     if (along < -radius || to_geom.squaredNorm() - along * along > radius * radius) continue;
     const mjtNum distance = mju_rayGeom(data.geom_xpos + 3 * geom.geom, data.geom_xmat + 9 * geom.geom,
-                                        model_.geom_size + 3 * geom.geom, p_WC.data(), ray_W.data(),
-                                        model_.geom_type[geom.geom]);
+                                        model_.geom_size + 3 * geom.geom, p_WC.data(), ray_W.data(), model_.geom_type[geom.geom]);
     if (distance >= 0.0 && distance < hit.distance_m) {
       hit.distance_m = distance;
       hit.head_shoulder = geom.head_shoulder;
@@ -281,21 +271,29 @@ std::vector<int> GroundTruthExtractor::PersonIds() const {
 // What Extract gathers per person over one frame.
 struct GroundTruthExtractor::Frame {
   explicit Frame(size_t n)
-      : truths(n), wb_amodal(n), hs_amodal(n), wb_tight(n), hs_tight(n), extended(n), cut_off(n, 0), far_m(n, 0.0),
-        wb_grid_visible(n, 0), hs_grid_visible(n, 0) {}
+      : truths(n),
+        wb_amodal(n),
+        hs_amodal(n),
+        wb_tight(n),
+        hs_tight(n),
+        extended(n),
+        cut_off(n, 0),
+        far_m(n, 0.0),
+        wb_grid_visible(n, 0),
+        hs_grid_visible(n, 0) {}
   std::vector<PersonTruth> truths;
   std::vector<BoxAccumulator> wb_amodal, hs_amodal, wb_tight, hs_tight;
-  std::vector<BoxAccumulator> extended;  // the body's samples in the extended image plane
-  std::vector<char> cut_off;             // some sample lies outside the image or the field of view
-  std::vector<double> far_m;             // the farthest any of the body's geoms reaches from the camera
+  std::vector<BoxAccumulator> extended;               // the body's samples in the extended image plane
+  std::vector<char> cut_off;                          // some sample lies outside the image or the field of view
+  std::vector<double> far_m;                          // the farthest any of the body's geoms reaches from the camera
   std::vector<int> wb_grid_visible, hs_grid_visible;  // visible pixels of the visibility grid
 };
 
-std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const Eigen::Isometry3d& X_WC,
-                                                       const cv::Mat& geom_id, const cv::Mat& range_m) const {
+std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const Eigen::Isometry3d& X_WC, const cv::Mat& geom_id,
+                                                       const cv::Mat& range_m) const {
   const camera_model::CameraIntrinsics& in = camera_.intrinsics();
-  if (geom_id.type() != CV_32SC1 || geom_id.rows != in.height_px || geom_id.cols != in.width_px ||
-      range_m.type() != CV_32FC1 || range_m.size() != geom_id.size()) {
+  if (geom_id.type() != CV_32SC1 || geom_id.rows != in.height_px || geom_id.cols != in.width_px || range_m.type() != CV_32FC1 ||
+      range_m.size() != geom_id.size()) {
     throw InputError("ground truth: geom-id and range images must be " + std::to_string(in.width_px) + " x " +
                      std::to_string(in.height_px) + " (CV_32SC1, CV_32FC1)");
   }
@@ -396,7 +394,6 @@ void GroundTruthExtractor::ProjectSamples(const mjData& data, const Eigen::Isome
       }
     }
   }
-
 }
 
 void GroundTruthExtractor::CountPixels(const cv::Mat& geom_id, Frame& f) const {
@@ -424,12 +421,11 @@ void GroundTruthExtractor::CountPixels(const cv::Mat& geom_id, Frame& f) const {
       }
     }
   }
-
 }
 
-std::pair<int, int> GroundTruthExtractor::CountOccluded(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m,
-                                                        const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC,
-                                                        const Frame& f) const {
+std::pair<int, int> GroundTruthExtractor::CountOccluded(const mjData& data, size_t k, const cv::Mat& geom_id,
+                                                        const cv::Mat& range_m, const Eigen::Vector3d& p_WC,
+                                                        const Eigen::Matrix3d& R_WC, const Frame& f) const {
   const int s = config_.visibility_stride_px;
   const PersonGeoms& person = people_[k];
   int wb_occluded = 0;
@@ -447,8 +443,9 @@ std::pair<int, int> GroundTruthExtractor::CountOccluded(const mjData& data, size
       const int g = ids[i];
       if (g < 0) continue;  // nothing seen (outside the fov or open sky): nothing can hide the body there
       if (person_of_geom_[static_cast<size_t>(g)] == static_cast<int>(k)) continue;  // visible
-      if (!(range[i] > 0.0f) || range[i] >= f.far_m[k]) continue;  // what is seen lies beyond the body
-      const Eigen::Vector3f& ray_C = grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)];
+      if (!(range[i] > 0.0f) || range[i] >= f.far_m[k]) continue;                    // what is seen lies beyond the body
+      const Eigen::Vector3f& ray_C =
+          grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)];
       if (ray_C.isZero()) continue;
       const RayHit hit = CastRay(data, person, p_WC, R_WC * ray_C.cast<double>().normalized());
       if (std::isfinite(hit.distance_m) && hit.distance_m > range[i]) {

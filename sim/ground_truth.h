@@ -46,18 +46,18 @@ struct PixelBox {
 // Ground truth of one person in one frame.
 struct PersonTruth {
   int id{0};
-  bool in_view{false};   // some part of the body lies inside the image (the field of view)
-  PixelBox wb_tight;     // whole body: extent of its visible pixels in the instance image
-  PixelBox hs_tight;     // head-shoulder (head, hair, hat, glasses, neck, shoulders)
-  PixelBox wb_amodal;    // whole body projected through the camera model, clipped to the image
+  bool in_view{false};  // some part of the body lies inside the image (the field of view)
+  PixelBox wb_tight;    // whole body: extent of its visible pixels in the instance image
+  PixelBox hs_tight;    // head-shoulder (head, hair, hat, glasses, neck, shoulders)
+  PixelBox wb_amodal;   // whole body projected through the camera model, clipped to the image
   PixelBox hs_amodal;
-  int wb_pixels{0};      // visible whole-body pixels (all of them)
+  int wb_pixels{0};  // visible whole-body pixels (all of them)
   int hs_pixels{0};
-  double visibility{0.0};     // visible share of the body's projected silhouette (see GroundTruthExtractor)
-  double hs_visibility{0.0};  // the same for the head-shoulder region
-  Eigen::Vector3d p_W{0.0, 0.0, 0.0};       // root on the floor, world frame (m)
-  Eigen::Vector3d p_C{0.0, 0.0, 0.0};       // the same point in the camera's optical frame
-  Eigen::Vector3d head_W{0.0, 0.0, 0.0};    // head centre, world frame
+  double visibility{0.0};                 // visible share of the body's projected silhouette (see GroundTruthExtractor)
+  double hs_visibility{0.0};              // the same for the head-shoulder region
+  Eigen::Vector3d p_W{0.0, 0.0, 0.0};     // root on the floor, world frame (m)
+  Eigen::Vector3d p_C{0.0, 0.0, 0.0};     // the same point in the camera's optical frame
+  Eigen::Vector3d head_W{0.0, 0.0, 0.0};  // head centre, world frame
 };
 
 // Measures the ground truth of every person ("person<k>/<part>" geoms, see person.h) in a rendered
@@ -92,7 +92,7 @@ class GroundTruthExtractor {
     int geom{-1};
     bool head_shoulder{false};
     std::vector<Eigen::Vector3d> samples_G;  // surface samples in the geom's frame
-    std::vector<std::pair<int, int>> edges;   // neighbouring samples (for clipping at the fov border)
+    std::vector<std::pair<int, int>> edges;  // neighbouring samples (for clipping at the fov border)
   };
   struct PersonGeoms {
     int id{0};
@@ -107,8 +107,7 @@ class GroundTruthExtractor {
     double distance_m{0.0};
     bool head_shoulder{false};
   };
-  RayHit CastRay(const mjData& data, const PersonGeoms& person, const Eigen::Vector3d& p_WC,
-                 const Eigen::Vector3d& ray_W) const;
+  RayHit CastRay(const mjData& data, const PersonGeoms& person, const Eigen::Vector3d& p_WC, const Eigen::Vector3d& ray_W) const;
 
   // Extract's steps: amodal boxes from the geoms' surface samples (and where the field of view cuts
   // them), tight boxes and visible grid pixels from the instance image, then per person the grid
@@ -118,16 +117,16 @@ class GroundTruthExtractor {
   void CountPixels(const cv::Mat& geom_id, Frame& f) const;
   std::pair<int, int> CountOccluded(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m,
                                     const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC, const Frame& f) const;
-  std::pair<double, double> CountTruncated(const mjData& data, size_t k, const Eigen::Vector3d& p_WC,
-                                           const Eigen::Matrix3d& R_WC, const Frame& f) const;
+  std::pair<double, double> CountTruncated(const mjData& data, size_t k, const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC,
+                                           const Frame& f) const;
 
   const mjModel& model_;
   const camera_model::CameraModel& camera_;
   camera_model::CameraModel extended_camera_;  // the same model, continued beyond the field of view
   GroundTruthConfig config_;
   std::vector<PersonGeoms> people_;
-  std::vector<int> person_of_geom_;     // index into people_, -1 for geoms of no person
-  std::vector<char> hs_of_geom_;        // geom belongs to a head-shoulder part
+  std::vector<int> person_of_geom_;           // index into people_, -1 for geoms of no person
+  std::vector<char> hs_of_geom_;              // geom belongs to a head-shoulder part
   std::vector<Eigen::Vector3f> grid_rays_C_;  // unit ray per visibility grid pixel, zero outside the fov
   int grid_cols_{0};
   int grid_rows_{0};

@@ -13,8 +13,8 @@ std::string Num(double value) { return ShortestText(value); }
 std::string Box(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const char* rgba) {
   std::ostringstream xml;
   xml << "<geom name=\"" << name << "\" type=\"box\" pos=\"" << Num(centre.x()) << " " << Num(centre.y()) << " "
-      << Num(centre.z()) << "\" size=\"" << Num(half.x()) << " " << Num(half.y()) << " " << Num(half.z())
-      << "\" rgba=\"" << rgba << "\"/>\n";
+      << Num(centre.z()) << "\" size=\"" << Num(half.x()) << " " << Num(half.y()) << " " << Num(half.z()) << "\" rgba=\"" << rgba
+      << "\"/>\n";
   return xml.str();
 }
 
@@ -36,7 +36,8 @@ std::vector<Footprint> HallFootprints(const HallConfig& c) {
 }
 
 void HallConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> positive[] = {{"hall.length_m", length_m}, {"hall.width_m", width_m},
+  const std::pair<const char*, double> positive[] = {{"hall.length_m", length_m},
+                                                     {"hall.width_m", width_m},
                                                      {"hall.wall_height_m", wall_height_m},
                                                      {"hall.wall_thickness_m", wall_thickness_m}};
   for (const auto& [name, value] : positive) {
@@ -51,9 +52,8 @@ void HallConfig::ValidateOrThrow() const {
   auto inside = [&](const Eigen::Vector2d& p, double radius, const std::string& what) {
     const double margin = 0.5 * wall_thickness_m + radius;
     if (!(p.x() >= margin && p.x() <= length_m - margin && p.y() >= margin && p.y() <= width_m - margin)) {
-      throw InputError(what + " at (" + ShortestText(p.x()) + ", " + ShortestText(p.y()) +
-                       ") is inside a wall or outside the " + ShortestText(length_m) + " x " + ShortestText(width_m) +
-                       " m hall");
+      throw InputError(what + " at (" + ShortestText(p.x()) + ", " + ShortestText(p.y()) + ") is inside a wall or outside the " +
+                       ShortestText(length_m) + " x " + ShortestText(width_m) + " m hall");
     }
   };
   inside(start_W, 0.5, "hall.start_W");
@@ -82,10 +82,10 @@ std::string HallWorldXml(const HallConfig& c) {
   const double h = c.wall_height_m;
   const double t = 0.5 * c.wall_thickness_m;
   std::ostringstream xml;
-  xml << "<light name=\"hall/sun\" directional=\"true\" pos=\"" << Num(0.5 * c.length_m) << " " << Num(0.5 * c.width_m)
-      << " " << Num(h + 2) << "\" dir=\"0.3 0.2 -1\" diffuse=\"0.55 0.55 0.55\" specular=\"0.05 0.05 0.05\" castshadow=\"false\"/>\n"
-      << "<light name=\"hall/fill\" directional=\"true\" pos=\"" << Num(0.5 * c.length_m) << " " << Num(0.5 * c.width_m)
-      << " " << Num(h + 2) << "\" dir=\"-0.4 -0.3 -1\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\" castshadow=\"false\"/>\n"
+  xml << "<light name=\"hall/sun\" directional=\"true\" pos=\"" << Num(0.5 * c.length_m) << " " << Num(0.5 * c.width_m) << " "
+      << Num(h + 2) << "\" dir=\"0.3 0.2 -1\" diffuse=\"0.55 0.55 0.55\" specular=\"0.05 0.05 0.05\" castshadow=\"false\"/>\n"
+      << "<light name=\"hall/fill\" directional=\"true\" pos=\"" << Num(0.5 * c.length_m) << " " << Num(0.5 * c.width_m) << " "
+      << Num(h + 2) << "\" dir=\"-0.4 -0.3 -1\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\" castshadow=\"false\"/>\n"
       << "<geom name=\"hall/floor\" type=\"plane\" pos=\"" << Num(0.5 * c.length_m) << " " << Num(0.5 * c.width_m)
       << " 0\" size=\"" << Num(0.5 * c.length_m) << " " << Num(0.5 * c.width_m) << " 0.1\" material=\"hall/floor\"/>\n";
   xml << Box("hall/wall_south", {0.5 * c.length_m, 0.0, 0.5 * h}, {0.5 * c.length_m + t, t, 0.5 * h}, "0.78 0.74 0.66 1")
@@ -97,13 +97,12 @@ std::string HallWorldXml(const HallConfig& c) {
   for (const Exhibit& e : c.exhibits) {
     std::ostringstream rgba;
     rgba << e.rgb.x() << " " << e.rgb.y() << " " << e.rgb.z() << " 1";
-    xml << Box("hall/" + e.name, {e.p_W.x(), e.p_W.y(), 0.5 * e.stand_size_m.z()}, 0.5 * e.stand_size_m,
-               rgba.str().c_str());
+    xml << Box("hall/" + e.name, {e.p_W.x(), e.p_W.y(), 0.5 * e.stand_size_m.z()}, 0.5 * e.stand_size_m, rgba.str().c_str());
   }
   for (size_t k = 0; k < c.pillars.size(); ++k) {
     xml << "<geom name=\"hall/pillar_" << k + 1 << "\" type=\"cylinder\" pos=\"" << Num(c.pillars[k].p_W.x()) << " "
-        << Num(c.pillars[k].p_W.y()) << " " << Num(0.5 * h) << "\" size=\"" << Num(c.pillars[k].radius_m) << " "
-        << Num(0.5 * h) << "\" rgba=\"0.62 0.62 0.64 1\"/>\n";
+        << Num(c.pillars[k].p_W.y()) << " " << Num(0.5 * h) << "\" size=\"" << Num(c.pillars[k].radius_m) << " " << Num(0.5 * h)
+        << "\" rgba=\"0.62 0.62 0.64 1\"/>\n";
   }
   for (size_t k = 0; k < c.cases.size(); ++k) {
     xml << Box("hall/case_" + std::to_string(k + 1), {c.cases[k].p_W.x(), c.cases[k].p_W.y(), 0.5 * c.cases[k].size_m.z()},
@@ -113,11 +112,10 @@ std::string HallWorldXml(const HallConfig& c) {
 }
 
 std::vector<Obstacle> HallObstacles(const HallConfig& c) {
-  std::vector<Obstacle> obstacles = {
-      {Obstacle::Kind::kSegment, {0.0, 0.0}, {c.length_m, 0.0}, 0.0},
-      {Obstacle::Kind::kSegment, {c.length_m, 0.0}, {c.length_m, c.width_m}, 0.0},
-      {Obstacle::Kind::kSegment, {c.length_m, c.width_m}, {0.0, c.width_m}, 0.0},
-      {Obstacle::Kind::kSegment, {0.0, c.width_m}, {0.0, 0.0}, 0.0}};
+  std::vector<Obstacle> obstacles = {{Obstacle::Kind::kSegment, {0.0, 0.0}, {c.length_m, 0.0}, 0.0},
+                                     {Obstacle::Kind::kSegment, {c.length_m, 0.0}, {c.length_m, c.width_m}, 0.0},
+                                     {Obstacle::Kind::kSegment, {c.length_m, c.width_m}, {0.0, c.width_m}, 0.0},
+                                     {Obstacle::Kind::kSegment, {0.0, c.width_m}, {0.0, 0.0}, 0.0}};
   const double t = 0.5 * c.wall_thickness_m;
   // walls as their inner faces
   obstacles[0].a_W.y() = obstacles[0].b_W.y() = t;

@@ -11,9 +11,9 @@ namespace tgrsim::sim {
 
 // One exhibit: a stand the robot stops in front of.
 struct Exhibit {
-  std::string name;                                  // "E1".."E4"
-  Eigen::Vector2d p_W{0.0, 0.0};                     // stand centre on the floor (m)
-  Eigen::Vector3d stand_size_m{0.6, 0.6, 1.1};       // width, depth, height
+  std::string name;                             // "E1".."E4"
+  Eigen::Vector2d p_W{0.0, 0.0};                // stand centre on the floor (m)
+  Eigen::Vector3d stand_size_m{0.6, 0.6, 1.1};  // width, depth, height
   Eigen::Vector3f rgb{0.55f, 0.35f, 0.2f};
 };
 
@@ -50,7 +50,7 @@ struct HallConfig {
 
 // An object's footprint on the floor as a circle (a box by its half diagonal).
 struct Footprint {
-  std::string what;            // "exhibit E1", "pillar 2", "display case 1"
+  std::string what;  // "exhibit E1", "pillar 2", "display case 1"
   Eigen::Vector2d p_W{0.0, 0.0};
   double radius_m{0.0};
 };

@@ -26,9 +26,8 @@ ModelPtr LoadModelFromXml(std::string_view xml, std::string_view name) {
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   int status = 0;
-  GuardMujoco("mj_makeEmptyFileVFS", [&] {
-    status = mj_makeEmptyFileVFS(vfs.get(), file_name.c_str(), static_cast<int>(xml.size()));
-  });
+  GuardMujoco("mj_makeEmptyFileVFS",
+              [&] { status = mj_makeEmptyFileVFS(vfs.get(), file_name.c_str(), static_cast<int>(xml.size())); });
   const int index = status == 0 ? mj_findFileVFS(vfs.get(), file_name.c_str()) : -1;
   if (index < 0) throw InputError(file_name + ": cannot be placed in MuJoCo's virtual file system");
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
@@ -45,9 +44,7 @@ ModelPtr LoadModelFromXml(std::string_view xml, std::string_view name) {
   return ModelPtr(model);
 }
 
-ModelPtr LoadModelFromFile(const std::filesystem::path& path) {
-  return LoadModelFromXml(ReadTextFile(path), path.string());
-}
+ModelPtr LoadModelFromFile(const std::filesystem::path& path) { return LoadModelFromXml(ReadTextFile(path), path.string()); }
 
 DataPtr MakeData(const mjModel& model) {
   mjData* data = nullptr;

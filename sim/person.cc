@@ -24,31 +24,26 @@ constexpr double kHeadRadius = 0.062;  // skull as a sphere: 0.124 H tall, chin 
 constexpr double kHairThickness_m = 0.012;
 
 constexpr std::array<BodyPart, 20> kAllParts = {
-    BodyPart::kHead, BodyPart::kHair, BodyPart::kHat, BodyPart::kGlasses, BodyPart::kNeck,
-    BodyPart::kShoulders, BodyPart::kTorso, BodyPart::kPelvis, BodyPart::kUpperArmLeft,
-    BodyPart::kUpperArmRight, BodyPart::kForearmLeft, BodyPart::kForearmRight, BodyPart::kHandLeft,
-    BodyPart::kHandRight, BodyPart::kThighLeft, BodyPart::kThighRight, BodyPart::kShinLeft,
-    BodyPart::kShinRight, BodyPart::kFootLeft, BodyPart::kFootRight};
+    BodyPart::kHead,        BodyPart::kHair,         BodyPart::kHat,       BodyPart::kGlasses,      BodyPart::kNeck,
+    BodyPart::kShoulders,   BodyPart::kTorso,        BodyPart::kPelvis,    BodyPart::kUpperArmLeft, BodyPart::kUpperArmRight,
+    BodyPart::kForearmLeft, BodyPart::kForearmRight, BodyPart::kHandLeft,  BodyPart::kHandRight,    BodyPart::kThighLeft,
+    BodyPart::kThighRight,  BodyPart::kShinLeft,     BodyPart::kShinRight, BodyPart::kFootLeft,     BodyPart::kFootRight};
 
 std::string Num(double value) { return ShortestText(value); }
 
-std::string Rgba(const Eigen::Vector3f& rgb) {
-  return Num(rgb.x()) + " " + Num(rgb.y()) + " " + Num(rgb.z()) + " 1";
-}
+std::string Rgba(const Eigen::Vector3f& rgb) { return Num(rgb.x()) + " " + Num(rgb.y()) + " " + Num(rgb.z()) + " 1"; }
 
 // Writes one geom: no contacts (people are moved kinematically), group 1 (visible, ray-castable).
 class GeomWriter {
  public:
   GeomWriter(std::ostringstream& out, int person_id) : out_(out), prefix_("person" + std::to_string(person_id) + "/") {}
-  void Capsule(BodyPart part, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius,
-               const Eigen::Vector3f& rgb) {
-    out_ << "<geom name=\"" << prefix_ << BodyPartName(part) << "\" type=\"capsule\" fromto=\"" << Vec(from) << " "
-         << Vec(to) << "\" size=\"" << Num(radius) << "\"" << Tail(rgb);
+  void Capsule(BodyPart part, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius, const Eigen::Vector3f& rgb) {
+    out_ << "<geom name=\"" << prefix_ << BodyPartName(part) << "\" type=\"capsule\" fromto=\"" << Vec(from) << " " << Vec(to)
+         << "\" size=\"" << Num(radius) << "\"" << Tail(rgb);
   }
-  void Shape(BodyPart part, const char* type, const Eigen::Vector3d& pos, const std::string& size,
-             const Eigen::Vector3f& rgb) {
-    out_ << "<geom name=\"" << prefix_ << BodyPartName(part) << "\" type=\"" << type << "\" pos=\"" << Vec(pos)
-         << "\" size=\"" << size << "\"" << Tail(rgb);
+  void Shape(BodyPart part, const char* type, const Eigen::Vector3d& pos, const std::string& size, const Eigen::Vector3f& rgb) {
+    out_ << "<geom name=\"" << prefix_ << BodyPartName(part) << "\" type=\"" << type << "\" pos=\"" << Vec(pos) << "\" size=\""
+         << size << "\"" << Tail(rgb);
   }
   const std::string& prefix() const { return prefix_; }
 
@@ -101,7 +96,7 @@ void PersonLook::ValidateOrThrow() const {
 
 PersonLook SampleLook(std::mt19937_64& rng) {
   // skin tones and hair colours: palettes with a small brightness jitter
-  static const Eigen::Vector3f kSkins[] = {{0.96f, 0.8f, 0.69f}, {0.9f, 0.72f, 0.6f}, {0.8f, 0.6f, 0.46f},
+  static const Eigen::Vector3f kSkins[] = {{0.96f, 0.8f, 0.69f},  {0.9f, 0.72f, 0.6f},  {0.8f, 0.6f, 0.46f},
                                            {0.68f, 0.49f, 0.36f}, {0.5f, 0.35f, 0.25f}, {0.36f, 0.25f, 0.18f}};
   static const Eigen::Vector3f kHairs[] = {{0.05f, 0.05f, 0.05f}, {0.18f, 0.11f, 0.07f}, {0.35f, 0.22f, 0.12f},
                                            {0.75f, 0.62f, 0.38f}, {0.62f, 0.62f, 0.62f}, {0.55f, 0.22f, 0.1f}};
@@ -190,9 +185,7 @@ double HeadTopHeight(const PersonLook& look) {
   return look.hair == HairStyle::kBald ? look.height_m - kHairThickness_m : look.height_m;
 }
 
-double HeadCentreHeight(const PersonLook& look) {
-  return look.height_m - kHeadRadius * look.height_m - kHairThickness_m;
-}
+double HeadCentreHeight(const PersonLook& look) { return look.height_m - kHeadRadius * look.height_m - kHairThickness_m; }
 
 std::string PersonBodyXml(int person_id, const PersonLook& look, const Outfit& outfit) {
   look.ValidateOrThrow();
@@ -214,13 +207,13 @@ std::string PersonBodyXml(int person_id, const PersonLook& look, const Outfit& o
   const std::string& p = g.prefix();
   const std::string id = "person" + std::to_string(person_id);
   auto joint = [&](const char* name, const char* axis, double lo_deg, double hi_deg) {
-    xml << "<joint name=\"" << p << name << "\" type=\"hinge\" axis=\"" << axis << "\" limited=\"true\" range=\""
-        << Num(lo_deg) << " " << Num(hi_deg) << "\"/>\n";
+    xml << "<joint name=\"" << p << name << "\" type=\"hinge\" axis=\"" << axis << "\" limited=\"true\" range=\"" << Num(lo_deg)
+        << " " << Num(hi_deg) << "\"/>\n";
   };
   xml << "<body name=\"" << id << "\" mocap=\"true\">\n";
   xml << "<body name=\"" << p << "pelvis\" pos=\"0 0 " << Num(hip_z) << "\">\n";
-  g.Capsule(BodyPart::kPelvis, {0, -hip_half + 0.05 * H * b, 0.02 * H}, {0, hip_half - 0.05 * H * b, 0.02 * H},
-            0.06 * H * b, outfit.trousers_rgb);
+  g.Capsule(BodyPart::kPelvis, {0, -hip_half + 0.05 * H * b, 0.02 * H}, {0, hip_half - 0.05 * H * b, 0.02 * H}, 0.06 * H * b,
+            outfit.trousers_rgb);
   g.Capsule(BodyPart::kTorso, {0, 0, 0.06 * H}, {0, 0, shoulder_up - 0.05 * H}, 0.085 * H * b, outfit.shirt_rgb);
   g.Capsule(BodyPart::kShoulders, {0, -shoulder_half + 0.045 * H * b, shoulder_up - 0.03 * H},
             {0, shoulder_half - 0.045 * H * b, shoulder_up - 0.03 * H}, 0.045 * H * b, outfit.shirt_rgb);
@@ -246,8 +239,7 @@ std::string PersonBodyXml(int person_id, const PersonLook& look, const Outfit& o
       g.Shape(BodyPart::kHair, "ellipsoid", {-0.03, 0, head_z + 0.5 * kHairThickness_m},
               Num(hair_r + 0.03) + " " + Num(hair_r - 0.004) + " " + Num(hair_r - 0.5 * kHairThickness_m), look.hair_rgb);
       break;
-    case HairStyle::kBald:
-      break;
+    case HairStyle::kBald: break;
   }
   if (look.glasses) {
     g.Shape(BodyPart::kGlasses, "box", {0.92 * head_r, 0, head_z + 0.15 * head_r},
@@ -265,29 +257,26 @@ std::string PersonBodyXml(int person_id, const PersonLook& look, const Outfit& o
     xml << "<body name=\"" << p << "upper_arm" << suffix << "\" pos=\"0 " << Num(side * shoulder_half) << " "
         << Num(shoulder_up - 0.03 * H) << "\">\n";
     joint((std::string("shoulder") + suffix).c_str(), "0 -1 0", -60, 80);
-    g.Capsule(left ? BodyPart::kUpperArmLeft : BodyPart::kUpperArmRight, {0, 0, 0}, {0, 0, -kUpperArm * H},
-              0.032 * H * b, outfit.shirt_rgb);
+    g.Capsule(left ? BodyPart::kUpperArmLeft : BodyPart::kUpperArmRight, {0, 0, 0}, {0, 0, -kUpperArm * H}, 0.032 * H * b,
+              outfit.shirt_rgb);
     xml << "<body name=\"" << p << "forearm" << suffix << "\" pos=\"0 0 " << Num(-kUpperArm * H) << "\">\n";
     joint((std::string("elbow") + suffix).c_str(), "0 -1 0", 0, 130);
-    g.Capsule(left ? BodyPart::kForearmLeft : BodyPart::kForearmRight, {0, 0, 0}, {0, 0, -kForearm * H},
-              0.026 * H * b, forearm_rgb);
-    g.Shape(left ? BodyPart::kHandLeft : BodyPart::kHandRight, "sphere", {0, 0, -kForearm * H - 0.03 * H},
-            Num(0.03 * H), look.skin_rgb);
+    g.Capsule(left ? BodyPart::kForearmLeft : BodyPart::kForearmRight, {0, 0, 0}, {0, 0, -kForearm * H}, 0.026 * H * b,
+              forearm_rgb);
+    g.Shape(left ? BodyPart::kHandLeft : BodyPart::kHandRight, "sphere", {0, 0, -kForearm * H - 0.03 * H}, Num(0.03 * H),
+            look.skin_rgb);
     xml << "</body>\n</body>\n";
   }
   // legs: positive hip angles swing forward, the knee only bends backward
   for (const int side : {+1, -1}) {
     const bool left = side > 0;
     const char* suffix = left ? "_left" : "_right";
-    xml << "<body name=\"" << p << "thigh" << suffix << "\" pos=\"0 " << Num(side * (hip_half - 0.05 * H * b))
-        << " 0\">\n";
+    xml << "<body name=\"" << p << "thigh" << suffix << "\" pos=\"0 " << Num(side * (hip_half - 0.05 * H * b)) << " 0\">\n";
     joint((std::string("hip") + suffix).c_str(), "0 -1 0", -45, 60);
-    g.Capsule(left ? BodyPart::kThighLeft : BodyPart::kThighRight, {0, 0, 0}, {0, 0, -thigh}, 0.055 * H * b,
-              outfit.trousers_rgb);
+    g.Capsule(left ? BodyPart::kThighLeft : BodyPart::kThighRight, {0, 0, 0}, {0, 0, -thigh}, 0.055 * H * b, outfit.trousers_rgb);
     xml << "<body name=\"" << p << "shin" << suffix << "\" pos=\"0 0 " << Num(-thigh) << "\">\n";
     joint((std::string("knee") + suffix).c_str(), "0 -1 0", -120, 0);
-    g.Capsule(left ? BodyPart::kShinLeft : BodyPart::kShinRight, {0, 0, 0}, {0, 0, -shin}, 0.042 * H * b,
-              outfit.trousers_rgb);
+    g.Capsule(left ? BodyPart::kShinLeft : BodyPart::kShinRight, {0, 0, 0}, {0, 0, -shin}, 0.042 * H * b, outfit.trousers_rgb);
     g.Shape(left ? BodyPart::kFootLeft : BodyPart::kFootRight, "box", {0.05 * H, 0, -shin - 0.5 * kAnkle * H},
             Num(0.075 * H) + " " + Num(0.03 * H * b) + " " + Num(0.5 * kAnkle * H), shoe_rgb);
     xml << "</body>\n</body>\n";

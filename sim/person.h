@@ -16,7 +16,7 @@ enum class HairStyle { kShort, kLong, kBun, kBald };
 
 // Shirt and trousers.
 struct Outfit {
-  std::string name;                           // "original" for own clothes, else TGRDB's "<shirt>_<trousers>"
+  std::string name;  // "original" for own clothes, else TGRDB's "<shirt>_<trousers>"
   Eigen::Vector3f shirt_rgb{0.1f, 0.1f, 0.1f};
   Eigen::Vector3f trousers_rgb{0.1f, 0.1f, 0.1f};
   bool long_sleeves{true};
@@ -28,8 +28,8 @@ const std::vector<Outfit>& SharedOutfits();
 
 // What a person looks like: body size and head, independent of clothing.
 struct PersonLook {
-  double height_m{1.70};   // standing height (1.45..2.05)
-  double build{1.0};       // width scale of torso and limbs (0.8..1.3)
+  double height_m{1.70};  // standing height (1.45..2.05)
+  double build{1.0};      // width scale of torso and limbs (0.8..1.3)
   Eigen::Vector3f skin_rgb{0.85f, 0.67f, 0.55f};
   Eigen::Vector3f hair_rgb{0.15f, 0.1f, 0.07f};
   HairStyle hair{HairStyle::kShort};
@@ -49,9 +49,26 @@ Outfit SampleCasualOutfit(std::mt19937_64& rng);
 
 // Parts of a person's body; every geom of person k is named "person<k>/<part>".
 enum class BodyPart {
-  kHead, kHair, kHat, kGlasses, kNeck, kShoulders, kTorso, kPelvis,
-  kUpperArmLeft, kUpperArmRight, kForearmLeft, kForearmRight, kHandLeft, kHandRight,
-  kThighLeft, kThighRight, kShinLeft, kShinRight, kFootLeft, kFootRight,
+  kHead,
+  kHair,
+  kHat,
+  kGlasses,
+  kNeck,
+  kShoulders,
+  kTorso,
+  kPelvis,
+  kUpperArmLeft,
+  kUpperArmRight,
+  kForearmLeft,
+  kForearmRight,
+  kHandLeft,
+  kHandRight,
+  kThighLeft,
+  kThighRight,
+  kShinLeft,
+  kShinRight,
+  kFootLeft,
+  kFootRight,
 };
 
 // Returns the part's name as it appears in geom names ("head", "upper_arm_left", ...).

@@ -17,10 +17,10 @@ std::string Num(double value) { return ShortestText(value); }
 }  // namespace
 
 void RobotConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> positive[] = {
-      {"base_radius_m", base_radius_m}, {"base_height_m", base_height_m}, {"column_radius_m", column_radius_m},
-      {"pan_height_m", pan_height_m},   {"tilt_offset_m", tilt_offset_m}, {"camera_forward_m", camera_forward_m},
-      {"pan_limit_deg", pan_limit_deg}, {"tilt_limit_deg", tilt_limit_deg}};
+  const std::pair<const char*, double> positive[] = {{"base_radius_m", base_radius_m},     {"base_height_m", base_height_m},
+                                                     {"column_radius_m", column_radius_m}, {"pan_height_m", pan_height_m},
+                                                     {"tilt_offset_m", tilt_offset_m},     {"camera_forward_m", camera_forward_m},
+                                                     {"pan_limit_deg", pan_limit_deg},     {"tilt_limit_deg", tilt_limit_deg}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0) || !std::isfinite(value)) {
       throw InputError(std::string("robot.") + name + " must be positive, got " + ShortestText(value));
@@ -43,8 +43,7 @@ Eigen::Isometry3d BasePose(const Eigen::Vector2d& p_W, double heading_rad) {
   return X_WR;
 }
 
-Eigen::Isometry3d FisheyeCameraPose(const RobotConfig& c, const Eigen::Isometry3d& X_WR, double pan_rad,
-                                    double tilt_rad) {
+Eigen::Isometry3d FisheyeCameraPose(const RobotConfig& c, const Eigen::Isometry3d& X_WR, double pan_rad, double tilt_rad) {
   // pan about the base's +z at the pan height, then tilt about the panned +y above it
   Eigen::Isometry3d X_RP = Eigen::Isometry3d::Identity();
   X_RP.translation() = Eigen::Vector3d(0.0, 0.0, c.pan_height_m);

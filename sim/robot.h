@@ -12,12 +12,12 @@ struct RobotConfig {
   double base_radius_m{0.30};
   double base_height_m{0.35};
   double column_radius_m{0.09};
-  double pan_height_m{1.10};       // pan axis height above the floor (vertical axis)
-  double tilt_offset_m{0.12};      // tilt axis above the pan joint (horizontal axis, head's y)
-  double camera_forward_m{0.12};   // camera centre ahead of the tilt axis
-  double camera_up_m{0.05};        // camera centre above the tilt axis
-  double pan_limit_deg{170.0};     // |pan| limit
-  double tilt_limit_deg{35.0};     // |tilt| limit
+  double pan_height_m{1.10};      // pan axis height above the floor (vertical axis)
+  double tilt_offset_m{0.12};     // tilt axis above the pan joint (horizontal axis, head's y)
+  double camera_forward_m{0.12};  // camera centre ahead of the tilt axis
+  double camera_up_m{0.05};       // camera centre above the tilt axis
+  double pan_limit_deg{170.0};    // |pan| limit
+  double tilt_limit_deg{35.0};    // |tilt| limit
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
@@ -36,8 +36,7 @@ std::string RobotBodyXml(const RobotConfig& config);
 
 // Pose of the fisheye's optical frame C (+Cz forward, +Cy down) in the world for base pose X_WR
 // (R: base on the floor, +Rx forward, +Rz up), pan and tilt (rad): X_WC = X_WR * X_RH(pan, tilt) * X_HC.
-Eigen::Isometry3d FisheyeCameraPose(const RobotConfig& config, const Eigen::Isometry3d& X_WR, double pan_rad,
-                                    double tilt_rad);
+Eigen::Isometry3d FisheyeCameraPose(const RobotConfig& config, const Eigen::Isometry3d& X_WR, double pan_rad, double tilt_rad);
 
 // Returns the base pose for a position on the floor and a heading (rad, about +z from world +x).
 Eigen::Isometry3d BasePose(const Eigen::Vector2d& p_W, double heading_rad);

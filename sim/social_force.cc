@@ -30,12 +30,18 @@ Eigen::Vector2d BodyForce(const SocialForceConfig& c, double repulsion_n, double
 }  // namespace
 
 void SocialForceConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> values[] = {
-      {"mass_kg", mass_kg}, {"relaxation_time_s", relaxation_time_s}, {"repulsion_n", repulsion_n},
-      {"repulsion_range_m", repulsion_range_m}, {"body_stiffness", body_stiffness}, {"friction", friction},
-      {"wall_repulsion_n", wall_repulsion_n}, {"group_attraction", group_attraction},
-      {"group_repulsion", group_repulsion}, {"group_threshold_m", group_threshold_m},
-      {"max_speed_mps", max_speed_mps}, {"contact_margin_m", contact_margin_m}};
+  const std::pair<const char*, double> values[] = {{"mass_kg", mass_kg},
+                                                   {"relaxation_time_s", relaxation_time_s},
+                                                   {"repulsion_n", repulsion_n},
+                                                   {"repulsion_range_m", repulsion_range_m},
+                                                   {"body_stiffness", body_stiffness},
+                                                   {"friction", friction},
+                                                   {"wall_repulsion_n", wall_repulsion_n},
+                                                   {"group_attraction", group_attraction},
+                                                   {"group_repulsion", group_repulsion},
+                                                   {"group_threshold_m", group_threshold_m},
+                                                   {"max_speed_mps", max_speed_mps},
+                                                   {"contact_margin_m", contact_margin_m}};
   for (const auto& [name, value] : values) {
     if (!(value > 0.0) || !std::isfinite(value)) {
       throw InputError(std::string("crowd.") + name + " must be positive, got " + ShortestText(value));
@@ -89,8 +95,8 @@ void StepSocialForce(const SocialForceConfig& c, const std::vector<Obstacle>& ob
     const double goal_distance = to_goal.norm();
     // slow down over the last half metre instead of orbiting the goal
     const double speed = wi.desired_speed_mps * std::min(1.0, goal_distance / 0.5);
-    const Eigen::Vector2d desired_v = goal_distance > kTiny ? Eigen::Vector2d(to_goal / goal_distance * speed)
-                                                            : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d desired_v =
+        goal_distance > kTiny ? Eigen::Vector2d(to_goal / goal_distance * speed) : Eigen::Vector2d::Zero();
     force[i] += c.mass_kg * (desired_v - wi.v_W) / c.relaxation_time_s;
 
     // other walkers
@@ -111,8 +117,8 @@ void StepSocialForce(const SocialForceConfig& c, const std::vector<Obstacle>& ob
         d = -d;  // inside a pillar: push outward
         distance = -distance;
       }
-      const Eigen::Vector2d normal = std::fabs(distance) > kTiny ? Eigen::Vector2d(d / std::fabs(distance))
-                                                                 : Eigen::Vector2d(1.0, 0.0);
+      const Eigen::Vector2d normal =
+          std::fabs(distance) > kTiny ? Eigen::Vector2d(d / std::fabs(distance)) : Eigen::Vector2d(1.0, 0.0);
       force[i] += BodyForce(c, c.wall_repulsion_n, wi.radius_m, distance, normal, wi.v_W);
     }
     // group cohesion: pulled toward the others' centre when too far from it
@@ -166,8 +172,8 @@ void StepSocialForce(const SocialForceConfig& c, const std::vector<Obstacle>& ob
         }
         const double minimum = w.radius_m + c.contact_margin_m;
         if (distance >= minimum) continue;
-        const Eigen::Vector2d normal = std::fabs(distance) > kTiny ? Eigen::Vector2d(d / std::fabs(distance))
-                                                                   : Eigen::Vector2d(1.0, 0.0);
+        const Eigen::Vector2d normal =
+            std::fabs(distance) > kTiny ? Eigen::Vector2d(d / std::fabs(distance)) : Eigen::Vector2d(1.0, 0.0);
         w.p_W += (minimum - distance) * normal;
         // drop the velocity component into the obstacle
         const double into = w.v_W.dot(normal);

@@ -10,18 +10,18 @@ namespace tgrsim::sim {
 // Farkas & Vicsek 2000 (body contact and friction), Moussaid et al. 2010 (group cohesion).
 // Units SI; the defaults are the papers' values unless noted.
 struct SocialForceConfig {
-  double mass_kg{80.0};                  // HFV 2000
-  double relaxation_time_s{0.5};         // tau, HFV 2000
-  double repulsion_n{2000.0};            // A, HFV 2000
-  double repulsion_range_m{0.08};        // B, HFV 2000
-  double body_stiffness{1.2e5};          // k (kg/s^2), HFV 2000
-  double friction{2.4e5};                // kappa (kg/(m s)), HFV 2000
-  double wall_repulsion_n{2000.0};       // A_w, as A
-  double group_attraction{1.0};          // beta_2 (1/s^2 scaled by mass), Moussaid 2010
-  double group_repulsion{1.0};           // beta_3, Moussaid 2010
-  double group_threshold_m{1.4};         // members farther than this from the group centre are pulled in
-  double max_speed_mps{1.8};             // speed cap (walking)
-  double contact_margin_m{0.02};         // clearance the position correction keeps beyond the radii
+  double mass_kg{80.0};             // HFV 2000
+  double relaxation_time_s{0.5};    // tau, HFV 2000
+  double repulsion_n{2000.0};       // A, HFV 2000
+  double repulsion_range_m{0.08};   // B, HFV 2000
+  double body_stiffness{1.2e5};     // k (kg/s^2), HFV 2000
+  double friction{2.4e5};           // kappa (kg/(m s)), HFV 2000
+  double wall_repulsion_n{2000.0};  // A_w, as A
+  double group_attraction{1.0};     // beta_2 (1/s^2 scaled by mass), Moussaid 2010
+  double group_repulsion{1.0};      // beta_3, Moussaid 2010
+  double group_threshold_m{1.4};    // members farther than this from the group centre are pulled in
+  double max_speed_mps{1.8};        // speed cap (walking)
+  double contact_margin_m{0.02};    // clearance the position correction keeps beyond the radii
 
   // Throws InputError naming a value that is not positive and finite.
   void ValidateOrThrow() const;

@@ -12,8 +12,8 @@ namespace tgrsim::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr int kPointsAroundObstacle = 12;   // visibility-graph nodes per obstacle
-constexpr double kNodeMargin = 1.08;        // nodes sit just outside the inflated circle
+constexpr int kPointsAroundObstacle = 12;  // visibility-graph nodes per obstacle
+constexpr double kNodeMargin = 1.08;       // nodes sit just outside the inflated circle
 constexpr double kArrived_m = 1e-9;
 constexpr double kHeadForward_rad = 0.5 * std::numbers::pi / 180.0;  // head "forward" within half a degree
 
@@ -29,8 +29,7 @@ bool InsideHall(const HallConfig& hall, const Eigen::Vector2d& p, double clearan
   return p.x() >= margin && p.x() <= hall.length_m - margin && p.y() >= margin && p.y() <= hall.width_m - margin;
 }
 
-bool SegmentClear(const std::vector<Footprint>& circles, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                  double clearance) {
+bool SegmentClear(const std::vector<Footprint>& circles, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) {
   for (const Footprint& circle : circles) {
     if (SegmentPointDistance(a, b, circle.p_W) < circle.radius_m + clearance - 1e-9) return false;
   }
@@ -47,12 +46,17 @@ double Approach(double value, double target, double step) {
 }  // namespace
 
 void TourConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> positive[] = {
-      {"tour.greeting_s", greeting_s}, {"tour.dwell_s", dwell_s}, {"tour.speed_mps", speed_mps},
-      {"tour.turn_rate_dps", turn_rate_dps}, {"tour.stop_distance_m", stop_distance_m},
-      {"tour.robot_radius_m", robot_radius_m}, {"tour.head_rate_dps", head_rate_dps},
-      {"tour.head_hold_min_s", head_hold_min_s}, {"tour.head_hold_max_s", head_hold_max_s},
-      {"tour.pan_limit_deg", pan_limit_deg}, {"tour.leave_timeout_s", leave_timeout_s}};
+  const std::pair<const char*, double> positive[] = {{"tour.greeting_s", greeting_s},
+                                                     {"tour.dwell_s", dwell_s},
+                                                     {"tour.speed_mps", speed_mps},
+                                                     {"tour.turn_rate_dps", turn_rate_dps},
+                                                     {"tour.stop_distance_m", stop_distance_m},
+                                                     {"tour.robot_radius_m", robot_radius_m},
+                                                     {"tour.head_rate_dps", head_rate_dps},
+                                                     {"tour.head_hold_min_s", head_hold_min_s},
+                                                     {"tour.head_hold_max_s", head_hold_max_s},
+                                                     {"tour.pan_limit_deg", pan_limit_deg},
+                                                     {"tour.leave_timeout_s", leave_timeout_s}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0) || !std::isfinite(value)) {
       throw InputError(std::string(name) + " must be positive, got " + ShortestText(value));
@@ -269,8 +273,7 @@ void TourScript::Step(double dt_s, const Eigen::Vector2d& group_centre_W, bool g
       }
       break;
     }
-    case TourPhase::kFinished:
-      break;
+    case TourPhase::kFinished: break;
   }
   StepHead(dt_s);
 }

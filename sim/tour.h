@@ -44,7 +44,7 @@ struct TourState {
   double heading_rad{0.0};        // base heading about +z from world +x
   double pan_rad{0.0};
   double tilt_rad{0.0};
-  bool leaving{false};            // at the end of a greeting or stop: turning away, waiting for the group
+  bool leaving{false};  // at the end of a greeting or stop: turning away, waiting for the group
 };
 
 // Returns "greeting", "transit_E2", "dwell_E2", "transit_start" or "finished" for a state.
@@ -89,11 +89,11 @@ class TourScript {
   std::vector<Eigen::Vector2d> stops_;      // start, E1..E4 stop points
   std::vector<Eigen::Vector2d> waypoints_;  // current leg
   size_t next_waypoint_{0};
-  bool departing_{false};                   // turning toward the next leg at the end of a stop
+  bool departing_{false};  // turning toward the next leg at the end of a stop
   double leave_deadline_s_{0.0};
   int next_stop_{0};
-  double phase_end_s_{0.0};                 // end of greeting or dwell
-  double face_heading_rad_{0.0};            // heading to turn to while dwelling
+  double phase_end_s_{0.0};       // end of greeting or dwell
+  double face_heading_rad_{0.0};  // heading to turn to while dwelling
   double head_target_pan_{0.0};
   double head_target_tilt_{0.0};
   double head_hold_until_s_{0.0};

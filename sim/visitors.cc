@@ -33,10 +33,10 @@ Eigen::Vector2d OutsideObstacles(const std::vector<Footprint>& footprints, const
 
 void VisitorConfig::ValidateOrThrow() const {
   const std::pair<const char*, double> positive[] = {
-      {"crowd.walk_speed_mps", walk_speed_mps}, {"crowd.follow_distance_m", follow_distance_m},
+      {"crowd.walk_speed_mps", walk_speed_mps},     {"crowd.follow_distance_m", follow_distance_m},
       {"crowd.follow_spacing_m", follow_spacing_m}, {"crowd.greet_distance_m", greet_distance_m},
-      {"crowd.wander_min_m", wander_min_m}, {"crowd.wander_max_m", wander_max_m},
-      {"crowd.pause_min_s", pause_min_s}, {"crowd.pause_max_s", pause_max_s},
+      {"crowd.wander_min_m", wander_min_m},         {"crowd.wander_max_m", wander_max_m},
+      {"crowd.pause_min_s", pause_min_s},           {"crowd.pause_max_s", pause_max_s},
       {"crowd.stray_distance_m", stray_distance_m}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0) || !std::isfinite(value)) {
@@ -109,7 +109,8 @@ void UpdateVisitorGoals(const VisitorConfig& c, const HallConfig& hall, const st
           const Eigen::Vector2d to_robot = (tour.p_W - exhibit).normalized();
           const double base = std::atan2(to_robot.y(), to_robot.x());
           const double angle = base + (unit(rng) - 0.5) * (stray ? 2.0 * std::numbers::pi : 2.2);
-          intent.goal_W = OutsideObstacles(footprints, hall, exhibit + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+          intent.goal_W =
+              OutsideObstacles(footprints, hall, exhibit + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
           intent.has_goal = true;
           intent.pause_until_s = 0.0;
         }

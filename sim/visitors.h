@@ -13,15 +13,15 @@ namespace tgrsim::sim {
 
 // How visitors behave around the robot.
 struct VisitorConfig {
-  double walk_speed_mps{1.0};         // own pace when wandering
-  double follow_distance_m{2.2};      // the group trails this far behind the robot in transit
-  double follow_spacing_m{0.7};       // between followers
-  double greet_distance_m{2.0};       // the greeting arc in front of the robot
-  double wander_min_m{1.2};           // wander goals around the stop, from the exhibit's stand
+  double walk_speed_mps{1.0};     // own pace when wandering
+  double follow_distance_m{2.2};  // the group trails this far behind the robot in transit
+  double follow_spacing_m{0.7};   // between followers
+  double greet_distance_m{2.0};   // the greeting arc in front of the robot
+  double wander_min_m{1.2};       // wander goals around the stop, from the exhibit's stand
   double wander_max_m{3.5};
-  double pause_min_s{2.0};            // standing still at a goal
+  double pause_min_s{2.0};  // standing still at a goal
   double pause_max_s{8.0};
-  double stray_share{0.1};            // share of wander goals far off (often out of view)
+  double stray_share{0.1};  // share of wander goals far off (often out of view)
   double stray_distance_m{5.0};
 
   // Throws InputError naming a bad value.

@@ -18,7 +18,7 @@ constexpr double kBehindMargin_m = 0.5;            // "behind the robot": this f
 constexpr double kNeckLimit_rad = 1.2;             // how far a head turns from the body's facing (~70 deg)
 constexpr double kNeckRate_rps = 2.0;              // how fast it turns
 
-constexpr const char* kJointNames[9] = {"neck", "hip_left", "hip_right", "knee_left", "knee_right",
+constexpr const char* kJointNames[9] = {"neck",          "hip_left",       "hip_right",  "knee_left",  "knee_right",
                                         "shoulder_left", "shoulder_right", "elbow_left", "elbow_right"};
 
 uint64_t SubSeed(uint64_t seed, uint64_t stream) { return seed * 0x9E3779B97F4A7C15ull + stream; }
@@ -73,15 +73,15 @@ World::World(const WorldConfig& config)
     Person person;
     person.id = k + 1;
     person.look = SampleLook(looks);
-    person.outfit = config_.same_cloth ? SharedOutfits()[static_cast<size_t>(config_.shared_outfit)]
-                                       : SampleCasualOutfit(clothes);
+    person.outfit =
+        config_.same_cloth ? SharedOutfits()[static_cast<size_t>(config_.shared_outfit)] : SampleCasualOutfit(clothes);
     person.walker.radius_m = kShoulderRadiusPerHeight * person.look.height_m * person.look.build;
     person.walker.group = 0;
     // arriving from in front of the robot, spread out, inside the hall and clear of its objects
     const Eigen::Vector2d left(-forward.y(), forward.x());
-    person.walker.p_W = SpawnPoint(config_.hall, start.p_W + (3.0 + 0.8 * (k / 3)) * forward +
-                                                     (static_cast<double>(k % 3) - 1.0) * 0.8 * left,
-                                   person.walker.radius_m);
+    person.walker.p_W =
+        SpawnPoint(config_.hall, start.p_W + (3.0 + 0.8 * (k / 3)) * forward + (static_cast<double>(k % 3) - 1.0) * 0.8 * left,
+                   person.walker.radius_m);
     person.walker.goal_W = person.walker.p_W;
     person.heading_rad = std::atan2(-forward.y(), -forward.x());
     person.gait_phase_rad = 2.0 * std::numbers::pi * unit(rng_);
@@ -89,8 +89,10 @@ World::World(const WorldConfig& config)
   }
 
   // compose and compile
-  mjcf_ = "<mujoco model=\"tgrsim_tour\">\n<visual><map znear=\"0.01\" zfar=\"60\"/><quality numslices=\"16\" numstacks=\"8\"/></visual>\n<asset>\n" +
-          HallAssetXml() + "</asset>\n<worldbody>\n" + HallWorldXml(config_.hall) + RobotBodyXml(config_.robot);
+  mjcf_ =
+      "<mujoco model=\"tgrsim_tour\">\n<visual><map znear=\"0.01\" zfar=\"60\"/><quality numslices=\"16\" "
+      "numstacks=\"8\"/></visual>\n<asset>\n" +
+      HallAssetXml() + "</asset>\n<worldbody>\n" + HallWorldXml(config_.hall) + RobotBodyXml(config_.robot);
   for (const Person& person : people_) mjcf_ += PersonBodyXml(person.id, person.look, person.outfit);
   mjcf_ += "</worldbody>\n</mujoco>\n";
   model_ = LoadModelFromXml(mjcf_, "tour.xml");
@@ -148,8 +150,8 @@ void World::StepFrame() {
     const double speed = distance / dt;
     person.gait_phase_rad += PhaseAdvance(config_.gait, person.look.height_m, speed, distance);
     // face where one walks; standing, face the robot
-    const Eigen::Vector2d facing = speed > kMovingSpeed_mps ? Eigen::Vector2d(walkers[k].v_W)
-                                                            : Eigen::Vector2d(tour_.state().p_W - walkers[k].p_W);
+    const Eigen::Vector2d facing =
+        speed > kMovingSpeed_mps ? Eigen::Vector2d(walkers[k].v_W) : Eigen::Vector2d(tour_.state().p_W - walkers[k].p_W);
     if (facing.norm() > 1e-6) {
       const double target = std::atan2(facing.y(), facing.x());
       const double error = std::remainder(target - person.heading_rad, 2.0 * std::numbers::pi);
@@ -193,8 +195,8 @@ void World::WriteState() {
     QuaternionToMujoco(Eigen::Quaterniond(Eigen::AngleAxisd(person.heading_rad, Eigen::Vector3d::UnitZ())),
                        &d.mocap_quat[4 * mocap]);
     const GaitPose pose = GaitAngles(config_.gait, person.gait_phase_rad, person.walker.v_W.norm());
-    const double angles[9] = {person.neck_yaw_rad, pose.hip_left, pose.hip_right, pose.knee_left, pose.knee_right,
-                              pose.shoulder_left, pose.shoulder_right, pose.elbow_left, pose.elbow_right};
+    const double angles[9] = {person.neck_yaw_rad, pose.hip_left,       pose.hip_right,  pose.knee_left,  pose.knee_right,
+                              pose.shoulder_left,  pose.shoulder_right, pose.elbow_left, pose.elbow_right};
     for (size_t j = 0; j < 9; ++j) d.qpos[joint_qpos_[k][j]] = angles[j];
   }
   mjModel* m = model_.get();

@@ -26,13 +26,13 @@ struct WorldConfig {
   VisitorConfig visitors;
   SocialForceConfig crowd;
   GaitConfig gait;
-  int group_size{5};               // 5 or 6, as TGRDB
-  bool same_cloth{false};          // everyone wears shared_outfit (else each their own clothes)
-  int shared_outfit{0};            // index into SharedOutfits()
+  int group_size{5};       // 5 or 6, as TGRDB
+  bool same_cloth{false};  // everyone wears shared_outfit (else each their own clothes)
+  int shared_outfit{0};    // index into SharedOutfits()
   double frame_rate_hz{25.0};
-  int crowd_substeps{4};           // social force steps per frame (stiff contact forces)
-  uint64_t seed{1};                // the round's draws (tour, visitors) come from here
-  uint64_t group_seed{1};          // the people's looks and casual clothes: one group, many rounds
+  int crowd_substeps{4};   // social force steps per frame (stiff contact forces)
+  uint64_t seed{1};        // the round's draws (tour, visitors) come from here
+  uint64_t group_seed{1};  // the people's looks and casual clothes: one group, many rounds
 
   // Throws InputError naming a bad value (group size outside 5-6, ...), and validates the parts.
   void ValidateOrThrow() const;
@@ -40,11 +40,11 @@ struct WorldConfig {
 
 // One visitor.
 struct Person {
-  int id{0};                 // 1-based, never changes
+  int id{0};  // 1-based, never changes
   PersonLook look;
   Outfit outfit;
-  Walker walker;             // crowd state (position, velocity, goal)
-  double heading_rad{0.0};   // body facing about +z
+  Walker walker;            // crowd state (position, velocity, goal)
+  double heading_rad{0.0};  // body facing about +z
   double gait_phase_rad{0.0};
   double neck_yaw_rad{0.0};  // head turned left (+) or right (-) of the body's facing
   int body_id{-1};           // MuJoCo root body
@@ -85,7 +85,7 @@ class World {
   std::vector<Person> people_;
   std::vector<VisitorIntent> intents_;
   std::vector<Obstacle> obstacles_;    // the hall's, then the robot's footprint (moved every frame)
-  std::vector<Footprint> footprints_;   // stands, pillars, cases: where visitors' goals may not be
+  std::vector<Footprint> footprints_;  // stands, pillars, cases: where visitors' goals may not be
   std::string mjcf_;
   ModelPtr model_;
   DataPtr data_;

@@ -71,9 +71,9 @@ Eigen::VectorXf EmbedOne(const cv::Mat& bgr_crop) {
   }
   // each block normalised within its stripe, then the whole vector: one block cannot drown the rest
   for (int s = 0; s < kStripes; ++s) {
-    for (const auto& [start, size] : {std::pair{0, kHueBins}, std::pair{kHueBins, kSatBins},
-                                     std::pair{kHueBins + kSatBins, kValBins},
-                                     std::pair{kHueBins + kSatBins + kValBins, kGradBins}}) {
+    for (const auto& [start, size] :
+         {std::pair{0, kHueBins}, std::pair{kHueBins, kSatBins}, std::pair{kHueBins + kSatBins, kValBins},
+          std::pair{kHueBins + kSatBins + kValBins, kGradBins}}) {
       auto block = feature.segment(s * kPerStripe + start, size);
       const float norm = block.norm();
       if (norm > 0.0f) block /= norm;
@@ -95,7 +95,6 @@ std::vector<Eigen::VectorXf> BuiltinEmbedder::EmbedBatch(const std::vector<cv::M
   });
   return out;
 }
-
 
 cv::Mat Crop(const cv::Mat& image, const Tlwh& box) {
   const int x0 = std::max(0, static_cast<int>(std::floor(box.left)));
@@ -198,8 +197,8 @@ FrameDetections KeepConfidentWholeBodies(const FrameDetections& frame, double mi
   return out;
 }
 
-std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder,
-                                      FeatureParts parts, bool normalise_parts) {
+std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts,
+                                      bool normalise_parts) {
   EmbedCrops(bgr, embedder, parts, &frame);
   return FuseDetections(frame, parts, normalise_parts);
 }

@@ -61,8 +61,8 @@ std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts
 FrameDetections KeepConfidentWholeBodies(const FrameDetections& frame, double min_wb_confidence);
 
 // EmbedCrops then FuseDetections.
-std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder,
-                                      FeatureParts parts, bool normalise_parts);
+std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts,
+                                      bool normalise_parts);
 
 // The crop of a box from an image (clipped to it; empty when nothing is left).
 cv::Mat Crop(const cv::Mat& image, const Tlwh& box);

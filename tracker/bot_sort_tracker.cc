@@ -10,7 +10,9 @@
 namespace tgrsim::tracker {
 namespace {
 
-Eigen::Vector4d ToXywh(const Tlwh& box) { return {box.left + box.width / 2.0, box.top + box.height / 2.0, box.width, box.height}; }
+Eigen::Vector4d ToXywh(const Tlwh& box) {
+  return {box.left + box.width / 2.0, box.top + box.height / 2.0, box.width, box.height};
+}
 
 Eigen::VectorXd Unit(const Eigen::VectorXf& feature) {
   Eigen::VectorXd v = feature.cast<double>();
@@ -53,7 +55,8 @@ void BotSortConfig::ValidateOrThrow() const {
                      " > " + ShortestText(track_high_thresh));
   }
   if (track_buffer < 0) throw InputError("tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
-  if (!(aspect_ratio_thresh > 0.0)) throw InputError("tracker.aspect_ratio_thresh must be positive, got " + ShortestText(aspect_ratio_thresh));
+  if (!(aspect_ratio_thresh > 0.0))
+    throw InputError("tracker.aspect_ratio_thresh must be positive, got " + ShortestText(aspect_ratio_thresh));
   if (!(min_box_area >= 0.0)) throw InputError("tracker.min_box_area must be >= 0, got " + ShortestText(min_box_area));
   if (!(frame_rate_hz > 0.0)) throw InputError("tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
 }
@@ -101,7 +104,8 @@ KalmanFilter::Gaussian BotSortTracker::Warp(const KalmanFilter::Gaussian& state,
   return out;
 }
 
-std::vector<double> BotSortTracker::FusedCost(const std::vector<Track*>& tracks, const std::vector<const Candidate*>& dets) const {
+std::vector<double> BotSortTracker::FusedCost(const std::vector<Track*>& tracks,
+                                              const std::vector<const Candidate*>& dets) const {
   std::vector<double> cost(tracks.size() * dets.size());
   for (size_t i = 0; i < tracks.size(); ++i) {
     const Tlwh box = tracks[i]->Box();

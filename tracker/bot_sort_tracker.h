@@ -39,10 +39,10 @@ struct BotSortConfig {
   double second_match_thresh{0.5};  // second association (low-score boxes, IoU only)
   double unconfirmed_thresh{0.7};   // tracks born last frame
   double duplicate_iou_distance{0.15};
-  bool with_reid{true};             // IoU fused with appearance (the harness's embedders)
-  double proximity_thresh{0.5};     // appearance counts only where 1 - IoU is at most this
-  double appearance_thresh{0.25};   // ... and the cosine distance / 2 at most this
-  double feature_momentum{0.9};     // a track's feature: 0.9 old + 0.1 new, normalised
+  bool with_reid{true};            // IoU fused with appearance (the harness's embedders)
+  double proximity_thresh{0.5};    // appearance counts only where 1 - IoU is at most this
+  double appearance_thresh{0.25};  // ... and the cosine distance / 2 at most this
+  double feature_momentum{0.9};    // a track's feature: 0.9 old + 0.1 new, normalised
   CameraMotionMethod camera_motion{CameraMotionMethod::kSparseOpticalFlow};
   double aspect_ratio_thresh{1.6};  // tracks wider than this (w / h) are not reported
   double min_box_area{10.0};        // ... nor tracks of this area or less (px^2)

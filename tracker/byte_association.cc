@@ -15,8 +15,8 @@ double ByteIou(const Tlwh& a, const Tlwh& b) {
   return iw * ih / (area_a + area_b - iw * ih);
 }
 
-std::vector<std::pair<int, int>> LapjvPairs(assignment::LinearAssignmentSolver& solver, const std::vector<double>& cost,
-                                            int rows, int cols, double limit) {
+std::vector<std::pair<int, int>> LapjvPairs(assignment::LinearAssignmentSolver& solver, const std::vector<double>& cost, int rows,
+                                            int cols, double limit) {
   std::vector<std::pair<int, int>> pairs;
   if (rows == 0 || cols == 0) return pairs;
   const int n = rows + cols;

@@ -32,8 +32,8 @@ double ByteIou(const Tlwh& a, const Tlwh& b);
 // Pairs (row, column) of a row-major cost matrix as lap.lapjv(extend_cost=True, cost_limit=limit)
 // returns them: the (rows + cols) square matrix with limit / 2 for leaving a row or a column
 // unmatched, solved with the SciPy-exact solver; pairs sorted by row.
-std::vector<std::pair<int, int>> LapjvPairs(assignment::LinearAssignmentSolver& solver, const std::vector<double>& cost,
-                                            int rows, int cols, double limit);
+std::vector<std::pair<int, int>> LapjvPairs(assignment::LinearAssignmentSolver& solver, const std::vector<double>& cost, int rows,
+                                            int cols, double limit);
 
 // ByteTrack's remove_duplicate_stracks: a tracked and a lost track closer than max_iou_distance
 // (1 - ByteIou) are one person; the one followed for longer stays. Track has Box(), frame and

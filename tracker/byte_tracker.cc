@@ -84,7 +84,8 @@ void ByteTracker::UpdateTrack(Track& t, const Detection& d) {
   t.frame = frame_;
 }
 
-std::vector<double> ByteTracker::IouCost(const std::vector<Track*>& tracks, const std::vector<const Detection*>& dets, bool fuse) const {
+std::vector<double> ByteTracker::IouCost(const std::vector<Track*>& tracks, const std::vector<const Detection*>& dets,
+                                         bool fuse) const {
   std::vector<double> cost(tracks.size() * dets.size());
   for (size_t i = 0; i < tracks.size(); ++i) {
     const Tlwh box = tracks[i]->Box();
@@ -102,8 +103,8 @@ std::vector<const Detection*> ByteTracker::Associate(const std::vector<Track*>& 
   // first association: high-score boxes, IoU fused with the score
   std::vector<char> pool_matched(pool.size(), 0);
   std::vector<char> high_matched(high.size(), 0);
-  for (const auto& [i, j] : Assign(IouCost(pool, high, true), static_cast<int>(pool.size()),
-                                   static_cast<int>(high.size()), config_.match_thresh)) {
+  for (const auto& [i, j] :
+       Assign(IouCost(pool, high, true), static_cast<int>(pool.size()), static_cast<int>(high.size()), config_.match_thresh)) {
     Track& t = *pool[static_cast<size_t>(i)];
     UpdateTrack(t, *high[static_cast<size_t>(j)]);
     pool_matched[static_cast<size_t>(i)] = 1;
@@ -184,7 +185,6 @@ void ByteTracker::RebuildLists(const std::vector<const Detection*>& left) {
   RemoveDuplicateTracks(tracked, lost, config_.duplicate_iou_distance);
   tracked_ = std::move(tracked);
   lost_ = std::move(lost);
-
 }
 
 }  // namespace tgrsim::tracker

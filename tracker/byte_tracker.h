@@ -12,14 +12,14 @@ namespace tgrsim::tracker {
 
 // ByteTrack's parameters (Zhang et al. 2022, the authors' BYTETracker defaults).
 struct ByteTrackConfig {
-  double track_thresh{0.5};        // high-score detections: score > this; low: 0.1 < score <= this
+  double track_thresh{0.5};  // high-score detections: score > this; low: 0.1 < score <= this
   double low_thresh{0.1};
-  double new_track_margin{0.1};    // a new track needs score >= track_thresh + this
-  double match_thresh{0.8};        // first association: 1 - IoU fused with the score, at most this
+  double new_track_margin{0.1};     // a new track needs score >= track_thresh + this
+  double match_thresh{0.8};         // first association: 1 - IoU fused with the score, at most this
   double second_match_thresh{0.5};  // second association (low-score boxes), 1 - IoU
-  double unconfirmed_thresh{0.7};  // tracks born last frame
-  int track_buffer{30};            // frames a lost track is kept, at 30 fps
-  double frame_rate_hz{25.0};      // scales the buffer: int(frame_rate / 30 * track_buffer)
+  double unconfirmed_thresh{0.7};   // tracks born last frame
+  int track_buffer{30};             // frames a lost track is kept, at 30 fps
+  double frame_rate_hz{25.0};       // scales the buffer: int(frame_rate / 30 * track_buffer)
   double duplicate_iou_distance{0.15};
 
   // Throws InputError naming a bad value.
@@ -71,6 +71,5 @@ class ByteTracker final : public Tracker {
 
 // Builds ByteTrack for a sequence (its frame rate, when known, scales the buffer).
 std::unique_ptr<Tracker> MakeTracker(const ByteTrackConfig& config, const SequenceContext& sequence);
-
 
 }  // namespace tgrsim::tracker

@@ -12,8 +12,8 @@ namespace tgrsim::tracker {
 
 // BoT-SORT's sparseOptFlow settings (tracker/gmc.py).
 struct CameraMotionConfig {
-  int downscale{2};             // frames are shrunk by this first
-  int max_corners{1000};        // goodFeaturesToTrack: maxCorners, qualityLevel, minDistance, blockSize
+  int downscale{2};       // frames are shrunk by this first
+  int max_corners{1000};  // goodFeaturesToTrack: maxCorners, qualityLevel, minDistance, blockSize
   double quality_level{0.01};
   double min_distance_px{1.0};
   int block_size_px{3};

@@ -86,8 +86,7 @@ Eigen::VectorXd Unit(const Eigen::VectorXf& feature) {
 
 }  // namespace
 
-double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature,
-                             GalleryDistance kind) {
+double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature, GalleryDistance kind) {
   const Eigen::VectorXd b = feature.cast<double>();
   const double norm_b = b.norm();
   if (gallery.empty() || norm_b == 0.0) return 1.0;
@@ -239,7 +238,6 @@ DeepSortTracker::Matching DeepSortTracker::Associate(const std::vector<Detection
   matches.insert(matches.end(), b.matches.begin(), b.matches.end());
   still_unmatched.insert(still_unmatched.end(), b.unmatched_tracks.begin(), b.unmatched_tracks.end());
   return {matches, still_unmatched, b.unmatched_detections};
-
 }
 
 void DeepSortTracker::ApplyMatching(const Matching& matching, const std::vector<Detection>& detections) {
@@ -289,7 +287,6 @@ void DeepSortTracker::UpdateGalleries() {
       track.gallery.pop_front();
     }
   }
-
 }
 
 }  // namespace tgrsim::tracker

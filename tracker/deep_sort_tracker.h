@@ -23,25 +23,24 @@ const NameTable<GalleryDistance>& NamesOf(GalleryDistance);
 
 // Cosine distance (1 - cos) of a feature to a gallery of features, the smallest or the mean over
 // the gallery; 1 for an empty gallery or a zero vector (deep_sort normalises both sides).
-double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature,
-                             GalleryDistance kind);
+double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature, GalleryDistance kind);
 
 // The DeepSORT family in one configuration: TGRMPT (the defaults), the original DeepSORT and an
 // IoU-only SORT are presets. Every TGRMPT change of the paper is a value here, so its ablations run.
 struct DeepSortConfig {
-  bool use_appearance{true};       // false: IoU association only (SORT)
-  bool matching_cascade{false};    // deep_sort: match tracks by time since update, oldest last
-  bool gating{false};              // deep_sort: Mahalanobis gate at chi2(4, 0.95) on appearance costs
+  bool use_appearance{true};     // false: IoU association only (SORT)
+  bool matching_cascade{false};  // deep_sort: match tracks by time since update, oldest last
+  bool gating{false};            // deep_sort: Mahalanobis gate at chi2(4, 0.95) on appearance costs
   GalleryDistance distance{GalleryDistance::kMean};
-  int gallery_budget{50};          // features kept per track (the last ones)
+  int gallery_budget{50};  // features kept per track (the last ones)
   // tau: appearance matches need a distance at most this. The paper's 0.85 was chosen by its Fig. 4
   // sweep for its ResNet-18 features on TGRDB; 0.7 was chosen the same way (a sweep on train groups,
   // docs/reid.md) for the shipped learned models, the default appearance. --tau 0.85 gives the paper's.
   double max_cosine_distance{0.7};
-  double max_iou_distance{0.7};    // IoU stage: 1 - IoU at most this
-  int max_age{0};                  // frames a confirmed track survives without a match; 0: forever
-  int n_init{3};                   // hits that confirm a track
-  double min_confidence{0.8};      // detections below are not used (TGRMPT: wb confidence >= 0.8)
+  double max_iou_distance{0.7};  // IoU stage: 1 - IoU at most this
+  int max_age{0};                // frames a confirmed track survives without a match; 0: forever
+  int n_init{3};                 // hits that confirm a track
+  double min_confidence{0.8};    // detections below are not used (TGRMPT: wb confidence >= 0.8)
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;

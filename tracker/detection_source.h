@@ -20,9 +20,9 @@ namespace tgrsim::tracker {
 
 // One frame as a detection source sees it.
 struct DetectionInput {
-  int frame_index{0};                    // 1-based
-  const std::vector<TruthBox>& truth;    // the frame's ground truth (empty unless the source NeedsTruth())
-  const cv::Mat& bgr;                    // the frame (empty unless the source NeedsImage())
+  int frame_index{0};                  // 1-based
+  const std::vector<TruthBox>& truth;  // the frame's ground truth (empty unless the source NeedsTruth())
+  const cv::Mat& bgr;                  // the frame (empty unless the source NeedsImage())
 };
 
 // Gives the detections of one frame after another.

@@ -11,12 +11,12 @@ namespace tgrsim::tracker {
 // OpenCV's HOG people detector (Dalal-Triggs, the default 64 x 128 SVM) as a rough pixel-based
 // baseline: whole-body boxes only (no head-shoulder boxes, so TGRMPT falls back to [f_wb, 0]).
 struct HogDetectorConfig {
-  double upscale{1.0};         // the frame is scaled by this first (small people need > 1)
-  double hit_threshold{0.0};   // SVM margin a window needs
-  double scale_step{1.05};     // image pyramid step
+  double upscale{1.0};        // the frame is scaled by this first (small people need > 1)
+  double hit_threshold{0.0};  // SVM margin a window needs
+  double scale_step{1.05};    // image pyramid step
   int window_stride_px{8};
-  int group_threshold{2};      // detectMultiScale's grouping of overlapping windows
-  double shrink_width{0.15};   // the window holds margin around the person: each side shrunk by this share
+  int group_threshold{2};     // detectMultiScale's grouping of overlapping windows
+  double shrink_width{0.15};  // the window holds margin around the person: each side shrunk by this share
   double shrink_height{0.05};
 
   static constexpr bool kNeedsImage = true;

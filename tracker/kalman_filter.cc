@@ -41,8 +41,8 @@ StateMean KalmanFilter::ProcessStd(const StateMean& mean) const {
         kStdWeightVelocity * h, 1e-5, kStdWeightVelocity * h;
   } else {
     const double w = mean[2];
-    std << kStdWeightPosition * w, kStdWeightPosition * h, kStdWeightPosition * w, kStdWeightPosition * h,
-        kStdWeightVelocity * w, kStdWeightVelocity * h, kStdWeightVelocity * w, kStdWeightVelocity * h;
+    std << kStdWeightPosition * w, kStdWeightPosition * h, kStdWeightPosition * w, kStdWeightPosition * h, kStdWeightVelocity * w,
+        kStdWeightVelocity * h, kStdWeightVelocity * w, kStdWeightVelocity * h;
   }
   return std;
 }

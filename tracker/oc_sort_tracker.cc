@@ -87,7 +87,8 @@ std::vector<int> SortedWithout(std::vector<int> all, const std::vector<int>& rem
 }  // namespace
 
 void OcSortConfig::ValidateOrThrow() const {
-  if (!(det_thresh >= 0.0 && det_thresh <= 1.0)) throw InputError("tracker.det_thresh must lie in [0, 1], got " + ShortestText(det_thresh));
+  if (!(det_thresh >= 0.0 && det_thresh <= 1.0))
+    throw InputError("tracker.det_thresh must lie in [0, 1], got " + ShortestText(det_thresh));
   if (!(iou_threshold > 0.0 && iou_threshold < 1.0)) {
     throw InputError("tracker.iou_threshold must lie in (0, 1), got " + ShortestText(iou_threshold));
   }
@@ -271,7 +272,8 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
   std::vector<int> unmatched_trks;
   std::vector<double> iou(static_cast<size_t>(num_dets) * static_cast<size_t>(num_trks));
   for (int d = 0; d < num_dets; ++d) {
-    for (int t = 0; t < num_trks; ++t) iou[static_cast<size_t>(d * num_trks + t)] = CornerIou(dets[static_cast<size_t>(d)], predicted[static_cast<size_t>(t)]);
+    for (int t = 0; t < num_trks; ++t)
+      iou[static_cast<size_t>(d * num_trks + t)] = CornerIou(dets[static_cast<size_t>(d)], predicted[static_cast<size_t>(t)]);
   }
   if (num_dets > 0 && num_trks > 0) {
     std::vector<int> row_count(static_cast<size_t>(num_dets), 0);
@@ -284,7 +286,8 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
         }
       }
     }
-    if (*std::max_element(row_count.begin(), row_count.end()) == 1 && *std::max_element(col_count.begin(), col_count.end()) == 1) {
+    if (*std::max_element(row_count.begin(), row_count.end()) == 1 &&
+        *std::max_element(col_count.begin(), col_count.end()) == 1) {
       // one candidate each: take them as they are, in row order
       for (int d = 0; d < num_dets; ++d) {
         for (int t = 0; t < num_trks; ++t) {
@@ -342,7 +345,8 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     std::vector<double> left(static_cast<size_t>(rows) * static_cast<size_t>(cols));
     for (int d = 0; d < rows; ++d) {
       for (int t = 0; t < cols; ++t) {
-        left[static_cast<size_t>(d * cols + t)] = CornerIou(dets_second[static_cast<size_t>(d)], predicted[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
+        left[static_cast<size_t>(d * cols + t)] = CornerIou(
+            dets_second[static_cast<size_t>(d)], predicted[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
       }
     }
     if (*std::max_element(left.begin(), left.end()) > config_.iou_threshold) {
@@ -366,8 +370,9 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     std::vector<double> left(static_cast<size_t>(rows) * static_cast<size_t>(cols));
     for (int d = 0; d < rows; ++d) {
       for (int t = 0; t < cols; ++t) {
-        left[static_cast<size_t>(d * cols + t)] = CornerIou(dets[static_cast<size_t>(unmatched_dets[static_cast<size_t>(d)])],
-                                                            last_boxes[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
+        left[static_cast<size_t>(d * cols + t)] =
+            CornerIou(dets[static_cast<size_t>(unmatched_dets[static_cast<size_t>(d)])],
+                      last_boxes[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
       }
     }
     if (*std::max_element(left.begin(), left.end()) > config_.iou_threshold) {

@@ -48,7 +48,7 @@ class OcSortTracker final : public Tracker {
 
   // A box with its score as OC-SORT keeps observations: x1, y1, x2, y2, score; all -1: none.
   using Observation = Eigen::Matrix<double, 5, 1>;
-  using State = Eigen::Matrix<double, 7, 1>;         // x, y, s (area), r (w / h), vx, vy, vs
+  using State = Eigen::Matrix<double, 7, 1>;  // x, y, s (area), r (w / h), vx, vy, vs
   using Covariance = Eigen::Matrix<double, 7, 7>;
 
   // The filter of one track, with the state saved at the first missed frame for the re-update.

@@ -11,7 +11,7 @@ namespace tgrsim::tracker {
 
 struct OnnxEmbedder::Network {
   cv::dnn::Net net;
-  bool batched{false};          // the model takes a dynamic batch
+  bool batched{false};           // the model takes a dynamic batch
   std::vector<cv::Mat> resized;  // reused: fresh large buffers are slow on these machines
   cv::Mat blob;
 };
@@ -69,8 +69,8 @@ OnnxEmbedder::OnnxEmbedder(const OnnxEmbedderConfig& config) : config_(config), 
     output = network_->net.forward();
   } catch (const cv::Exception& error) {
     throw InputError(path + ": the model does not run on a 1 x 3 x " + std::to_string(config_.input_height_px) + " x " +
-                     std::to_string(config_.input_width_px) + " input (embedder.input_width_px / input_height_px?): " +
-                     std::string(TrimSpaces(error.err)));
+                     std::to_string(config_.input_width_px) +
+                     " input (embedder.input_width_px / input_height_px?): " + std::string(TrimSpaces(error.err)));
   }
   if (output.total() != static_cast<size_t>(config_.output_dim)) {
     throw InputError(path + ": the model gives " + std::to_string(output.total()) + " values per crop, embedder.output_dim is " +

@@ -11,10 +11,10 @@ namespace tgrsim::tracker {
 
 // A user's re-identification network in ONNX, run by OpenCV's DNN module.
 struct OnnxEmbedderConfig {
-  std::filesystem::path model;       // the .onnx file
-  int input_width_px{128};           // the crop is resized to this (the paper: 256 x 128, H x W)
+  std::filesystem::path model;  // the .onnx file
+  int input_width_px{128};      // the crop is resized to this (the paper: 256 x 128, H x W)
   int input_height_px{256};
-  int output_dim{512};               // values per crop the model must give (the paper's ResNet-18: 512)
+  int output_dim{512};                                  // values per crop the model must give (the paper's ResNet-18: 512)
   std::array<double, 3> mean_rgb{0.485, 0.456, 0.406};  // ImageNet normalisation of RGB in [0, 1]
   std::array<double, 3> std_rgb{0.229, 0.224, 0.225};
 

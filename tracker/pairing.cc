@@ -10,7 +10,9 @@ std::vector<int> PairWholeBodyHeadShoulder(const std::vector<Tlwh>& wb, const st
   std::vector<int> partner(wb.size(), -1);
   if (rows == 0 || cols == 0) return partner;
   std::vector<double> cost(static_cast<size_t>(rows) * static_cast<size_t>(cols));
-  auto at = [&](int i, int j) -> double& { return cost[static_cast<size_t>(i) * static_cast<size_t>(cols) + static_cast<size_t>(j)]; };
+  auto at = [&](int i, int j) -> double& {
+    return cost[static_cast<size_t>(i) * static_cast<size_t>(cols) + static_cast<size_t>(j)];
+  };
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < cols; ++j) {
       const double area = hs[static_cast<size_t>(j)].Area();

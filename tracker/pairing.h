@@ -12,7 +12,6 @@ namespace tgrsim::tracker {
 // 0.01); then an hs box with several candidate wb boxes keeps the cost of its smallest wb box only.
 // A minimum-cost assignment (SciPy's) follows; pairs above max_cost are dropped.
 // Returns, per wb box, the index of its hs box or -1 (unmatched hs boxes are dropped).
-std::vector<int> PairWholeBodyHeadShoulder(const std::vector<Tlwh>& wb, const std::vector<Tlwh>& hs,
-                                           double max_cost = 0.4);
+std::vector<int> PairWholeBodyHeadShoulder(const std::vector<Tlwh>& wb, const std::vector<Tlwh>& hs, double max_cost = 0.4);
 
 }  // namespace tgrsim::tracker

@@ -13,7 +13,8 @@ namespace tgrsim::tracker {
 
 const std::vector<TrackerEntry>& RegisteredTrackers() {
   static const std::vector<TrackerEntry> kTrackers = {
-      {"tgrmpt", "TGRMPT: DeepSORT with wb + hs appearance, mean gallery distance (the paper's)", [] { return ConfigOf(DeepSortConfig::Tgrmpt()); }},
+      {"tgrmpt", "TGRMPT: DeepSORT with wb + hs appearance, mean gallery distance (the paper's)",
+       [] { return ConfigOf(DeepSortConfig::Tgrmpt()); }},
       {"deepsort", "DeepSORT (nwojke's deep_sort_app)", [] { return ConfigOf(DeepSortConfig::DeepSort()); }},
       {"sort", "SORT: IoU only", [] { return ConfigOf(DeepSortConfig::Sort()); }},
       {"bytetrack", "ByteTrack (Zhang et al. 2022)", [] { return ConfigOf(ByteTrackConfig{}); }},
@@ -25,9 +26,12 @@ const std::vector<TrackerEntry>& RegisteredTrackers() {
 
 const std::vector<DetectionSourceEntry>& RegisteredDetectionSources() {
   static const std::vector<DetectionSourceEntry> kSources = {
-      {"sim", "simulated from the ground truth (gt/gt.txt, gt/gt_hs.txt)", [] { return SourceConfigOf(SimulatedDetectorConfig{}); }},
-      {"files", "MOTChallenge detection files det/det_wb.txt, det/det_hs.txt", [] { return SourceConfigOf(FileDetectionsConfig{}); }},
-      {"hog", "OpenCV's HOG people detector on the frames (whole-body boxes only)", [] { return SourceConfigOf(HogDetectorConfig{}); }},
+      {"sim", "simulated from the ground truth (gt/gt.txt, gt/gt_hs.txt)",
+       [] { return SourceConfigOf(SimulatedDetectorConfig{}); }},
+      {"files", "MOTChallenge detection files det/det_wb.txt, det/det_hs.txt",
+       [] { return SourceConfigOf(FileDetectionsConfig{}); }},
+      {"hog", "OpenCV's HOG people detector on the frames (whole-body boxes only)",
+       [] { return SourceConfigOf(HogDetectorConfig{}); }},
       {"features", "deep_sort files with features (.npy or text)", [] { return SourceConfigOf(FeatureFilesConfig{}); }},
   };
   return kSources;

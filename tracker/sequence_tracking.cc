@@ -182,24 +182,25 @@ cv::Mat ReadFrame(const fs::path& sequence, const dataset::SeqInfo& info, int fr
   cv::Mat image;
   if (fs::is_regular_file(path)) image = cv::imread(path.string(), cv::IMREAD_COLOR);
   if (image.empty()) {
-    throw InputError(path.string() +
-                     ": no such image (or not readable); appearance features and HOG need the frames (generate without --no-images, "
-                     "or give features with --detections features:WB,HS)");
+    throw InputError(
+        path.string() +
+        ": no such image (or not readable); appearance features and HOG need the frames (generate without --no-images, "
+        "or give features with --detections features:WB,HS)");
   }
   return image;
 }
 
 }  // namespace
 
-std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const TrackingOptions& options,
-                                           TrackingReport* report) {
+std::vector<dataset::MotRow> TrackSequence(const fs::path& sequence, const TrackingOptions& options, TrackingReport* report) {
   const dataset::SeqInfo info = dataset::ReadSeqInfo(sequence / "seqinfo.ini");
   if (!info.image_width_px || !info.image_height_px) {
     throw InputError((sequence / "seqinfo.ini").string() + ": imWidth and imHeight are needed to track");
   }
   SequenceTracker tracker(options, {*info.image_width_px, *info.image_height_px, info.frame_rate.value_or(0.0)});
   const std::vector<std::vector<TruthBox>> truth =
-      tracker.NeedsTruth() ? ReadTruth(sequence, info.seq_length) : std::vector<std::vector<TruthBox>>(static_cast<size_t>(info.seq_length) + 1);
+      tracker.NeedsTruth() ? ReadTruth(sequence, info.seq_length)
+                           : std::vector<std::vector<TruthBox>>(static_cast<size_t>(info.seq_length) + 1);
   tracker.LoadSequenceFiles(sequence, info.seq_length);
   std::vector<dataset::MotRow> out;
   for (int frame = 1; frame <= info.seq_length; ++frame) {

@@ -29,9 +29,9 @@ const NameTable<EmbedderKind>& NamesOf(EmbedderKind);
 struct TrackingOptions {
   DetectionSourceSpec detector{MakeDetectionSourceSpec("sim")};
   EmbedderKind embedder{EmbedderKind::kLearned};
-  OnnxEmbedderConfig onnx;           // kOnnx: one model for both parts
-  OnnxEmbedderConfig learned_wb{ShippedWholeBodyModel()};      // kLearned: whole-body crops
-  OnnxEmbedderConfig learned_hs{ShippedHeadShoulderModel()};   // kLearned: head-shoulder crops
+  OnnxEmbedderConfig onnx;                                    // kOnnx: one model for both parts
+  OnnxEmbedderConfig learned_wb{ShippedWholeBodyModel()};     // kLearned: whole-body crops
+  OnnxEmbedderConfig learned_hs{ShippedHeadShoulderModel()};  // kLearned: head-shoulder crops
   FeatureParts parts{FeatureParts::kBoth};
   bool normalise_parts{true};
   TrackerSpec tracker{MakeTrackerSpec("tgrmpt")};

@@ -22,18 +22,18 @@ namespace tgrsim::tracker {
 // proportional to their size; false positives; head-shoulder boxes missed on their own. The
 // curves' sources are in docs/tracker.md.
 struct SimulatedDetectorConfig {
-  double recall{0.95};             // detection probability of a fully visible, large person
-  double visibility_zero{0.15};    // below this visibility nothing is detected
-  double visibility_full{0.65};    // from this visibility on, full quality (CityPersons' "reasonable" set)
-  double height_zero_px{16.0};     // boxes lower than this are never detected
-  double height_full_px{48.0};     // full quality from this height (about Caltech's 50 px "reasonable")
-  double width_zero_px{4.0};       // boxes narrower than this are never detected
-  double width_full_px{16.0};      // full quality from this width
-  double jitter{0.04};             // std of centre and size noise, as a share of width / height
-  double false_positives{0.05};    // mean false whole-body boxes per frame (Poisson)
-  double hs_miss{0.05};            // extra probability of missing a detected person's hs box
-  double confidence_mean{0.9};     // true detections of full quality: mean confidence
-  double confidence_floor{0.6};    // share of confidence_mean left at quality 0
+  double recall{0.95};           // detection probability of a fully visible, large person
+  double visibility_zero{0.15};  // below this visibility nothing is detected
+  double visibility_full{0.65};  // from this visibility on, full quality (CityPersons' "reasonable" set)
+  double height_zero_px{16.0};   // boxes lower than this are never detected
+  double height_full_px{48.0};   // full quality from this height (about Caltech's 50 px "reasonable")
+  double width_zero_px{4.0};     // boxes narrower than this are never detected
+  double width_full_px{16.0};    // full quality from this width
+  double jitter{0.04};           // std of centre and size noise, as a share of width / height
+  double false_positives{0.05};  // mean false whole-body boxes per frame (Poisson)
+  double hs_miss{0.05};          // extra probability of missing a detected person's hs box
+  double confidence_mean{0.9};   // true detections of full quality: mean confidence
+  double confidence_floor{0.6};  // share of confidence_mean left at quality 0
   double confidence_std{0.05};
   uint64_t seed{1};
 

@@ -7,8 +7,6 @@
 //   TGRDBTest: the TGRDB test split's size, 40 sequences, 232K frames, 1.4M gt boxes.
 // Each runs with HOTA, CLEAR, Identity and TGR_HOTA on 1 and on 2 threads. Counters: boxes read
 // (gt + tracker) and the process's peak resident memory.
-#include <sys/resource.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +15,7 @@
 #include <string>
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
@@ -40,8 +39,8 @@ double Round2(double value) { return std::round(value * 100.0) / 100.0; }
 
 // People walking across a 1024 x 1024 view; the tracker output jitters, misses, switches ids and
 // adds false positives, so every metric has real work to do.
-void WriteSequence(const fs::path& gt_root, const fs::path& tracker_root, const std::string& name,
-                   const CaseSize& size, uint64_t seed, size_t* num_boxes) {
+void WriteSequence(const fs::path& gt_root, const fs::path& tracker_root, const std::string& name, const CaseSize& size,
+                   uint64_t seed, size_t* num_boxes) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -207,11 +206,14 @@ constexpr CaseSize kTgrdbTest{"TGRDBTest", 40, 5800, 6};
 
 BENCHMARK_CAPTURE(BM_ParseOnly, TrackEval4x5000, kTrackEval4x5000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ScoreOnly, TrackEval4x5000, kTrackEval4x5000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Evaluate, TrackEval4x5000, kTrackEval4x5000)
-    ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Evaluate, TrackEval4x5000, kTrackEval4x5000)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ParseOnly, TGRDBTest, kTgrdbTest)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK_CAPTURE(BM_Evaluate, TGRDBTest, kTgrdbTest)
-    ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 

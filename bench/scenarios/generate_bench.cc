@@ -6,12 +6,11 @@
 //   Generate/gt_only:    the same without images (ids and range rendered, no colour)
 // With TGRSIM_BENCH_FULL=1 also the whole tour both ways (FullTour/*), about 3 minutes of video each.
 // fps counters are frames per second of wall time; peak_rss_MiB is the process's peak so far.
-#include <sys/resource.h>
-
 #include <cstdlib>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include "scenarios/generate.h"
 #include "scenarios/scenario.h"
@@ -89,7 +88,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("Generate/gt_only", Generate, false, 20.0)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
   const char* full = std::getenv("TGRSIM_BENCH_FULL");
   if (full != nullptr && std::string(full) == "1") {
-    benchmark::RegisterBenchmark("FullTour/gt_only", Generate, false, 0.0)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark("FullTour/gt_only", Generate, false, 0.0)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime()
+        ->Iterations(1);
     benchmark::RegisterBenchmark("FullTour/images", Generate, true, 0.0)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
   }
   benchmark::Initialize(&argc, argv);

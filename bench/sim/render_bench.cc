@@ -28,8 +28,7 @@ struct Fixture {
   explicit Fixture(int face_size_px)
       : model(tgrsim::sim::LoadModelFromFile(TGRSIM_SCENES_DIR "/test_room.xml")),
         data(tgrsim::sim::MakeData(*model)),
-        renderer(*model, tgrsim::camera_model::DefaultFisheye(1024, 1024, 180.0),
-                 tgrsim::sim::RendererConfig{face_size_px}) {}
+        renderer(*model, tgrsim::camera_model::DefaultFisheye(1024, 1024, 180.0), tgrsim::sim::RendererConfig{face_size_px}) {}
   tgrsim::sim::ModelPtr model;
   tgrsim::sim::DataPtr data;
   FisheyeRenderer renderer;
@@ -69,12 +68,15 @@ void Pinhole(benchmark::State& state) {
 BENCHMARK_CAPTURE(Fisheye, FisheyeRgb, RenderOutputs{true, false, false}, 512)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Pinhole)->Name("PinholeRgb")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Fisheye, FisheyeRgbInstance, RenderOutputs{true, false, true}, 512)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(Fisheye, FisheyeAll, RenderOutputs{true, true, true}, 512)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Fisheye, FisheyeInstanceOnly, RenderOutputs{false, false, true}, 512)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(Fisheye, FisheyeRgb_face256, RenderOutputs{true, false, false}, 256)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -154,8 +154,10 @@ void WholeTgrmptBuiltin(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(DeepSortFamily, Tgrmpt_gallery50_mean, tgrsim::tracker::DeepSortConfig::Tgrmpt())->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(DeepSortFamily, DeepSort_gallery100_min, tgrsim::tracker::DeepSortConfig::DeepSort())->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DeepSortFamily, Tgrmpt_gallery50_mean, tgrsim::tracker::DeepSortConfig::Tgrmpt())
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DeepSortFamily, DeepSort_gallery100_min, tgrsim::tracker::DeepSortConfig::DeepSort())
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(DeepSortFamily, Sort, tgrsim::tracker::DeepSortConfig::Sort())->Unit(benchmark::kMicrosecond);
 BENCHMARK(ByteTrack)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BuiltinDescriptor)->Unit(benchmark::kMicrosecond);

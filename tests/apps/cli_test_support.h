@@ -1,13 +1,13 @@
 #pragma once
 
 // What the command-line tests share: reading a file whole, running the built tgrsim binary.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <sys/wait.h>
 
 namespace tgrsim::testing {
 

@@ -1,6 +1,4 @@
 // Runs the tgrsim binary as users do and checks exit codes, messages and written files.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 namespace {
 
@@ -96,8 +95,8 @@ TEST_F(EvalCommandTest, TudPrintsTablesAndWritesJson) {
 }
 
 TEST_F(EvalCommandTest, OneSequenceFormReadsSeqinfoBesideTheGt) {
-  const RunResult result = Run("eval --gt " + (Campus() / "gt" / "gt.txt").string() + " --pred " +
-                               CampusTracker().string() + " --metrics CLEAR --json " + Json().string());
+  const RunResult result = Run("eval --gt " + (Campus() / "gt" / "gt.txt").string() + " --pred " + CampusTracker().string() +
+                               " --metrics CLEAR --json " + Json().string());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json json = nlohmann::json::parse(Slurp(Json()));
   EXPECT_NEAR(json.at("TUD-Campus").at("TUD-Campus").at("MOTA").get<double>(), 0.5264623955431755, 1e-9);
@@ -166,23 +165,24 @@ TEST_F(EvalCommandTest, MissingSeqLength) {
 
 TEST_F(EvalCommandTest, SeqmapSequenceWithoutTrackerFile) {
   fs::remove(CampusTracker());
-  ExpectBadInput(RunTud(), ".*TUD-Campus\\.txt: result of tracker 'pymot_test' for sequence 'TUD-Campus' "
-                           "\\(listed in the seqmap\\) does not exist");
+  ExpectBadInput(RunTud(),
+                 ".*TUD-Campus\\.txt: result of tracker 'pymot_test' for sequence 'TUD-Campus' "
+                 "\\(listed in the seqmap\\) does not exist");
 }
 
 TEST_F(EvalCommandTest, UnreadablePath) {
-  const RunResult missing = Run("eval --gt " + (root_ / "nowhere.txt").string() + " --pred " +
-                                CampusTracker().string() + " --json " + Json().string());
+  const RunResult missing =
+      Run("eval --gt " + (root_ / "nowhere.txt").string() + " --pred " + CampusTracker().string() + " --json " + Json().string());
   ExpectBadInput(missing, ".*nowhere\\.txt: no such file");
-  const RunResult directory = Run("eval --gt " + Campus().string() + " --pred " + CampusTracker().string() +
-                                  " --json " + Json().string());
+  const RunResult directory =
+      Run("eval --gt " + Campus().string() + " --pred " + CampusTracker().string() + " --json " + Json().string());
   ExpectBadInput(directory, ".*TUD-Campus: is a directory, expected a file");
 }
 
 TEST_F(EvalCommandTest, UnwritableJsonIsBadInput) {
-  const RunResult result = Run("eval --gt-folder " + (root_ / "tud" / "gt").string() + " --trackers-folder " +
-                               (root_ / "tud" / "trackers").string() + " --benchmark TUD --json " +
-                               (root_ / "no" / "such" / "dir.json").string());
+  const RunResult result =
+      Run("eval --gt-folder " + (root_ / "tud" / "gt").string() + " --trackers-folder " + (root_ / "tud" / "trackers").string() +
+          " --benchmark TUD --json " + (root_ / "no" / "such" / "dir.json").string());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, MatchesRegex("tgrsim: .*dir\\.json: cannot be written.*\n"));
 }
@@ -204,8 +204,7 @@ TEST_F(EvalCommandTest, UsageErrorsExitWithTwo) {
   EXPECT_EQ(Run("eval").exit_code, 2);
   EXPECT_EQ(Run("eval --gt a --pred b --gt-folder c").exit_code, 2);
   ExpectBadInput(Run("eval --gt-folder " + (root_ / "tud" / "gt").string() + " --trackers-folder " +
-                     (root_ / "tud" / "trackers").string() + " --benchmark TUD --metrics HOTA,Nope --json " +
-                     Json().string()),
+                     (root_ / "tud" / "trackers").string() + " --benchmark TUD --metrics HOTA,Nope --json " + Json().string()),
                  "--metrics: unknown metric 'Nope'.*");
   EXPECT_EQ(Run("eval --help").exit_code, 0);
 }

@@ -1,8 +1,6 @@
 // Runs `tgrsim generate`, `tgrsim dataset` and `tgrsim draw` as users do: a small sequence on
 // success; bad scenario files give exit code 2, one message naming file, line and key, and no
 // output folder.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,11 +9,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "tests/apps/cli_test_support.h"
+#include <sys/wait.h>
 
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
+#include "tests/apps/cli_test_support.h"
 
 namespace {
 
@@ -23,7 +21,6 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using tgrsim::testing::kSmall;
 using tgrsim::testing::Slurp;
-
 
 class GenerateCommandTest : public ::testing::Test {
  protected:
@@ -56,9 +53,7 @@ class GenerateCommandTest : public ::testing::Test {
 TEST_F(GenerateCommandTest, WritesAMotChallengeSequenceThatReadsBack) {
   std::string err;
   const fs::path seq = root_ / "seq";
-  ASSERT_EQ(Run("generate " + Scenario(kSmall).string() + " --out " + seq.string() + " --duration 2 --overlay", &err),
-            0)
-      << err;
+  ASSERT_EQ(Run("generate " + Scenario(kSmall).string() + " --out " + seq.string() + " --duration 2 --overlay", &err), 0) << err;
   const tgrsim::dataset::SeqInfo info = tgrsim::dataset::ReadSeqInfo(seq / "seqinfo.ini");
   EXPECT_EQ(info.seq_length, 50);
   EXPECT_EQ(info.image_width_px, 256);
@@ -71,10 +66,10 @@ TEST_F(GenerateCommandTest, WritesAMotChallengeSequenceThatReadsBack) {
   EXPECT_GT(gt.size(), 100u);  // the greeting: most of 5 people in view in 50 frames
   EXPECT_EQ(Slurp(seq / "gt" / "gt.txt"), Slurp(seq / "gt" / "gt_body.txt"));
   // and scores perfectly against itself
-  ASSERT_EQ(Run("eval --gt " + (seq / "gt" / "gt.txt").string() + " --pred " + (seq / "gt" / "gt.txt").string() +
-                    " --seq-length 50",
-                &err),
-            0)
+  ASSERT_EQ(
+      Run("eval --gt " + (seq / "gt" / "gt.txt").string() + " --pred " + (seq / "gt" / "gt.txt").string() + " --seq-length 50",
+          &err),
+      0)
       << err;
   EXPECT_THAT(Slurp(root_ / "out.txt"), HasSubstr("100"));
   ASSERT_EQ(Run("draw " + seq.string() + " --frame 10 --out " + (root_ / "frame.png").string(), &err), 0) << err;
@@ -96,12 +91,9 @@ TEST_F(GenerateCommandTest, MissingFilesAndBadFlagsExitWithTwo) {
   std::string err;
   EXPECT_EQ(Run("generate " + (root_ / "none.yaml").string() + " --out " + (root_ / "seq").string(), &err), 2);
   EXPECT_EQ(err, "tgrsim: " + (root_ / "none.yaml").string() + ": no such file\n");
-  EXPECT_EQ(Run("generate " + Scenario(kSmall).string() + " --out " + (root_ / "seq").string() + " --duration -3", &err),
-            2);
+  EXPECT_EQ(Run("generate " + Scenario(kSmall).string() + " --out " + (root_ / "seq").string() + " --duration -3", &err), 2);
   EXPECT_THAT(err, HasSubstr("--duration must be positive"));
-  EXPECT_EQ(Run("generate " + Scenario(kSmall).string() + " --out " + (root_ / "seq").string() +
-                    " --no-images --overlay",
-                &err),
+  EXPECT_EQ(Run("generate " + Scenario(kSmall).string() + " --out " + (root_ / "seq").string() + " --no-images --overlay", &err),
             2);
   EXPECT_THAT(err, HasSubstr("videos need the images"));
   EXPECT_EQ(Run("dataset " + Scenario(kSmall).string() + " --out " + (root_ / "ds").string() + " --shard 3/2", &err), 2);

@@ -1,10 +1,10 @@
 // Runs `tgrsim reid-data` and `tgrsim reid-eval` as users do: a tiny crop set, its figures as JSON;
 // bad input gives exit code 2 and one message naming the file or folder, and nothing written.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -20,7 +20,6 @@ using ::testing::HasSubstr;
 using tgrsim::testing::kSmall;
 using tgrsim::testing::Slurp;
 
-
 class ReidCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -30,10 +29,10 @@ class ReidCommandTest : public ::testing::Test {
     fs::create_directories(*root_);
     std::ofstream(*root_ / "scenario.yaml") << kSmall;
     std::string err;
-    data_status_ = tgrsim::testing::RunTgrsim(
-        "reid-data " + (*root_ / "scenario.yaml").string() + " --out " + (*root_ / "crops").string() +
-            " --groups 2 --duration 2 --every 5 --min-visibility 0.2",
-        *root_, &err);
+    data_status_ =
+        tgrsim::testing::RunTgrsim("reid-data " + (*root_ / "scenario.yaml").string() + " --out " + (*root_ / "crops").string() +
+                                       " --groups 2 --duration 2 --every 5 --min-visibility 0.2",
+                                   *root_, &err);
     data_err_ = new std::string(err);
   }
   static void TearDownTestSuite() {
@@ -113,7 +112,8 @@ void ReidCommandTest::CheckBadFoldersAndNamesAreNamed() const {
   EXPECT_EQ(Run("reid-eval " + (*root_ / "crops").string() + " --embedder onnx:" + (*root_ / "none.onnx").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("none.onnx"));
   // reid-data: bad values named, nothing written
-  EXPECT_EQ(Run("reid-data " + (*root_ / "scenario.yaml").string() + " --out " + (*root_ / "bad").string() + " --every 0", &err), 2);
+  EXPECT_EQ(Run("reid-data " + (*root_ / "scenario.yaml").string() + " --out " + (*root_ / "bad").string() + " --every 0", &err),
+            2);
   EXPECT_EQ(err, "tgrsim: reid-data: --every must lie in 1..100000, got 0\n");
   EXPECT_FALSE(fs::exists(*root_ / "bad"));
 }

@@ -1,7 +1,5 @@
 // Runs `tgrsim render` as users do: images written on success; bad intrinsics give exit code 2,
 // one message, and no output folder.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +8,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 namespace {
 
@@ -55,8 +54,7 @@ class RenderCommandTest : public ::testing::Test {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
-  static std::string Camera(const std::string& model, const std::string& fx, const std::string& fov,
-                            const std::string& width) {
+  static std::string Camera(const std::string& model, const std::string& fx, const std::string& fov, const std::string& width) {
     return "model: " + model + "\nwidth_px: " + width + "\nheight_px: 512\nfx_px: " + fx + "\nfy_px: 163\n" +
            "cx_px: 255.5\ncy_px: 255.5\nfov_deg: " + fov + "\n";
   }
@@ -74,8 +72,8 @@ class RenderCommandTest : public ::testing::Test {
 TEST_F(RenderCommandTest, WritesTheImagesAndTheCamera) {
   std::string err;
   ASSERT_EQ(Render(Camera("equidistant", "163", "180", "512"), &err), 0) << err;
-  for (const char* name : {"fisheye_rgb.png", "fisheye_range.png", "fisheye_range_mm.png", "fisheye_instance.png",
-                           "camera.yaml"}) {
+  for (const char* name :
+       {"fisheye_rgb.png", "fisheye_range.png", "fisheye_range_mm.png", "fisheye_instance.png", "camera.yaml"}) {
     EXPECT_TRUE(fs::exists(Out() / name)) << name;
   }
 }
@@ -90,7 +88,8 @@ TEST_F(RenderCommandTest, UnknownModel) {
 
 TEST_F(RenderCommandTest, FieldOfViewBeyondTheModel) {
   ExpectBadInput(Camera("pinhole", "163", "200", "512"), ": camera: fov_deg 200 is too wide for the pinhole model.*");
-  ExpectBadInput(Camera("equidistant", "163", "300", "512"), ": camera: fov_deg 300 is beyond what the cube-map renderer covers.*");
+  ExpectBadInput(Camera("equidistant", "163", "300", "512"),
+                 ": camera: fov_deg 300 is beyond what the cube-map renderer covers.*");
 }
 
 TEST_F(RenderCommandTest, ZeroImageSize) {

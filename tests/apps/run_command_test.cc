@@ -36,7 +36,8 @@ class RunCommandTest : public ::testing::Test {
     const fs::path path = root_ / (name + ".yaml");
     std::ofstream(path) << "name: " << name << "\nseed: 3\nduration_s: 4\ngroup: {seed: 2, size: 5}\n"
                         << "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n"
-                        << "pass:\n" << pass;
+                        << "pass:\n"
+                        << pass;
     return path;
   }
 
@@ -104,7 +105,8 @@ TEST_F(RunCommandTest, APassingRunWritesAReportThatTrackEvalsLayoutRescoresTheSa
 TEST_F(RunCommandTest, AFailingCriterionExitsWithOneAndStillReports) {
   std::string err;
   const fs::path report = root_ / "report";
-  EXPECT_EQ(Run("run " + Scenario("strict", "  - HOTA >= 0.999\n").string() + " --out " + report.string() + " --no-video", &err), 1)
+  EXPECT_EQ(Run("run " + Scenario("strict", "  - HOTA >= 0.999\n").string() + " --out " + report.string() + " --no-video", &err),
+            1)
       << err;
   const nlohmann::json metrics = Json(report / "metrics.json");
   EXPECT_FALSE(metrics["passed"].get<bool>());
@@ -117,7 +119,8 @@ TEST_F(RunCommandTest, AFailingCriterionExitsWithOneAndStillReports) {
 TEST_F(RunCommandTest, ExternalTrackersPlugInByOutputFileAndByCommand) {
   std::string err;
   const fs::path scenario = Scenario("ext", "  - HOTA >= 0.05\n");
-  ASSERT_EQ(Run("run " + scenario.string() + " --out " + (root_ / "builtin").string() + " --tracker sort --no-video", &err), 0) << err;
+  ASSERT_EQ(Run("run " + scenario.string() + " --out " + (root_ / "builtin").string() + " --tracker sort --no-video", &err), 0)
+      << err;
   const fs::path sort_tracks = root_ / "builtin" / "trackers" / "TGRSIM-test" / "sort" / "data" / "ext.txt";
   ASSERT_EQ(Run("run " + scenario.string() + " --out " + (root_ / "file").string() + " --tracker-output " + sort_tracks.string() +
                     " --no-video",
@@ -144,12 +147,16 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_THAT(err, HasSubstr("typo.yaml:8: pass[0]: criterion 'HOTTA >= 0.5': unknown metric 'HOTTA'"));
   EXPECT_EQ(Run("run " + Scenario("op", "  - HOTA => 0.5\n").string() + " --out " + report.string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("op.yaml:8: pass[0]: criterion 'HOTA => 0.5'"));
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --tracker-output " + (root_ / "none.txt").string(), &err), 2);
+  EXPECT_EQ(
+      Run("run " + good.string() + " --out " + report.string() + " --tracker-output " + (root_ / "none.txt").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("none.txt: no such tracker output file"));
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --detections files", &err), 2);
   EXPECT_THAT(err, HasSubstr("reads a sequence's files; a generated tour has none"));
   std::ofstream(root_ / "garbage.txt") << "1,1,10,10,20,40,1,-1,-1,-1\n2,1,ten,10,20,40,1,-1,-1,-1\n";
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-output " + (root_ / "garbage.txt").string(), &err), 2);
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-output " +
+                    (root_ / "garbage.txt").string(),
+                &err),
+            2);
   EXPECT_THAT(err, HasSubstr("garbage.txt:2:"));
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command false", &err), 2);
   EXPECT_THAT(err, HasSubstr("tracker command 'false' exited with status 1"));
@@ -162,11 +169,14 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_THAT(err, HasSubstr("bad.txt:1:"));
   std::ofstream(root_ / "crashes.sh") << "#!/bin/sh\nkill -SEGV $$\n";
   fs::permissions(root_ / "crashes.sh", fs::perms::owner_all);
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command " + (root_ / "crashes.sh").string(), &err),
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command " +
+                    (root_ / "crashes.sh").string(),
+                &err),
             2);
   EXPECT_THAT(err, HasSubstr("tracker command"));
   EXPECT_FALSE(fs::exists(report));
-  for (const auto& entry : fs::directory_iterator(root_)) EXPECT_THAT(entry.path().filename().string(), ::testing::Not(HasSubstr("report")));
+  for (const auto& entry : fs::directory_iterator(root_))
+    EXPECT_THAT(entry.path().filename().string(), ::testing::Not(HasSubstr("report")));
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 // Runs `tgrsim track` as users do, on a small generated sequence: a tracker file that the evaluator
 // scores; a sequence without frames, or a bad option, gives exit code 2 and one message.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,10 +10,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "tests/apps/cli_test_support.h"
+#include <sys/wait.h>
 
 #include "dataset/mot_file.h"
+#include "tests/apps/cli_test_support.h"
 
 namespace {
 
@@ -33,9 +32,8 @@ class TrackCommandTest : public ::testing::Test {
                                             "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n";
     for (const char* images : {"", " --no-images"}) {
       const std::string out = (*root_ / (std::string(images).empty() ? "seq" : "seq_noimg")).string();
-      const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " generate " +
-                                  (*root_ / "small.yaml").string() + " --out " + out + " --duration 5" + images +
-                                  " >/dev/null 2>&1 </dev/null";
+      const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " generate " + (*root_ / "small.yaml").string() +
+                                  " --out " + out + " --duration 5" + images + " >/dev/null 2>&1 </dev/null";
       ASSERT_EQ(std::system(command.c_str()), 0);
     }
   }
@@ -74,14 +72,13 @@ TEST_F(TrackCommandTest, PerfectDetectionsGiveTracksTheEvaluatorScoresHigh) {
 TEST_F(TrackCommandTest, ExportedDetectionsReadBackGiveTheSameTracks) {
   std::string err;
   const fs::path seq = *root_ / "seq";
-  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "a.txt").string() + " --export-detections " +
-                    (seq / "det").string(),
-                &err),
-            0)
+  ASSERT_EQ(
+      Run("track " + seq.string() + " --out " + (*root_ / "a.txt").string() + " --export-detections " + (seq / "det").string(),
+          &err),
+      0)
       << err;
   EXPECT_TRUE(fs::exists(seq / "det" / "det_wb.txt"));
-  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "b.txt").string() + " --detections files", &err), 0)
-      << err;
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "b.txt").string() + " --detections files", &err), 0) << err;
   EXPECT_EQ(Slurp(*root_ / "a.txt"), Slurp(*root_ / "b.txt"));
   fs::remove_all(seq / "det");
   EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "b.txt").string() + " --detections files", &err), 2);
@@ -120,7 +117,8 @@ TEST_F(TrackCommandTest, MalformedDetectionRowsAreRejected) {
   const fs::path seq = *root_ / "seq_noimg";
   fs::create_directories(seq / "det");
   std::ofstream(seq / "det" / "det_wb.txt") << "1,-1,10,20,30,60,0.9\n2,-1,10,20,thirty,60,0.9\n";
-  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "m.txt").string() + " --detections files --tracker sort", &err), 2);
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "m.txt").string() + " --detections files --tracker sort", &err),
+            2);
   EXPECT_THAT(err, HasSubstr("det_wb.txt:2:"));
   EXPECT_THAT(err, HasSubstr("thirty"));
   EXPECT_FALSE(fs::exists(*root_ / "m.txt"));
@@ -132,11 +130,15 @@ TEST_F(TrackCommandTest, OnnxEmbedderRunsAndAWrongOutputSizeIsRejected) {
   const fs::path model = fs::path(TGRSIM_TEST_DATA_DIR) / "onnx" / "tiny_reid.onnx";
   const fs::path seq = *root_ / "seq";
   // the test model gives 8 values per crop; the default config expects 512
-  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "o.txt").string() + " --embedder onnx:" + model.string(), &err), 2);
+  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "o.txt").string() + " --embedder onnx:" + model.string(), &err),
+            2);
   EXPECT_THAT(err, HasSubstr("tiny_reid.onnx: the model gives 8 values per crop, embedder.output_dim is 512"));
   EXPECT_FALSE(fs::exists(*root_ / "o.txt"));
   std::ofstream(*root_ / "onnx.yaml") << "embedder:\n  type: onnx\n  model: " << model.string() << "\n  output_dim: 8\n";
-  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "o.txt").string() + " --config " + (*root_ / "onnx.yaml").string(), &err), 0)
+  EXPECT_EQ(
+      Run("track " + seq.string() + " --out " + (*root_ / "o.txt").string() + " --config " + (*root_ / "onnx.yaml").string(),
+          &err),
+      0)
       << err;
   EXPECT_GT(Slurp(*root_ / "o.txt").size(), 1000u);
 }
@@ -145,16 +147,27 @@ TEST_F(TrackCommandTest, AConfigFileSetsWhatTheFlagsSet) {
   std::string err;
   const fs::path seq = *root_ / "seq";
   std::ofstream(*root_ / "ds.yaml") << "tracker:\n  type: deepsort\n  gallery_budget: 7\ndetector:\n  seed: 4\n";
-  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c1.txt").string() + " --config " + (*root_ / "ds.yaml").string(), &err), 0)
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c1.txt").string() + " --config " + (*root_ / "ds.yaml").string(),
+                &err),
+            0)
       << err;
-  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c2.txt").string() + " --tracker deepsort --gallery 7 --detector-seed 4", &err), 0)
+  ASSERT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c2.txt").string() +
+                    " --tracker deepsort --gallery 7 --detector-seed 4",
+                &err),
+            0)
       << err;
   EXPECT_EQ(Slurp(*root_ / "c1.txt"), Slurp(*root_ / "c2.txt"));
   std::ofstream(*root_ / "bad.yaml") << "tracker:\n  type: tgrmpt\n  galery_budget: 7\n";
-  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c3.txt").string() + " --config " + (*root_ / "bad.yaml").string(), &err), 2);
+  EXPECT_EQ(
+      Run("track " + seq.string() + " --out " + (*root_ / "c3.txt").string() + " --config " + (*root_ / "bad.yaml").string(),
+          &err),
+      2);
   EXPECT_THAT(err, HasSubstr("bad.yaml:3: unknown key 'tracker.galery_budget'"));
   std::ofstream(*root_ / "bad2.yaml") << "tracker:\n  type: tgrmpt\n  max_cosine_distance: 3\n";
-  EXPECT_EQ(Run("track " + seq.string() + " --out " + (*root_ / "c3.txt").string() + " --config " + (*root_ / "bad2.yaml").string(), &err), 2);
+  EXPECT_EQ(
+      Run("track " + seq.string() + " --out " + (*root_ / "c3.txt").string() + " --config " + (*root_ / "bad2.yaml").string(),
+          &err),
+      2);
   EXPECT_THAT(err, HasSubstr("bad2.yaml:3: tracker.max_cosine_distance must lie in [0, 2], got 3"));
   EXPECT_FALSE(fs::exists(*root_ / "c3.txt"));
 }
@@ -162,10 +175,8 @@ TEST_F(TrackCommandTest, AConfigFileSetsWhatTheFlagsSet) {
 TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
   std::string err;
   for (const char* args : {"--tracker deepsort", "--tracker sort", "--tracker bytetrack", "--features wb", "--features hs",
-                           "--detections hog --tracker deepsort",
-                           "--distance min --gallery 5 --tau 0.3 --max-age 10"}) {
-    EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " " + args, &err),
-              0)
+                           "--detections hog --tracker deepsort", "--distance min --gallery 5 --tau 0.3 --max-age 10"}) {
+    EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " " + args, &err), 0)
         << args << ": " << err;
   }
 }
@@ -173,14 +184,13 @@ TEST_F(TrackCommandTest, EveryTrackerAndPartRuns) {
 TEST_F(TrackCommandTest, AFolderOfSequencesGoesIntoTrackEvalsLayoutAndEvaluates) {
   std::string err;
   const fs::path ds = *root_ / "ds";
-  ASSERT_EQ(Run("dataset " + (*root_ / "small.yaml").string() + " --out " + ds.string() +
-                    " --groups 1 --duration 0.6 --no-images",
-                &err),
-            0)
+  ASSERT_EQ(
+      Run("dataset " + (*root_ / "small.yaml").string() + " --out " + ds.string() + " --groups 1 --duration 0.6 --no-images",
+          &err),
+      0)
       << err;
   const fs::path data = *root_ / "trackers" / "TGRSIM-train" / "sort" / "data";
-  ASSERT_EQ(Run("track " + (ds / "TGRSIM-train").string() + " --out " + data.string() + " --tracker sort", &err), 0)
-      << err;
+  ASSERT_EQ(Run("track " + (ds / "TGRSIM-train").string() + " --out " + data.string() + " --tracker sort", &err), 0) << err;
   EXPECT_TRUE(fs::exists(data / "G01_original.txt"));
   ASSERT_EQ(Run("eval --gt-folder " + ds.string() + " --trackers-folder " + (*root_ / "trackers").string() +
                     " --benchmark TGRSIM --split train",
@@ -194,20 +204,15 @@ TEST_F(TrackCommandTest, BadInputExitsWithTwo) {
   std::string err;
   EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("no such image (or not readable); appearance features and HOG need the frames"));
-  EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --tracker magic",
-                &err),
-            2);
+  EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --tracker magic", &err), 2);
   EXPECT_THAT(err, HasSubstr("--tracker must be tgrmpt, deepsort, sort"));
   EXPECT_THAT(err, HasSubstr("got 'magic'"));
-  EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --gallery 0", &err),
-            2);
+  EXPECT_EQ(Run("track " + (*root_ / "seq").string() + " --out " + (*root_ / "t.txt").string() + " --gallery 0", &err), 2);
   EXPECT_THAT(err, HasSubstr("tracker.gallery_budget must be at least 1, got 0"));
   EXPECT_EQ(Run("track " + (*root_ / "nowhere").string() + " --out " + (*root_ / "t.txt").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("nowhere/seqinfo.ini: no such file"));
   // SORT needs no frames
-  EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string() +
-                    " --tracker sort",
-                &err),
+  EXPECT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "t.txt").string() + " --tracker sort", &err),
             0)
       << err;
 }

@@ -19,7 +19,9 @@ double BruteForceMinimum(const std::vector<double>& cost, int rows, int cols) {
   const bool transpose = cols < rows;
   const int small = transpose ? cols : rows;
   const int large = transpose ? rows : cols;
-  auto at = [&](int s, int l) { return transpose ? cost[static_cast<size_t>(l * cols + s)] : cost[static_cast<size_t>(s * cols + l)]; };
+  auto at = [&](int s, int l) {
+    return transpose ? cost[static_cast<size_t>(l * cols + s)] : cost[static_cast<size_t>(s * cols + l)];
+  };
   std::vector<int> choice(static_cast<size_t>(large));
   std::iota(choice.begin(), choice.end(), 0);
   double best = std::numeric_limits<double>::infinity();
@@ -69,10 +71,10 @@ TEST(LinearAssignmentTest, MatchesBruteForceOnRandomMatrices) {
     std::vector<double> cost(static_cast<size_t>(rows * cols));
     const int kind = trial % 4;
     for (double& value : cost) {
-      if (kind == 0) value = unit(rng);                         // distinct reals
-      if (kind == 1) value = std::floor(unit(rng) * 3.0);        // many ties
+      if (kind == 0) value = unit(rng);                           // distinct reals
+      if (kind == 1) value = std::floor(unit(rng) * 3.0);         // many ties
       if (kind == 2) value = unit(rng) < 0.6 ? 0.0 : -unit(rng);  // sparse, IoU-like
-      if (kind == 3) value = 1e3 * unit(rng) - 500.0;            // wide range, negative
+      if (kind == 3) value = 1e3 * unit(rng) - 500.0;             // wide range, negative
     }
     if (kind == 2 && rows > 1) std::fill(cost.begin(), cost.begin() + cols, 0.0);  // an all-zero row
     const Assignment& a = solver.Solve(cost, rows, cols);

@@ -63,9 +63,7 @@ std::vector<Eigen::Vector3d> RaysWithin(double max_theta) {
   return rays;
 }
 
-double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
+double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 void ExpectRoundTrip(const CameraIntrinsics& in) {
   const CameraModel camera(in);

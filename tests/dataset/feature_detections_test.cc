@@ -57,7 +57,9 @@ TEST(FeatureDetectionsTest, ReadsText) {
 TEST(FeatureDetectionsTest, MalformedRowsNameFileLineAndValue) {
   EXPECT_EQ(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,abc\n", "det_wb.txt", 5); }),
             "det_wb.txt:1: column 12 is 'abc', not a finite number");
-  EXPECT_EQ(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,0.1\n2,-1,10,20,30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5); }),
+  EXPECT_EQ(MessageOf([] {
+              ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,0.1\n2,-1,10,20,30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5);
+            }),
             "f.txt:2: 11 columns, the first row has 12 (every feature must have one dimension)");
   EXPECT_THAT(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9\n", "f.txt", 5); }), HasSubstr("f.txt:1: 7 columns"));
   EXPECT_THAT(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,nan\n", "f.txt", 5); }),

@@ -24,8 +24,7 @@ std::string ParseError(const std::string& text, MotFileKind kind, int seq_length
 }
 
 TEST(ParseMotTextTest, ReadsGroundTruthColumns) {
-  const auto rows = ParseMotText("1,3,10.5,20,30,40,1,1,0.75\n2,3,11,21,31,41,0,7,0.5\n", "gt.txt",
-                                 MotFileKind::kGroundTruth, 5);
+  const auto rows = ParseMotText("1,3,10.5,20,30,40,1,1,0.75\n2,3,11,21,31,41,0,7,0.5\n", "gt.txt", MotFileKind::kGroundTruth, 5);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].frame_index, 1);
   EXPECT_EQ(rows[0].id, 3);
@@ -55,9 +54,7 @@ TEST(ParseMotTextTest, AcceptsSpacesCrlfBlankLinesAndTrailingComma) {
   EXPECT_DOUBLE_EQ(rows[1].x, 3.0);
 }
 
-TEST(ParseMotTextTest, EmptyTextGivesNoRows) {
-  EXPECT_TRUE(ParseMotText("", "t.txt", MotFileKind::kTracker, 1).empty());
-}
+TEST(ParseMotTextTest, EmptyTextGivesNoRows) { EXPECT_TRUE(ParseMotText("", "t.txt", MotFileKind::kTracker, 1).empty()); }
 
 TEST(ParseMotTextTest, NonNumericFieldNamesLineColumnAndValue) {
   EXPECT_THAT(ParseError("1,1,1,1,1,1\n2,1,abc,1,1,1\n", MotFileKind::kTracker),
@@ -65,8 +62,7 @@ TEST(ParseMotTextTest, NonNumericFieldNamesLineColumnAndValue) {
 }
 
 TEST(ParseMotTextTest, MissingFieldIsReported) {
-  EXPECT_THAT(ParseError("1,1,,1,1,1\n", MotFileKind::kTracker),
-              MatchesRegex("seq/gt\\.txt:1: column 3 \\(x\\) is missing.*"));
+  EXPECT_THAT(ParseError("1,1,,1,1,1\n", MotFileKind::kTracker), MatchesRegex("seq/gt\\.txt:1: column 3 \\(x\\) is missing.*"));
 }
 
 TEST(ParseMotTextTest, TooFewColumnsForTracker) {
@@ -100,10 +96,8 @@ TEST(ParseMotTextTest, NanAndInfinityAreRejected) {
 }
 
 TEST(ParseMotTextTest, NegativeSizeIsRejected) {
-  EXPECT_THAT(ParseError("1,1,1,1,-3.5,1\n", MotFileKind::kTracker),
-              MatchesRegex("seq/gt\\.txt:1: width -3.5 is negative"));
-  EXPECT_THAT(ParseError("1,1,1,1,1,-2,1,1\n", MotFileKind::kGroundTruth),
-              MatchesRegex("seq/gt\\.txt:1: height -2 is negative"));
+  EXPECT_THAT(ParseError("1,1,1,1,-3.5,1\n", MotFileKind::kTracker), MatchesRegex("seq/gt\\.txt:1: width -3.5 is negative"));
+  EXPECT_THAT(ParseError("1,1,1,1,1,-2,1,1\n", MotFileKind::kGroundTruth), MatchesRegex("seq/gt\\.txt:1: height -2 is negative"));
 }
 
 TEST(ParseMotTextTest, FrameOutsideSequenceIsRejected) {
@@ -161,9 +155,7 @@ TEST(ParseMotTextTest, UnprintableBytesAreEscapedInMessages) {
               MatchesRegex("seq/gt\\.txt:1: column 3 \\(x\\) value '1\\\\x00x' is not a number"));
 }
 
-TEST(ParseMotTextTest, OnlyNewlinesGiveNoRows) {
-  EXPECT_EQ(ParseError(std::string(100000, '\n'), MotFileKind::kTracker), "");
-}
+TEST(ParseMotTextTest, OnlyNewlinesGiveNoRows) { EXPECT_EQ(ParseError(std::string(100000, '\n'), MotFileKind::kTracker), ""); }
 
 TEST(FormatMotTextTest, RoundTripsThroughTheParser) {
   std::vector<MotRow> rows(2);
@@ -188,9 +180,25 @@ namespace {
 
 TEST(ParseMotTextTest, NumbersReadExactlyAsStrtod) {
   // the parser's fast decimal path must give the same double as a correctly rounded reader
-  const char* samples[] = {"113.84", "0.1", "-0.3", "274.5", "57.307", "130.05", "1e3", "2.5E-1", "0.000001",
-                           "123456789012345", "1234567890123456789", "0.30000000000000004", "+7.25", "1.",
-                           ".5", "-0", "99999.99999", "3.141592653589793", "00012.5000"};
+  const char* samples[] = {"113.84",
+                           "0.1",
+                           "-0.3",
+                           "274.5",
+                           "57.307",
+                           "130.05",
+                           "1e3",
+                           "2.5E-1",
+                           "0.000001",
+                           "123456789012345",
+                           "1234567890123456789",
+                           "0.30000000000000004",
+                           "+7.25",
+                           "1.",
+                           ".5",
+                           "-0",
+                           "99999.99999",
+                           "3.141592653589793",
+                           "00012.5000"};
   for (const char* sample : samples) {
     const std::string line = std::string("1,1,") + sample + ",0,1,1\n";
     const auto rows = ParseMotText(line, "t", MotFileKind::kTracker, 1);

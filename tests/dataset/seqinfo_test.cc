@@ -21,8 +21,7 @@ std::string ParseError(const std::string& text) {
 
 TEST(ParseSeqInfoTest, ReadsMotChallengeFields) {
   const SeqInfo info = ParseSeqInfo(
-      "[Sequence]\nname=MOT17-02\nimDir=img1\nframeRate=30\nseqLength=600\nimWidth=1920\nimHeight=1080\nimExt=.jpg\n",
-      "x");
+      "[Sequence]\nname=MOT17-02\nimDir=img1\nframeRate=30\nseqLength=600\nimWidth=1920\nimHeight=1080\nimExt=.jpg\n", "x");
   EXPECT_EQ(info.name, "MOT17-02");
   EXPECT_EQ(info.seq_length, 600);
   EXPECT_DOUBLE_EQ(info.frame_rate.value(), 30.0);

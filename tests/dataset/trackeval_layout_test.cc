@@ -76,7 +76,8 @@ TEST_F(TrackEvalLayoutTest, UnknownTrackerIsNamed) {
 
 TEST_F(TrackEvalLayoutTest, MissingGtFileHonoursTheGtFileOption) {
   config_.gt_file = "gt/gt_body.txt";
-  EXPECT_THAT(ResolveError(), MatchesRegex(".*TUD-Campus/gt/gt_body\\.txt: ground truth of sequence 'TUD-Campus' does not exist"));
+  EXPECT_THAT(ResolveError(),
+              MatchesRegex(".*TUD-Campus/gt/gt_body\\.txt: ground truth of sequence 'TUD-Campus' does not exist"));
   fs::copy(root_ / "gt" / "TUD-train" / "TUD-Campus" / "gt" / "gt.txt",
            root_ / "gt" / "TUD-train" / "TUD-Campus" / "gt" / "gt_body.txt");
   fs::copy(root_ / "gt" / "TUD-train" / "TUD-Stadtmitte" / "gt" / "gt.txt",

@@ -40,8 +40,7 @@ TEST(ClearTest, IdSwitchByHand) {
 TEST(ClearTest, ContinuityBonusKeepsThePreviousPair) {
   // frame 2: tracker 2 overlaps gt better, but tracker 1 (matched in frame 1) still passes 0.5
   const std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(2, 1, 0, 0, 10, 10)};
-  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(2, 1, 0, 0, 10, 15),
-                                                Box(2, 2, 0, 0, 10, 10)};
+  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(2, 1, 0, 0, 10, 15), Box(2, 2, 0, 0, 10, 10)};
   const ClearResult r = Clear(gt, tracker, 2);
   EXPECT_EQ(r.idsw, 0);
   EXPECT_EQ(r.clr_fp, 1);

@@ -9,9 +9,9 @@
 namespace tgrsim::metrics {
 namespace {
 
+using testing::Box;
 using ::testing::ElementsAre;
 using ::testing::MatchesRegex;
-using testing::Box;
 
 TEST(PrepareSequenceTest, RelabelsIdsBySortedValueAndKeepsFileOrderInFrames) {
   const std::vector<dataset::MotRow> gt = {Box(2, 50, 0, 0, 10, 10), Box(1, 7, 0, 0, 10, 10), Box(2, 7, 20, 0, 10, 10)};
@@ -44,8 +44,7 @@ TEST(PrepareSequenceTest, PreprocessingRemovesTrackerBoxesOnDistractors) {
   std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 50, 0, 10, 10), Box(1, 3, 100, 0, 10, 10)};
   gt[1].class_id = 7;  // static person: a distractor
   gt[2].class_id = 9;  // occluder: dropped from gt, but not a distractor
-  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 51, 0, 10, 10),
-                                                Box(1, 3, 100, 0, 10, 10)};
+  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 51, 0, 10, 10), Box(1, 3, 100, 0, 10, 10)};
   PreprocConfig preproc{true, "MOT17"};
   const EvalSequence s = PrepareSequence(gt, tracker, 1, preproc, "gt", "tr");
   EXPECT_EQ(s.NumGtDets(), 1);

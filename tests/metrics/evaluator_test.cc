@@ -19,8 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::MatchesRegex;
 
-const std::vector<std::string> kCountFields = {"CLR_FN", "CLR_FP", "Frag", "IDFN", "IDFP", "IDSW", "IDTP",
-                                               "ML",     "MT",     "PT"};
+const std::vector<std::string> kCountFields = {"CLR_FN", "CLR_FP", "Frag", "IDFN", "IDFP", "IDSW", "IDTP", "ML", "MT", "PT"};
 
 // Evaluates one fixture case and checks every field of its expected.json.
 void CheckFixture(const std::string& name, const std::string& benchmark, const std::string& tracker) {
@@ -126,8 +125,8 @@ TEST(EvaluatorPropertyTest, EmptyTrackerFileScoresZeroWithoutFailing) {
   const SequenceScores s = ScoreRows(c.gt, {}, c.seq_length);
   for (const auto& [name, value] : Flatten(s)) {
     if (name == "LocA" || name == "LocA(0)" || name == "TGR_LocA" || name == "TGR_LocA(0)" || name == "TGRP_LocA" ||
-        name == "TGRP_LocA(0)" || name == "MLR" || name == "CLR_FN" || name == "ML" || name == "IDFN" ||
-        name == "GT_Dets" || name == "GT_IDs") {
+        name == "TGRP_LocA(0)" || name == "MLR" || name == "CLR_FN" || name == "ML" || name == "IDFN" || name == "GT_Dets" ||
+        name == "GT_IDs") {
       continue;
     }
     EXPECT_EQ(value, 0.0) << name;

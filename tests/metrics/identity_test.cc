@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "metrics/box_iou.h"
 #include "assignment/linear_assignment.h"
+#include "metrics/box_iou.h"
 #include "test_sequences.h"
 
 namespace tgrsim::metrics {
@@ -78,8 +78,10 @@ std::pair<double, double> TrackEvalConstruction(const EvalSequence& s) {
   std::vector<double> fn(static_cast<size_t>(n * n), 0.0);
   std::vector<double> fp(static_cast<size_t>(n * n), 0.0);
   auto at = [n](std::vector<double>& m, int r, int c) -> double& { return m[static_cast<size_t>(r * n + c)]; };
-  for (int r = g; r < n; ++r) for (int c = 0; c < t; ++c) at(fp, r, c) = 1e10;
-  for (int r = 0; r < g; ++r) for (int c = t; c < n; ++c) at(fn, r, c) = 1e10;
+  for (int r = g; r < n; ++r)
+    for (int c = 0; c < t; ++c) at(fp, r, c) = 1e10;
+  for (int r = 0; r < g; ++r)
+    for (int c = t; c < n; ++c) at(fn, r, c) = 1e10;
   for (int r = 0; r < g; ++r) {
     for (int c = 0; c < t; ++c) at(fn, r, c) = gt_count[static_cast<size_t>(r)];
     at(fn, r, t + r) = gt_count[static_cast<size_t>(r)];

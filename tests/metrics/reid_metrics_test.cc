@@ -50,12 +50,12 @@ TEST(ReidMetricsTest, WithinRoundProtocolByHand) {
 
 TEST(ReidMetricsTest, WithinRoundDistancesByHand) {
   // gallery (frames before the middle, frame 7): 11 = {(1, 0), (0, 1)}, 12 = {(0, 1), (0, 1)}
-  const std::vector<ReidSample> samples = {
-      Sample(11, 1, 1, 1.0f, 0.0f), Sample(11, 1, 2, 0.0f, 2.0f), Sample(12, 1, 1, 0.0f, 1.0f), Sample(12, 1, 2, 0.0f, 1.0f),
-      Sample(11, 1, 7, 1.0f, 0.0f),   // to 11: (0 + 1) / 2, to 12: 1
-      Sample(12, 1, 8, 3.0f, 0.0f),   // to 11: 0.5, to 12: 1
-      Sample(11, 1, 9, 1.0f, 0.0f),   // as frame 7
-      Sample(12, 1, 9, 0.0f, 1.0f)};  // to 11: 0.5, to 12: 0
+  const std::vector<ReidSample> samples = {Sample(11, 1, 1, 1.0f, 0.0f), Sample(11, 1, 2, 0.0f, 2.0f),
+                                           Sample(12, 1, 1, 0.0f, 1.0f), Sample(12, 1, 2, 0.0f, 1.0f),
+                                           Sample(11, 1, 7, 1.0f, 0.0f),   // to 11: (0 + 1) / 2, to 12: 1
+                                           Sample(12, 1, 8, 3.0f, 0.0f),   // to 11: 0.5, to 12: 1
+                                           Sample(11, 1, 9, 1.0f, 0.0f),   // as frame 7
+                                           Sample(12, 1, 9, 0.0f, 1.0f)};  // to 11: 0.5, to 12: 0
   const ReidDistances d = WithinRoundDistances(samples);
   ASSERT_EQ(d.same.size(), 4u);
   ASSERT_EQ(d.different.size(), 4u);

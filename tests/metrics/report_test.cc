@@ -8,8 +8,8 @@
 namespace tgrsim::metrics {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Box;
+using ::testing::HasSubstr;
 
 std::vector<TrackerEvaluation> OneSwitch() {
   std::vector<dataset::MotRow> gt;

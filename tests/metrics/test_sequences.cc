@@ -39,7 +39,7 @@ RandomCase MakeRandomCase(uint64_t seed, int num_people, int seq_length) {
       if (person.x < 0.0 || person.x > 600.0) person.vx = -person.vx;
       if (unit(rng) < 0.08) continue;  // not in view this frame
       c.gt.push_back(Box(t, p + 1, person.x, person.y, person.w, person.h));
-      if (unit(rng) < 0.12) continue;  // missed by the tracker
+      if (unit(rng) < 0.12) continue;                               // missed by the tracker
       if (unit(rng) < 0.03) person.tracker_id = next_tracker_id++;  // id switch
       const double jitter = 0.08 * person.w;
       c.tracker.push_back(Box(t, person.tracker_id, person.x + noise(rng) * jitter, person.y + noise(rng) * jitter,
@@ -56,8 +56,7 @@ RandomCase MakeRandomCase(uint64_t seed, int num_people, int seq_length) {
   return c;
 }
 
-EvalSequence Prepare(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracker,
-                     int seq_length) {
+EvalSequence Prepare(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracker, int seq_length) {
   return PrepareSequence(gt, tracker, seq_length, PreprocConfig{}, "gt.txt", "tracker.txt");
 }
 

@@ -22,7 +22,6 @@ struct RandomCase {
 RandomCase MakeRandomCase(uint64_t seed, int num_people, int seq_length);
 
 // Prepares rows with preprocessing off.
-EvalSequence Prepare(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracker,
-                     int seq_length);
+EvalSequence Prepare(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracker, int seq_length);
 
 }  // namespace tgrsim::metrics::testing

@@ -70,10 +70,8 @@ TEST(TgrHotaTest, ReturningToTheFirstIdCountsOnlyForTheAuthorsReading) {
 
 TEST(TgrHotaTest, TrackerIdBoundToAnotherGtDoesNotCount) {
   // tracker 1 follows gt 1 in frame 1, then jumps to gt 2 (gt 1 leaves)
-  const std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(2, 2, 100, 0, 10, 10),
-                                           Box(3, 2, 100, 0, 10, 10)};
-  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(2, 1, 100, 0, 10, 10),
-                                                Box(3, 1, 100, 0, 10, 10)};
+  const std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(2, 2, 100, 0, 10, 10), Box(3, 2, 100, 0, 10, 10)};
+  const std::vector<dataset::MotRow> tracker = {Box(1, 1, 0, 0, 10, 10), Box(2, 1, 100, 0, 10, 10), Box(3, 1, 100, 0, 10, 10)};
   const AllThree r = Score(gt, tracker, 3);
   EXPECT_DOUBLE_EQ(r.tgr.assoc_tp[0], 1.0);
   EXPECT_DOUBLE_EQ(r.tgrp.assoc_tp[0], 1.0);

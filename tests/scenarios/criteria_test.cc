@@ -45,9 +45,12 @@ TEST(CriteriaTest, BadCriteriaNameWhatIsWrong) {
 
 TEST(CriteriaTest, JudgeComparesAsWrittenAndFailsMissingOrNanFigures) {
   const std::map<std::string, double> figures = {{"HOTA", 0.6}, {"IDSW", 5.0}, {"REAPPEAR_SAME_ID", std::nan("")}};
-  const std::vector<Criterion> criteria = {ParseCriterion("HOTA >= 0.6"), ParseCriterion("HOTA > 0.6"),
-                                           ParseCriterion("IDSW <= 5"),   ParseCriterion("IDSW < 5"),
-                                           ParseCriterion("REAPPEAR_SAME_ID >= 0"), ParseCriterion("MOTA >= 0")};
+  const std::vector<Criterion> criteria = {ParseCriterion("HOTA >= 0.6"),
+                                           ParseCriterion("HOTA > 0.6"),
+                                           ParseCriterion("IDSW <= 5"),
+                                           ParseCriterion("IDSW < 5"),
+                                           ParseCriterion("REAPPEAR_SAME_ID >= 0"),
+                                           ParseCriterion("MOTA >= 0")};
   const std::vector<Verdict> verdicts = Judge(criteria, figures);
   ASSERT_EQ(verdicts.size(), 6u);
   const bool expected[] = {true, false, true, false, false, false};  // boundaries by hand; NaN and missing fail

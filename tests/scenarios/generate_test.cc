@@ -91,8 +91,8 @@ class TourGroundTruthTest : public ::testing::Test {
         // tight boxes inside the projected geometry's box
         const sim::PixelBox& a = p.wb_amodal;
         const sim::PixelBox& b = p.wb_tight;
-        const double excess = std::max({a.left_px - b.left_px, a.top_px - b.top_px, b.right_px - a.right_px,
-                                        b.bottom_px - a.bottom_px});
+        const double excess =
+            std::max({a.left_px - b.left_px, a.top_px - b.top_px, b.right_px - a.right_px, b.bottom_px - a.bottom_px});
         // well inside the field of view (the root within 70 degrees of the axis, so the body within
         // about 80): geometry and pixels agree to the pixel; at the border of the image circle
         // slivers of a body between surface samples can be missed (the written boxes include the
@@ -121,9 +121,8 @@ TourFigures* TourGroundTruthTest::figures_ = nullptr;
 
 void CheckRobotVisitsTheFourExhibitsInOrderAndStopsAbout22s(const TourFigures& t_in) {
   const TourFigures& t = t_in;
-  const std::vector<std::string> expected = {"greeting",   "transit_E1", "dwell_E1", "transit_E2",
-                                             "dwell_E2",   "transit_E3", "dwell_E3", "transit_E4",
-                                             "dwell_E4",   "transit_start"};
+  const std::vector<std::string> expected = {"greeting",   "transit_E1", "dwell_E1",   "transit_E2", "dwell_E2",
+                                             "transit_E3", "dwell_E3",   "transit_E4", "dwell_E4",   "transit_start"};
   EXPECT_EQ(t.phase_order, expected);
   for (const char* dwell : {"dwell_E1", "dwell_E2", "dwell_E3", "dwell_E4"}) {
     const auto [first, last] = t.phase_span_s.at(dwell);
@@ -163,8 +162,9 @@ void CheckTightBoxesLieInsideTheProjectedGeometry(const TourFigures& t_in) {
 }
 
 void CheckPeopleCutOffByTheFieldOfViewReadLowVisibility(const TourFigures& t) {
-  std::printf("heads beyond the fov border: %d, their largest hs visibility %.3f; considered rows narrower than 10 px: %d of %d\n",
-              t.head_beyond_fov, t.worst_hs_visibility_head_beyond_fov, t.considered_narrower_than_10px, t.considered);
+  std::printf(
+      "heads beyond the fov border: %d, their largest hs visibility %.3f; considered rows narrower than 10 px: %d of %d\n",
+      t.head_beyond_fov, t.worst_hs_visibility_head_beyond_fov, t.considered_narrower_than_10px, t.considered);
   ::testing::Test::RecordProperty("head_beyond_fov", std::to_string(t.head_beyond_fov));
   ::testing::Test::RecordProperty("considered_narrower_than_10px", std::to_string(t.considered_narrower_than_10px));
   EXPECT_GT(t.head_beyond_fov, 20);  // the tour does bring people to the border
@@ -227,8 +227,8 @@ TEST_F(SequenceFolderTest, SameSeedSameFilesOtherSeedOtherTour) {
   Scenario same = scenario;
   same.world.seed = 17;
   WriteSequence(same, root_ / "d" / "seq", options);
-  for (const char* file : {"gt/gt.txt", "gt/gt_hs.txt", "gt/gt_body.txt", "gt/ground_truth.csv", "gt/frames.csv",
-                           "seqinfo.ini", "camera.yaml", "img1/000001.jpg", "img1/000075.jpg"}) {
+  for (const char* file : {"gt/gt.txt", "gt/gt_hs.txt", "gt/gt_body.txt", "gt/ground_truth.csv", "gt/frames.csv", "seqinfo.ini",
+                           "camera.yaml", "img1/000001.jpg", "img1/000075.jpg"}) {
     ASSERT_TRUE(fs::exists(root_ / "a" / "seq" / file)) << file;
     EXPECT_EQ(Slurp(root_ / "a" / "seq" / file), Slurp(root_ / "b" / "seq" / file)) << file;
   }

@@ -2,14 +2,14 @@
 // queries, the crops against the ground truth, determinism.
 #include "scenarios/reid_data.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <tuple>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>

@@ -107,8 +107,7 @@ TEST(ScenarioTest, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(ErrorOf("tour: {dwell_s: [1, 2]}\n"), "bad.yaml:1: tour.dwell_s must be a number");
   EXPECT_EQ(ErrorOf("output:\n  min_visibility: 1.5\n"), "bad.yaml:2: output.min_visibility must lie in [0, 1], got 1.5");
   EXPECT_EQ(ErrorOf("tour:\n  dwell_s: .nan\n"), "bad.yaml:2: tour.dwell_s must be finite, got '.nan'");
-  EXPECT_EQ(ErrorOf("camera:\n  fov_deg: 300\n"),
-            "bad.yaml:2: camera.fov_deg must be at most 270 for the renderer, got 300");
+  EXPECT_EQ(ErrorOf("camera:\n  fov_deg: 300\n"), "bad.yaml:2: camera.fov_deg must be at most 270 for the renderer, got 300");
   EXPECT_EQ(ErrorOf("robot:\n  base_radius_m: 0\n"), "bad.yaml:2: robot.base_radius_m must be positive, got 0");
   EXPECT_EQ(ErrorOf("crowd:\n  friction: -1\n"), "bad.yaml:2: crowd.friction must be positive, got -1");
   EXPECT_EQ(ErrorOf("a: [1,\n"), "bad.yaml:2: YAML syntax: end of sequence flow not found");
@@ -122,10 +121,8 @@ TEST(ScenarioTest, AnExhibitInsideAWallIsNamedAtItsLine) {
     - {name: E3, position: [19.9, 3]}
     - {name: E4, position: [7, 2.5]}
 )";
-  EXPECT_EQ(ErrorOf(text),
-            "bad.yaml:5: exhibit E3 at (19.9, 3) is inside a wall or outside the 20 x 15 m hall");
-  EXPECT_EQ(ErrorOf("hall:\n  exhibits: [{position: [6, 12]}]\n"),
-            "bad.yaml:2: hall.exhibits must list 4 exhibits, got 1");
+  EXPECT_EQ(ErrorOf(text), "bad.yaml:5: exhibit E3 at (19.9, 3) is inside a wall or outside the 20 x 15 m hall");
+  EXPECT_EQ(ErrorOf("hall:\n  exhibits: [{position: [6, 12]}]\n"), "bad.yaml:2: hall.exhibits must list 4 exhibits, got 1");
 }
 
 TEST(ScenarioTest, MissingFileIsNamed) {

@@ -51,8 +51,7 @@ TEST(TrackingConfigTest, EmptyFileIsTgrmptOnSimulatedDetections) {
 
 TEST(TrackingConfigTest, TheTypeSetsThePresetWhateverTheKeyOrder) {
   // keys of the preset's section change it even when written before `type`
-  tracker::TrackingOptions options =
-      ParseTrackingConfigYaml("tracker:\n  gallery_budget: 7\n  type: deepsort\n", "cfg.yaml");
+  tracker::TrackingOptions options = ParseTrackingConfigYaml("tracker:\n  gallery_budget: 7\n  type: deepsort\n", "cfg.yaml");
   EXPECT_EQ(options.tracker.name, "deepsort");
   EXPECT_EQ(DeepSort(options).gallery_budget, 7);
   EXPECT_TRUE(DeepSort(options).matching_cascade);
@@ -114,14 +113,16 @@ TEST(TrackingConfigTest, KeysOfAnotherKindAreUnknown) {
 }
 
 TEST(TrackingConfigTest, BadValuesNameLineAndKey) {
-  EXPECT_EQ(ErrorOf("tracker:\n  type: magic\n"), "cfg.yaml:2: tracker.type must be one of " + [] {
-              std::string names;
-              for (const std::string& n : tracker::TrackerNames()) names += (names.empty() ? "" : ", ") + n;
-              return names;
-            }() + ", got 'magic'");
+  EXPECT_EQ(
+      ErrorOf("tracker:\n  type: magic\n"), "cfg.yaml:2: tracker.type must be one of " + [] {
+        std::string names;
+        for (const std::string& n : tracker::TrackerNames()) names += (names.empty() ? "" : ", ") + n;
+        return names;
+      }() + ", got 'magic'");
   EXPECT_EQ(ErrorOf("tracker:\n  n_init: 0\n"), "cfg.yaml:2: tracker.n_init must be at least 1, got 0");
   EXPECT_EQ(ErrorOf("detector:\n  source: sim\n  recall: 1.5\n"), "cfg.yaml:3: detector.recall must lie in [0, 1], got 1.5");
-  EXPECT_THAT(ErrorOf("detector:\n  source: hog\n  hog:\n    scale_step: 1\n"), HasSubstr("cfg.yaml:4: detector.hog.scale_step must lie in (1, 2]"));
+  EXPECT_THAT(ErrorOf("detector:\n  source: hog\n  hog:\n    scale_step: 1\n"),
+              HasSubstr("cfg.yaml:4: detector.hog.scale_step must lie in (1, 2]"));
   EXPECT_EQ(ErrorOf("embedder:\n  type: onnx\n  output_dim: 0\n  model: m.onnx\n"),
             "cfg.yaml:3: embedder.output_dim must lie in 1..65536, got 0");
   EXPECT_EQ(ErrorOf("embedder:\n  type: onnx\n"), "cfg.yaml:2: embedder.model must name an .onnx file");

@@ -115,8 +115,7 @@ TEST_F(FisheyeRendererTest, NoSeamsAtCubeFaceBorders) {
   ASSERT_GT(border_pairs, 1000);
   const double border_mean = border_sum / border_pairs;
   const double inside_mean = inside_sum / inside_pairs;
-  std::printf("mean colour difference: across face borders %.3f, inside faces %.3f (of 255)\n", border_mean,
-              inside_mean);
+  std::printf("mean colour difference: across face borders %.3f, inside faces %.3f (of 255)\n", border_mean, inside_mean);
   EXPECT_LE(border_mean, inside_mean);
 }
 
@@ -139,17 +138,17 @@ TEST_F(FisheyeRendererTest, PinholeSeesWhatTheFisheyeCentreSees) {
   // (f = 512 px, centre 511.5) and through the fisheye model onto red pixels in both images
   const Eigen::Vector3d p_CB = testing::TestCameraPose().inverse() * Eigen::Vector3d(1.5, -0.6, 1.1);
   const Eigen::Vector2d uv_pinhole(511.5 + 512.0 * p_CB.x() / p_CB.z(), 511.5 + 512.0 * p_CB.y() / p_CB.z());
-  const cv::Vec3b red_pinhole = pinhole.at<cv::Vec3b>(static_cast<int>(std::lround(uv_pinhole.y())),
-                                                      static_cast<int>(std::lround(uv_pinhole.x())));
+  const cv::Vec3b red_pinhole =
+      pinhole.at<cv::Vec3b>(static_cast<int>(std::lround(uv_pinhole.y())), static_cast<int>(std::lround(uv_pinhole.x())));
   EXPECT_GT(red_pinhole[0], 2 * red_pinhole[1]) << uv_pinhole.transpose();
   EXPECT_GT(red_pinhole[0], 2 * red_pinhole[2]);
   const Eigen::Vector2d uv_fisheye = renderer_->camera().Project(p_CB).uv_px;
   const cv::Vec3b red_fisheye = images_->color_rgb.at<cv::Vec3b>(static_cast<int>(std::lround(uv_fisheye.y())),
-                                                                  static_cast<int>(std::lround(uv_fisheye.x())));
+                                                                 static_cast<int>(std::lround(uv_fisheye.x())));
   EXPECT_GT(red_fisheye[0], 2 * red_fisheye[1]) << uv_fisheye.transpose();
-  EXPECT_EQ(images_->geom_id.at<int>(static_cast<int>(std::lround(uv_fisheye.y())),
-                                     static_cast<int>(std::lround(uv_fisheye.x()))),
-            mj_name2id(model_, mjOBJ_GEOM, "ball"));
+  EXPECT_EQ(
+      images_->geom_id.at<int>(static_cast<int>(std::lround(uv_fisheye.y())), static_cast<int>(std::lround(uv_fisheye.x()))),
+      mj_name2id(model_, mjOBJ_GEOM, "ball"));
   // both look along +Cz: the centre pixels show the same wall colour
   const cv::Vec3b a = pinhole.at<cv::Vec3b>(512, 512);
   const cv::Vec3b b = images_->color_rgb.at<cv::Vec3b>(512, 512);
@@ -255,13 +254,13 @@ camera_model::CameraIntrinsics WidePinhole() {
   return in;
 }
 
-INSTANTIATE_TEST_SUITE_P(Cameras, OtherCamerasTest,
-                         ::testing::Values(OtherCamera{"equidistant 250 deg (six faces)", WideEquidistant(), "Equidistant250"},
-                                           OtherCamera{"kannala-brandt 200 deg, off-centre", OffCentreKannalaBrandt(),
-                                                       "KannalaBrandt200"},
-                                           OtherCamera{"double sphere 190 deg", DoubleSphereCamera(), "DoubleSphere190"},
-                                           OtherCamera{"pinhole 150 deg, off-centre", WidePinhole(), "Pinhole150"}),
-                         [](const ::testing::TestParamInfo<OtherCamera>& case_info) { return std::string(case_info.param.test_name); });
+INSTANTIATE_TEST_SUITE_P(
+    Cameras, OtherCamerasTest,
+    ::testing::Values(OtherCamera{"equidistant 250 deg (six faces)", WideEquidistant(), "Equidistant250"},
+                      OtherCamera{"kannala-brandt 200 deg, off-centre", OffCentreKannalaBrandt(), "KannalaBrandt200"},
+                      OtherCamera{"double sphere 190 deg", DoubleSphereCamera(), "DoubleSphere190"},
+                      OtherCamera{"pinhole 150 deg, off-centre", WidePinhole(), "Pinhole150"}),
+    [](const ::testing::TestParamInfo<OtherCamera>& case_info) { return std::string(case_info.param.test_name); });
 
 }  // namespace
 }  // namespace tgrsim::sim

@@ -248,8 +248,8 @@ std::pair<double, PixelBox> BruteForceVisibility(const PillarWorld& world, const
       const Eigen::Vector3d ray_W = X_WC.linear() * Eigen::Vector3d(scale * mx, scale * my, std::cos(theta));
       bool hit = false;
       for (const int g : geoms) {
-        if (mju_rayGeom(world.data->geom_xpos + 3 * g, world.data->geom_xmat + 9 * g, world.model->geom_size + 3 * g,
-                        p_WC.data(), ray_W.data(), world.model->geom_type[g]) >= 0.0) {
+        if (mju_rayGeom(world.data->geom_xpos + 3 * g, world.data->geom_xmat + 9 * g, world.model->geom_size + 3 * g, p_WC.data(),
+                        ray_W.data(), world.model->geom_type[g]) >= 0.0) {
           hit = true;
           break;
         }

@@ -43,8 +43,8 @@ TEST(HallTest, BadLayoutsAreNamed) {
 TEST(HallTest, RaysFromTheRobotHitTheWallsWhereTheLayoutPutsThem) {
   const HallConfig hall;
   const RobotConfig robot;
-  const std::string xml = "<mujoco><asset>" + HallAssetXml() + "</asset><worldbody>" + HallWorldXml(hall) +
-                          RobotBodyXml(robot) + "</worldbody></mujoco>";
+  const std::string xml = "<mujoco><asset>" + HallAssetXml() + "</asset><worldbody>" + HallWorldXml(hall) + RobotBodyXml(robot) +
+                          "</worldbody></mujoco>";
   const ModelPtr model = LoadModelFromXml(xml, "hall.xml");
   const DataPtr data = MakeData(*model);
   // robot at the start facing +x; rays from its camera, the robot's own geoms excluded

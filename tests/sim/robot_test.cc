@@ -17,8 +17,8 @@ namespace {
 // kinematics put the robot's <camera> (converted from MuJoCo's camera frame G to the optical frame).
 TEST(RobotTest, FisheyePoseMatchesMujocosCameraKinematics) {
   const RobotConfig config;
-  const std::string xml = "<mujoco><worldbody><geom type='plane' size='5 5 0.1'/>" + RobotBodyXml(config) +
-                          "</worldbody></mujoco>";
+  const std::string xml =
+      "<mujoco><worldbody><geom type='plane' size='5 5 0.1'/>" + RobotBodyXml(config) + "</worldbody></mujoco>";
   const ModelPtr model = LoadModelFromXml(xml, "robot.xml");
   const DataPtr data = MakeData(*model);
   const int body = mj_name2id(model.get(), mjOBJ_BODY, kRobotBaseBody);

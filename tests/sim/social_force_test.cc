@@ -22,8 +22,7 @@ double MinimumClearance(const std::vector<Walker>& walkers, const std::vector<Ob
     }
     for (const Obstacle& obstacle : obstacles) {
       const double to_surface = (walkers[i].p_W - ClosestPoint(obstacle, walkers[i].p_W)).norm();
-      const bool inside = obstacle.kind == Obstacle::Kind::kCircle &&
-                          (walkers[i].p_W - obstacle.a_W).norm() < obstacle.radius_m;
+      const bool inside = obstacle.kind == Obstacle::Kind::kCircle && (walkers[i].p_W - obstacle.a_W).norm() < obstacle.radius_m;
       clearance = std::min(clearance, (inside ? -to_surface : to_surface) - walkers[i].radius_m);
     }
   }

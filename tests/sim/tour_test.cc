@@ -95,7 +95,7 @@ TEST(TourTest, HeadLooksForwardWhileDrivingAndTurnsAtRandomDuringStops) {
       forward_dwell_frames += std::fabs(s.pan_rad) < 1e-9;
     }
   }
-  EXPECT_GT(max_pan_dwell, 0.5);            // it does turn
+  EXPECT_GT(max_pan_dwell, 0.5);                       // it does turn
   EXPECT_GT(forward_dwell_frames, dwell_frames / 10);  // and it also looks forward
 }
 

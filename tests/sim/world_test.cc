@@ -44,8 +44,8 @@ RoundStats RunRound(const WorldConfig& config) {
     for (size_t i = 0; i < people.size(); ++i) {
       const Walker& wi = people[i].walker;
       for (size_t j = i + 1; j < people.size(); ++j) {
-        stats.min_clearance_m = std::min(stats.min_clearance_m, (wi.p_W - people[j].walker.p_W).norm() - wi.radius_m -
-                                                                    people[j].walker.radius_m);
+        stats.min_clearance_m =
+            std::min(stats.min_clearance_m, (wi.p_W - people[j].walker.p_W).norm() - wi.radius_m - people[j].walker.radius_m);
       }
       for (const Obstacle& o : obstacles) {
         stats.min_clearance_m = std::min(stats.min_clearance_m, (ClosestPoint(o, wi.p_W) - wi.p_W).norm() - wi.radius_m);

@@ -24,8 +24,8 @@ TEST(BuiltinEmbedderTest, HairTellsLookAlikesApartInHeadShoulderCrops) {
   const BuiltinEmbedder embedder;
   const cv::Scalar shirt(120, 60, 20);
   const cv::Scalar trousers(30, 30, 30);
-  const cv::Mat a = Person({20, 40, 90}, {120, 160, 210}, shirt, trousers);   // brown hair
-  const cv::Mat a2 = Person({22, 42, 92}, {118, 158, 212}, shirt, trousers);  // the same, other light
+  const cv::Mat a = Person({20, 40, 90}, {120, 160, 210}, shirt, trousers);     // brown hair
+  const cv::Mat a2 = Person({22, 42, 92}, {118, 158, 212}, shirt, trousers);    // the same, other light
   const cv::Mat b = Person({180, 200, 230}, {120, 160, 210}, shirt, trousers);  // blond
   const cv::Rect hs(0, 0, 80, 60);
   const Eigen::VectorXf fa = embedder.Embed(a(hs));
@@ -108,7 +108,8 @@ TEST(FuseDetectionsTest, WeakWholeBodiesLeaveBeforePairing) {
 TEST(BuiltinEmbedderTest, ABatchGivesWhatOneCropAtATimeGives) {
   const BuiltinEmbedder embedder;
   std::vector<cv::Mat> crops;
-  for (int k = 0; k < 7; ++k) crops.push_back(Person({20.0 * k, 40, 90}, {120, 160, 210}, {120, 60, 20.0 + 30 * k}, {30, 30, 30}));
+  for (int k = 0; k < 7; ++k)
+    crops.push_back(Person({20.0 * k, 40, 90}, {120, 160, 210}, {120, 60, 20.0 + 30 * k}, {30, 30, 30}));
   crops.push_back(cv::Mat());
   const std::vector<Eigen::VectorXf> batch = embedder.EmbedBatch(crops);
   ASSERT_EQ(batch.size(), crops.size());

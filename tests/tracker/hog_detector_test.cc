@@ -27,7 +27,8 @@ std::vector<TruthRow> ReadTruth(const std::string& path) {
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream fields(line);
     double frame, id, x, y, w, h, consider, cls, visibility;
-    if (fields >> frame >> id >> x >> y >> w >> h >> consider >> cls >> visibility) rows.push_back({{x - 1, y - 1, w, h}, visibility});
+    if (fields >> frame >> id >> x >> y >> w >> h >> consider >> cls >> visibility)
+      rows.push_back({{x - 1, y - 1, w, h}, visibility});
   }
   return rows;
 }

@@ -1,8 +1,7 @@
 #include "tracker/oc_sort_tracker.h"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/LU>
+#include <gtest/gtest.h>
 
 namespace tgrsim::tracker {
 namespace {

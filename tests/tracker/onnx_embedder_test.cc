@@ -9,7 +9,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/input_error.h"
@@ -32,7 +31,8 @@ OnnxEmbedderConfig TinyModel() {
 Eigen::VectorXf Expected(const OnnxEmbedderConfig& config, const double mean_rgb[3]) {
   Eigen::VectorXf out = Eigen::VectorXf::Zero(8);
   for (int c = 0; c < 3; ++c) {
-    const double normalised = (mean_rgb[c] / 255.0 - config.mean_rgb[static_cast<size_t>(c)]) / config.std_rgb[static_cast<size_t>(c)];
+    const double normalised =
+        (mean_rgb[c] / 255.0 - config.mean_rgb[static_cast<size_t>(c)]) / config.std_rgb[static_cast<size_t>(c)];
     for (int j = 0; j < 8; ++j) out[j] += static_cast<float>(normalised * ((c + 1) * (j - 3.5) / 10 + 0.01 * c * j));
   }
   return out;
@@ -55,7 +55,7 @@ TEST(OnnxEmbedderTest, NormalisesRgbLikeTorchvisionAndRunsTheModel) {
   const std::vector<Eigen::VectorXf> batch = embedder.EmbedBatch({halves, cv::Mat(), uniform});
   ASSERT_EQ(batch.size(), 3u);
   for (int j = 0; j < 8; ++j) EXPECT_NEAR(batch[0][j], expected_mixed[j], 2e-3f) << j;  // float sums over 32768 pixels
-  EXPECT_EQ(batch[1].norm(), 0.0f);  // an empty crop
+  EXPECT_EQ(batch[1].norm(), 0.0f);                                                     // an empty crop
   EXPECT_EQ(batch[2], got);
 }
 
@@ -86,8 +86,8 @@ TEST(ShippedModelsTest, OpenCvGivesPyTorchsEmbeddingsAndBatchesEqualSingleCrops)
   // tests/reid/train_smoke_test.sh points these at a freshly trained model
   const char* models_override = std::getenv("TGRSIM_REID_TEST_MODELS");
   const char* fixtures_override = std::getenv("TGRSIM_REID_TEST_FIXTURES");
-  const std::filesystem::path fixtures =
-      fixtures_override != nullptr ? std::filesystem::path(fixtures_override) : std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "reid";
+  const std::filesystem::path fixtures = fixtures_override != nullptr ? std::filesystem::path(fixtures_override)
+                                                                      : std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "reid";
   for (auto [part, config] : {std::pair{"wb", ShippedWholeBodyModel()}, std::pair{"hs", ShippedHeadShoulderModel()}}) {
     SCOPED_TRACE(part);
     if (models_override != nullptr) config.model = std::filesystem::path(models_override) / config.model.filename();

@@ -10,8 +10,8 @@ namespace {
 std::vector<TruthBox> Crowd(double visibility) {
   std::vector<TruthBox> truth;
   for (int k = 0; k < 6; ++k) {
-    truth.push_back({k + 1, {100.0 + 120.0 * k, 300.0, 60.0, 180.0}, {110.0 + 120.0 * k, 300.0, 40.0, 45.0}, visibility,
-                     visibility});
+    truth.push_back(
+        {k + 1, {100.0 + 120.0 * k, 300.0, 60.0, 180.0}, {110.0 + 120.0 * k, 300.0, 40.0, 45.0}, visibility, visibility});
   }
   return truth;
 }
