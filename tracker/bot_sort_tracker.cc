@@ -96,7 +96,7 @@ BotSortTracker::BotSortTracker(const BotSortConfig& config) : config_(config) { 
 KalmanFilter::Gaussian BotSortTracker::Warp(const KalmanFilter::Gaussian& state, const Eigen::Matrix<double, 2, 3>& warp) {
   // R8x8 = kron(I4, R): every (x, y)-like pair of the state turned by R; the centre also moved
   StateCov R8 = StateCov::Zero();
-  for (int k = 0; k < 4; ++k) R8.block<2, 2>(2 * k, 2 * k) = warp.leftCols<2>();
+  for (Eigen::Index k = 0; k < 8; k += 2) R8.block<2, 2>(k, k) = warp.leftCols<2>();
   KalmanFilter::Gaussian out;
   out.mean = R8 * state.mean;
   out.mean.head<2>() += warp.col(2);
@@ -161,9 +161,8 @@ std::vector<TrackBox> BotSortTracker::Update(const std::vector<Detection>& detec
     }
   }
   std::vector<const Candidate*> high_ptrs;
+  high_ptrs.reserve(high.size());
   for (const Candidate& c : high) high_ptrs.push_back(&c);
-  std::vector<const Candidate*> low_ptrs;
-  for (const Candidate& c : low) low_ptrs.push_back(&c);
 
   // unconfirmed (not yet activated) tracks apart; the pool: activated tracks, then lost ones
   std::vector<Track*> unconfirmed;

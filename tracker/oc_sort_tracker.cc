@@ -76,6 +76,11 @@ double CornerIou(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<co
   return denominator != 0.0 ? intersection / denominator : 0.0;
 }
 
+// The index of (row, col) in a row-major matrix with `cols` columns.
+size_t Cell(int row, int col, int cols) {
+  return static_cast<size_t>(row) * static_cast<size_t>(cols) + static_cast<size_t>(col);
+}
+
 // numpy's setdiff1d: the sorted values of `all` not in `removed`.
 std::vector<int> SortedWithout(std::vector<int> all, const std::vector<int>& removed) {
   std::sort(all.begin(), all.end());
@@ -184,7 +189,7 @@ void OcSortTracker::Filter::ReUpdate() {
     const double w = w1 + (i + 1) * dw;
     const double h = h1 + (i + 1) * dh;
     const Eigen::Vector4d virtual_z(z1[0] + (i + 1) * dx, z1[1] + (i + 1) * dy, w * h, w / h);
-    history_.push_back(virtual_z);
+    history_.emplace_back(virtual_z);
     Correct(virtual_z);
     if (i != gap - 1) Predict();
   }
@@ -273,14 +278,14 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
   std::vector<double> iou(static_cast<size_t>(num_dets) * static_cast<size_t>(num_trks));
   for (int d = 0; d < num_dets; ++d) {
     for (int t = 0; t < num_trks; ++t)
-      iou[static_cast<size_t>(d * num_trks + t)] = CornerIou(dets[static_cast<size_t>(d)], predicted[static_cast<size_t>(t)]);
+      iou[Cell(d, t, num_trks)] = CornerIou(dets[static_cast<size_t>(d)], predicted[static_cast<size_t>(t)]);
   }
   if (num_dets > 0 && num_trks > 0) {
     std::vector<int> row_count(static_cast<size_t>(num_dets), 0);
     std::vector<int> col_count(static_cast<size_t>(num_trks), 0);
     for (int d = 0; d < num_dets; ++d) {
       for (int t = 0; t < num_trks; ++t) {
-        if (iou[static_cast<size_t>(d * num_trks + t)] > config_.iou_threshold) {
+        if (iou[Cell(d, t, num_trks)] > config_.iou_threshold) {
           ++row_count[static_cast<size_t>(d)];
           ++col_count[static_cast<size_t>(t)];
         }
@@ -291,7 +296,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
       // one candidate each: take them as they are, in row order
       for (int d = 0; d < num_dets; ++d) {
         for (int t = 0; t < num_trks; ++t) {
-          if (iou[static_cast<size_t>(d * num_trks + t)] > config_.iou_threshold) matched.emplace_back(d, t);
+          if (iou[Cell(d, t, num_trks)] > config_.iou_threshold) matched.emplace_back(d, t);
         }
       }
     } else {
@@ -305,7 +310,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
           const double cos = std::clamp(inertia[1] * direction[1] + inertia[0] * direction[0], -1.0, 1.0);
           const double angle = (std::numbers::pi / 2.0 - std::abs(std::acos(cos))) / std::numbers::pi;
           const double momentum = valid * angle * config_.inertia * dets[static_cast<size_t>(d)][4];
-          cost[static_cast<size_t>(d * num_trks + t)] = -(iou[static_cast<size_t>(d * num_trks + t)] + momentum);
+          cost[Cell(d, t, num_trks)] = -(iou[Cell(d, t, num_trks)] + momentum);
         }
       }
       matched = Assign(cost, num_dets, num_trks);
@@ -327,7 +332,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     unmatched_trks = SortedWithout(all_trks, pair_trks);
     std::vector<std::pair<int, int>> kept;
     for (const auto& [d, t] : matched) {
-      if (iou[static_cast<size_t>(d * num_trks + t)] < config_.iou_threshold) {
+      if (iou[Cell(d, t, num_trks)] < config_.iou_threshold) {
         unmatched_dets.push_back(d);
         unmatched_trks.push_back(t);
       } else {
@@ -345,7 +350,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     std::vector<double> left(static_cast<size_t>(rows) * static_cast<size_t>(cols));
     for (int d = 0; d < rows; ++d) {
       for (int t = 0; t < cols; ++t) {
-        left[static_cast<size_t>(d * cols + t)] = CornerIou(
+        left[Cell(d, t, cols)] = CornerIou(
             dets_second[static_cast<size_t>(d)], predicted[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
       }
     }
@@ -354,7 +359,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
       for (size_t k = 0; k < left.size(); ++k) cost[k] = -left[k];
       std::vector<int> removed;
       for (const auto& [d, t] : Assign(cost, rows, cols)) {
-        if (left[static_cast<size_t>(d * cols + t)] < config_.iou_threshold) continue;
+        if (left[Cell(d, t, cols)] < config_.iou_threshold) continue;
         const int track = unmatched_trks[static_cast<size_t>(t)];
         UpdateTrack(tracks_[static_cast<size_t>(track)], dets_second[static_cast<size_t>(d)]);
         removed.push_back(track);
@@ -370,7 +375,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     std::vector<double> left(static_cast<size_t>(rows) * static_cast<size_t>(cols));
     for (int d = 0; d < rows; ++d) {
       for (int t = 0; t < cols; ++t) {
-        left[static_cast<size_t>(d * cols + t)] =
+        left[Cell(d, t, cols)] =
             CornerIou(dets[static_cast<size_t>(unmatched_dets[static_cast<size_t>(d)])],
                       last_boxes[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
       }
@@ -381,7 +386,7 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
       std::vector<int> removed_dets;
       std::vector<int> removed_trks;
       for (const auto& [d, t] : Assign(cost, rows, cols)) {
-        if (left[static_cast<size_t>(d * cols + t)] < config_.iou_threshold) continue;
+        if (left[Cell(d, t, cols)] < config_.iou_threshold) continue;
         const int det = unmatched_dets[static_cast<size_t>(d)];
         const int track = unmatched_trks[static_cast<size_t>(t)];
         UpdateTrack(tracks_[static_cast<size_t>(track)], dets[static_cast<size_t>(det)]);
