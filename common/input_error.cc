@@ -84,4 +84,10 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view tex
   }
 }
 
+void CheckUnitInterval(std::initializer_list<std::pair<const char*, double>> named_values) {
+  for (const auto& [name, value] : named_values) {
+    if (!(value >= 0.0 && value <= 1.0)) throw InputError(std::string(name) + " must lie in [0, 1], got " + ShortestText(value));
+  }
+}
+
 }  // namespace tgrsim

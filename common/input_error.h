@@ -1,9 +1,11 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace tgrsim {
 
@@ -22,6 +24,9 @@ std::string_view TrimSpaces(std::string_view text);
 // Returns the shortest text that reads back as the same double ("0.1", "-325.9", "1e+308"), for
 // messages that name a value.
 std::string ShortestText(double value);
+
+// Throws InputError "NAME must lie in [0, 1], got VALUE" for the first value outside [0, 1] (or NaN).
+void CheckUnitInterval(std::initializer_list<std::pair<const char*, double>> named_values);
 
 // Reads a whole file into memory; throws InputError naming the path when it cannot.
 std::string ReadTextFile(const std::filesystem::path& path);

@@ -37,19 +37,16 @@ const NameTable<CameraMotionMethod>& NamesOf(CameraMotionMethod) {
 }
 
 void BotSortConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> unit[] = {{"tracker.track_high_thresh", track_high_thresh},
-                                                 {"tracker.track_low_thresh", track_low_thresh},
-                                                 {"tracker.new_track_thresh", new_track_thresh},
-                                                 {"tracker.match_thresh", match_thresh},
-                                                 {"tracker.second_match_thresh", second_match_thresh},
-                                                 {"tracker.unconfirmed_thresh", unconfirmed_thresh},
-                                                 {"tracker.duplicate_iou_distance", duplicate_iou_distance},
-                                                 {"tracker.proximity_thresh", proximity_thresh},
-                                                 {"tracker.appearance_thresh", appearance_thresh},
-                                                 {"tracker.feature_momentum", feature_momentum}};
-  for (const auto& [name, value] : unit) {
-    if (!(value >= 0.0 && value <= 1.0)) throw InputError(std::string(name) + " must lie in [0, 1], got " + ShortestText(value));
-  }
+  CheckUnitInterval({{"tracker.track_high_thresh", track_high_thresh},
+                     {"tracker.track_low_thresh", track_low_thresh},
+                     {"tracker.new_track_thresh", new_track_thresh},
+                     {"tracker.match_thresh", match_thresh},
+                     {"tracker.second_match_thresh", second_match_thresh},
+                     {"tracker.unconfirmed_thresh", unconfirmed_thresh},
+                     {"tracker.duplicate_iou_distance", duplicate_iou_distance},
+                     {"tracker.proximity_thresh", proximity_thresh},
+                     {"tracker.appearance_thresh", appearance_thresh},
+                     {"tracker.feature_momentum", feature_momentum}});
   if (track_low_thresh > track_high_thresh) {
     throw InputError("tracker.track_low_thresh must be at most tracker.track_high_thresh, got " + ShortestText(track_low_thresh) +
                      " > " + ShortestText(track_high_thresh));

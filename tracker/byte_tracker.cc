@@ -9,15 +9,12 @@
 namespace tgrsim::tracker {
 
 void ByteTrackConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> unit[] = {{"tracker.track_thresh", track_thresh},
-                                                 {"tracker.low_thresh", low_thresh},
-                                                 {"tracker.match_thresh", match_thresh},
-                                                 {"tracker.second_match_thresh", second_match_thresh},
-                                                 {"tracker.unconfirmed_thresh", unconfirmed_thresh},
-                                                 {"tracker.duplicate_iou_distance", duplicate_iou_distance}};
-  for (const auto& [name, value] : unit) {
-    if (!(value >= 0.0 && value <= 1.0)) throw InputError(std::string(name) + " must lie in [0, 1], got " + ShortestText(value));
-  }
+  CheckUnitInterval({{"tracker.track_thresh", track_thresh},
+                     {"tracker.low_thresh", low_thresh},
+                     {"tracker.match_thresh", match_thresh},
+                     {"tracker.second_match_thresh", second_match_thresh},
+                     {"tracker.unconfirmed_thresh", unconfirmed_thresh},
+                     {"tracker.duplicate_iou_distance", duplicate_iou_distance}});
   if (track_buffer < 0) throw InputError("tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
   if (!(frame_rate_hz > 0.0)) throw InputError("tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
 }

@@ -24,15 +24,12 @@ Tlwh Clip(const Tlwh& box, int width, int height) {
 }  // namespace
 
 void SimulatedDetectorConfig::ValidateOrThrow() const {
-  const std::pair<const char*, double> unit[] = {{"detector.recall", recall},
-                                                 {"detector.visibility_zero", visibility_zero},
-                                                 {"detector.visibility_full", visibility_full},
-                                                 {"detector.hs_miss", hs_miss},
-                                                 {"detector.confidence_mean", confidence_mean},
-                                                 {"detector.confidence_floor", confidence_floor}};
-  for (const auto& [name, value] : unit) {
-    if (!(value >= 0.0 && value <= 1.0)) throw InputError(std::string(name) + " must lie in [0, 1], got " + ShortestText(value));
-  }
+  CheckUnitInterval({{"detector.recall", recall},
+                     {"detector.visibility_zero", visibility_zero},
+                     {"detector.visibility_full", visibility_full},
+                     {"detector.hs_miss", hs_miss},
+                     {"detector.confidence_mean", confidence_mean},
+                     {"detector.confidence_floor", confidence_floor}});
   const std::pair<const char*, double> non_negative[] = {{"detector.height_zero_px", height_zero_px},
                                                          {"detector.height_full_px", height_full_px},
                                                          {"detector.width_zero_px", width_zero_px},
