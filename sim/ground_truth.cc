@@ -204,7 +204,8 @@ GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_mo
     const auto parsed = ParsePersonGeomName(name);
     if (!parsed) continue;
     const auto [person_id, part] = *parsed;
-    auto it = std::find_if(people_.begin(), people_.end(), [&](const PersonGeoms& p) { return p.id == person_id; });
+    const int id = person_id;  // a structured binding cannot be captured before C++20's P1091 (clang 14)
+    auto it = std::find_if(people_.begin(), people_.end(), [id](const PersonGeoms& p) { return p.id == id; });
     if (it == people_.end()) {
       PersonGeoms person;
       person.id = person_id;

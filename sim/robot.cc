@@ -10,7 +10,6 @@
 namespace tgrsim::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string Num(double value) { return ShortestText(value); }
 
