@@ -10,7 +10,6 @@
 namespace tgrsim::sim {
 namespace {
 
-
 std::string Num(double value) { return ShortestText(value); }
 
 }  // namespace

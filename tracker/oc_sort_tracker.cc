@@ -350,8 +350,8 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     std::vector<double> left(static_cast<size_t>(rows) * static_cast<size_t>(cols));
     for (int d = 0; d < rows; ++d) {
       for (int t = 0; t < cols; ++t) {
-        left[Cell(d, t, cols)] = CornerIou(
-            dets_second[static_cast<size_t>(d)], predicted[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
+        left[Cell(d, t, cols)] = CornerIou(dets_second[static_cast<size_t>(d)],
+                                           predicted[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
       }
     }
     if (*std::max_element(left.begin(), left.end()) > config_.iou_threshold) {
@@ -375,9 +375,8 @@ std::vector<TrackBox> OcSortTracker::Update(const std::vector<Detection>& detect
     std::vector<double> left(static_cast<size_t>(rows) * static_cast<size_t>(cols));
     for (int d = 0; d < rows; ++d) {
       for (int t = 0; t < cols; ++t) {
-        left[Cell(d, t, cols)] =
-            CornerIou(dets[static_cast<size_t>(unmatched_dets[static_cast<size_t>(d)])],
-                      last_boxes[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
+        left[Cell(d, t, cols)] = CornerIou(dets[static_cast<size_t>(unmatched_dets[static_cast<size_t>(d)])],
+                                           last_boxes[static_cast<size_t>(unmatched_trks[static_cast<size_t>(t)])]);
       }
     }
     if (*std::max_element(left.begin(), left.end()) > config_.iou_threshold) {
