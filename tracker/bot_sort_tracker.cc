@@ -14,13 +14,6 @@ Eigen::Vector4d ToXywh(const Tlwh& box) {
   return {box.left + box.width / 2.0, box.top + box.height / 2.0, box.width, box.height};
 }
 
-Eigen::VectorXd Unit(const Eigen::VectorXf& feature) {
-  Eigen::VectorXd v = feature.cast<double>();
-  const double norm = v.norm();
-  if (norm > 0.0) v /= norm;
-  return v;
-}
-
 // SciPy's cosine distance 1 - u.v / (|u| |v|), at least 0.
 double CosineDistance(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   const double denominator = std::sqrt(u.dot(u)) * std::sqrt(v.dot(v));
@@ -152,7 +145,7 @@ std::vector<TrackBox> BotSortTracker::Update(const std::vector<Detection>& detec
   for (const Detection& d : detections) {
     if (!(d.confidence > config_.track_low_thresh)) continue;
     if (d.confidence > config_.track_high_thresh) {
-      high.push_back({d.box, d.confidence, config_.with_reid ? Unit(d.feature) : Eigen::VectorXd()});
+      high.push_back({d.box, d.confidence, config_.with_reid ? UnitVector(d.feature) : Eigen::VectorXd()});
     } else if (d.confidence < config_.track_high_thresh) {
       low.push_back({d.box, d.confidence, {}});
     }

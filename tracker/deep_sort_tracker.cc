@@ -74,18 +74,6 @@ std::unique_ptr<Tracker> MakeTracker(const DeepSortConfig& config, const Sequenc
 
 DeepSortTracker::DeepSortTracker(const DeepSortConfig& config) : config_(config) { config_.ValidateOrThrow(); }
 
-namespace {
-
-// A feature as a unit vector in double (zero stays zero: its cosine distance is 1 to everything).
-Eigen::VectorXd Unit(const Eigen::VectorXf& feature) {
-  Eigen::VectorXd v = feature.cast<double>();
-  const double norm = v.norm();
-  if (norm > 0.0) v /= norm;
-  return v;
-}
-
-}  // namespace
-
 double GalleryCosineDistance(const std::deque<Eigen::VectorXf>& gallery, const Eigen::VectorXf& feature, GalleryDistance kind) {
   const Eigen::VectorXd b = feature.cast<double>();
   const double norm_b = b.norm();
@@ -168,7 +156,7 @@ std::vector<TrackBox> DeepSortTracker::Update(const std::vector<Detection>& all_
   }
   detection_units_.clear();
   if (config_.use_appearance && config_.distance == GalleryDistance::kMean) {
-    for (const Detection& d : detections) detection_units_.push_back(Unit(d.feature));
+    for (const Detection& d : detections) detection_units_.push_back(UnitVector(d.feature));
   }
   for (Track& track : tracks_) {
     track.state = filter_.Predict(track.state);
@@ -275,14 +263,14 @@ void DeepSortTracker::UpdateGalleries() {
   for (Track& track : tracks_) {
     if (track.status != State::kConfirmed) continue;
     for (Eigen::VectorXf& f : track.pending_features) {
-      const Eigen::VectorXd unit = Unit(f);
+      const Eigen::VectorXd unit = UnitVector(f);
       if (track.unit_sum.size() != unit.size()) track.unit_sum = Eigen::VectorXd::Zero(unit.size());
       track.unit_sum += unit;
       track.gallery.push_back(std::move(f));
     }
     track.pending_features.clear();
     while (static_cast<int>(track.gallery.size()) > config_.gallery_budget) {
-      const Eigen::VectorXd unit = Unit(track.gallery.front());
+      const Eigen::VectorXd unit = UnitVector(track.gallery.front());
       if (unit.size() == track.unit_sum.size()) track.unit_sum -= unit;
       track.gallery.pop_front();
     }

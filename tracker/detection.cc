@@ -22,4 +22,11 @@ double Iou(const Tlwh& a, const Tlwh& b) {
   return union_area > 0.0 ? intersection / union_area : 0.0;
 }
 
+Eigen::VectorXd UnitVector(const Eigen::VectorXf& feature) {
+  Eigen::VectorXd v = feature.cast<double>();
+  const double norm = v.norm();
+  if (norm > 0.0) v /= norm;
+  return v;
+}
+
 }  // namespace tgrsim::tracker

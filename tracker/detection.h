@@ -27,6 +27,10 @@ double IntersectionArea(const Tlwh& a, const Tlwh& b);
 // Intersection over union (deep_sort's iou: 0 for boxes without overlap).
 double Iou(const Tlwh& a, const Tlwh& b);
 
+// A feature as a unit vector in double (a zero vector stays zero: its cosine distance is 1 to
+// everything).
+Eigen::VectorXd UnitVector(const Eigen::VectorXf& feature);
+
 // One detection given to a tracker: the whole-body box, its confidence and its appearance feature
 // (for TGRMPT the fused [f_wb, f_hs] vector; empty for trackers without appearance).
 struct Detection {
