@@ -29,3 +29,9 @@ foreach(program tgrsim-eval tgrsim-track tgrsim-sim)
   target_link_options(${program} PRIVATE LINKER:--as-needed)
   add_dependencies(tgrsim ${program})
 endforeach()
+
+# The front and the evaluator start often and load nothing else: libstdc++ linked in saves
+# resolving its symbols at every start.
+foreach(program tgrsim tgrsim-eval)
+  target_link_options(${program} PRIVATE -static-libstdc++ -static-libgcc)
+endforeach()

@@ -39,19 +39,20 @@ std::string ReadTextFile(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, error)) {
     throw InputError(path.string() + ": is a directory, expected a file");
   }
-  std::ifstream stream(path, std::ios::binary | std::ios::ate);
+  std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     const bool exists = std::filesystem::exists(path, error);
     throw InputError(path.string() + (exists ? ": cannot be read" : ": no such file"));
   }
-  const std::streamoff size = stream.tellg();
+  // a regular file is read in one go; a pipe or a procfs file (size 0 or unknown) in chunks
   std::string text;
-  if (size > 0) {
-    text.resize(static_cast<size_t>(size));
-    stream.seekg(0);
-    stream.read(text.data(), size);
+  const auto size = std::filesystem::is_regular_file(path, error) ? std::filesystem::file_size(path, error) : 0;
+  if (!error && size > 0) text.reserve(static_cast<size_t>(size));
+  char chunk[1 << 16];
+  while (stream.read(chunk, sizeof(chunk)) || stream.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(stream.gcount()));
   }
-  if (!stream) {
+  if (stream.bad()) {
     throw InputError(path.string() + ": read failed");
   }
   return text;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/input_error.h"
+#include "common/mapped_file.h"
 
 namespace tgrsim::dataset {
 namespace {
@@ -44,43 +45,36 @@ int ScanFields(std::string_view line, std::string_view* fields, double* values, 
       ++p;
       continue;
     }
-    // one field: digits with an optional sign and point take the fast path
+    // one field: at most 15 digits with an optional sign and point take the fast path
     const char* start = p;
     bool negative = false;
     if (*p == '-' || *p == '+') {
       negative = *p == '-';
       ++p;
     }
-    uint64_t mantissa = 0;
-    int digits = 0;
+    auto is_digit = [](char c) { return static_cast<unsigned char>(c - '0') < 10; };
+    uint64_t mantissa = 0;  // may wrap for more than 19 digits: such a field takes the slow path
+    const char* const integer_start = p;
+    for (; p < end && is_digit(*p); ++p) mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+    int digits = static_cast<int>(p - integer_start);
     int decimals = 0;
-    bool seen_point = false;
-    bool any_digit = false;
-    bool fast = true;
-    for (; p < end && *p != ',' && !is_space(*p); ++p) {
-      const char c = *p;
-      if (c >= '0' && c <= '9') {
-        any_digit = true;
-        if (mantissa == 0 && c == '0') {
-          if (seen_point) ++decimals;  // leading zeros are not significant
-          continue;
-        }
-        if (++digits > kMaxDigits) fast = false;
-        mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
-        if (seen_point) ++decimals;
-      } else if (c == '.' && !seen_point) {
-        seen_point = true;
-      } else {
-        fast = false;
-      }
+    if (p < end && *p == '.') {
+      const char* const fraction_start = ++p;
+      for (; p < end && is_digit(*p); ++p) mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+      decimals = static_cast<int>(p - fraction_start);
+      digits += decimals;
     }
-    fast = fast && any_digit && decimals <= kMaxDigits;
+    bool fast = digits > 0 && digits <= kMaxDigits;
+    if (p < end && *p != ',' && !is_space(*p)) {  // an exponent, a letter, a second point: from_chars decides
+      fast = false;
+      while (p < end && *p != ',' && !is_space(*p)) ++p;
+    }
     if (count < max_fields) {
       fields[count] = std::string_view(start, static_cast<size_t>(p - start));
       simple[count] = fast;
       if (fast) {
         // mantissa and 10^k are exact doubles, so one division rounds correctly (Clinger's fast path)
-        const double magnitude = static_cast<double>(mantissa) / kPow10[decimals];
+        const double magnitude = decimals == 0 ? static_cast<double>(mantissa) : static_cast<double>(mantissa) / kPow10[decimals];
         values[count] = negative ? -magnitude : magnitude;
       }
     }
@@ -164,7 +158,7 @@ class LineParser {
     if (std::fabs(value) > kIntLimit) {
       Fail(line, ColumnLabel(column, kind_) + " value " + Quoted(field) + " is out of range");
     }
-    if (value != std::floor(value)) {
+    if (static_cast<double>(static_cast<int64_t>(value)) != value) {  // exact: |value| < 2^31 here
       Fail(line, ColumnLabel(column, kind_) + " value " + Quoted(field) + " is not an integer");
     }
     return static_cast<int>(value);
@@ -233,9 +227,9 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
                           : kind == MotFileKind::kDetection ? kDetectionMinColumns
                                                             : kTrackerMinColumns;
   std::vector<MotRow> rows;
-  // a row has at least 12 characters ("1,1,1,1,1,1\n"): never reserve more than the text can hold
-  const auto newlines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
-  rows.reserve(std::min(newlines, text.size() / 12) + 1);
+  // MOTChallenge rows take 30-60 characters: room for rows of 24 reserved (untouched capacity costs
+  // no memory), so that a file is seldom copied as it grows
+  rows.reserve(text.size() / 24 + 1);
 
   std::string_view fields[kMaxColumns];
   double values[kMaxColumns];
@@ -307,8 +301,8 @@ std::vector<MotRow> ParseMotText(std::string_view text, std::string_view file_la
 }
 
 std::vector<MotRow> ReadMotFile(const std::filesystem::path& path, MotFileKind kind, int seq_length) {
-  const std::string text = ReadTextFile(path);
-  return ParseMotText(text, path.string(), kind, seq_length);
+  const MappedFile file(path);
+  return ParseMotText(file.Text(), path.string(), kind, seq_length);
 }
 
 std::string FormatMotText(const std::vector<MotRow>& rows, MotFileKind kind) {

@@ -1,6 +1,7 @@
 #include "metrics/eval_sequence.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 #include "assignment/linear_assignment.h"
@@ -35,26 +36,65 @@ struct FrameBuckets {
   }
 };
 
-// Returns the sorted distinct frame numbers of both files.
-std::vector<int> StoredFrames(std::span<const MotRow> gt, std::span<const MotRow> tracker) {
+// The distinct values of a list, ascending, and each value's rank among them (numpy.unique order).
+// Values within a modest range (frame numbers, the ids trackers write) are counted in a table
+// instead of sorted, so ranking is a lookup; any other list falls back to sort and binary search.
+class DistinctValues {
+ public:
+  explicit DistinctValues(std::vector<int> values) {
+    if (values.empty()) return;
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
+    const int64_t range = int64_t{*high} - int64_t{*low} + 1;
+    if (range <= 2 * static_cast<int64_t>(values.size()) + kDenseSlack) {
+      offset_ = *low;
+      rank_of_.assign(static_cast<size_t>(range), -1);
+      for (const int value : values) rank_of_[Slot(value)] = 0;
+      for (size_t k = 0; k < rank_of_.size(); ++k) {
+        if (rank_of_[k] < 0) continue;
+        rank_of_[k] = static_cast<int>(sorted_.size());
+        sorted_.push_back(static_cast<int>(offset_ + static_cast<int64_t>(k)));
+      }
+      return;
+    }
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
+    sorted_ = std::move(values);
+  }
+
+  const std::vector<int>& Sorted() const { return sorted_; }
+  std::vector<int> TakeSorted() { return std::move(sorted_); }
+
+  // Rank of a value that is in the list.
+  int Rank(int value) const {
+    if (!rank_of_.empty()) return rank_of_[Slot(value)];
+    return static_cast<int>(std::lower_bound(sorted_.begin(), sorted_.end(), value) - sorted_.begin());
+  }
+
+ private:
+  static constexpr int64_t kDenseSlack = 4096;  // a table this long is always cheaper than a sort
+
+  size_t Slot(int value) const { return static_cast<size_t>(int64_t{value} - offset_); }
+
+  std::vector<int> sorted_;
+  int64_t offset_{0};
+  std::vector<int> rank_of_;  // value - offset -> rank, -1 where absent; empty when sorted
+};
+
+// The distinct frame numbers of both files.
+DistinctValues StoredFrames(std::span<const MotRow> gt, std::span<const MotRow> tracker) {
   std::vector<int> frames;
   frames.reserve(gt.size() + tracker.size());
   for (const MotRow& row : gt) frames.push_back(row.frame_index);
   for (const MotRow& row : tracker) frames.push_back(row.frame_index);
-  std::sort(frames.begin(), frames.end());
-  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
-  return frames;
+  return DistinctValues(std::move(frames));
 }
 
-FrameBuckets BucketByFrame(std::span<const MotRow> rows, const std::vector<int>& frames) {
-  auto stored = [&](const MotRow& row) {
-    return static_cast<size_t>(std::lower_bound(frames.begin(), frames.end(), row.frame_index) - frames.begin());
-  };
+FrameBuckets BucketByFrame(std::span<const MotRow> rows, const DistinctValues& frames) {
   FrameBuckets buckets;
-  buckets.begin.assign(frames.size() + 1, 0);
+  buckets.begin.assign(frames.Sorted().size() + 1, 0);
   std::vector<size_t> slot(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
-    slot[i] = stored(rows[i]);
+    slot[i] = static_cast<size_t>(frames.Rank(rows[i].frame_index));
     ++buckets.begin[slot[i] + 1];
   }
   for (size_t k = 1; k < buckets.begin.size(); ++k) buckets.begin[k] += buckets.begin[k - 1];
@@ -67,17 +107,6 @@ FrameBuckets BucketByFrame(std::span<const MotRow> rows, const std::vector<int>&
 bool IsDistractor(int class_id, bool mot20) {
   if (mot20 && class_id == kNonMotVehicleClass) return true;
   return std::find(std::begin(kDistractorClasses), std::end(kDistractorClasses), class_id) != std::end(kDistractorClasses);
-}
-
-// Maps each id to its rank among the sorted distinct ids (numpy.unique order).
-std::vector<int> SortedDistinct(std::vector<int> ids) {
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  return ids;
-}
-
-int Rank(const std::vector<int>& sorted, int id) {
-  return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), id) - sorted.begin());
 }
 
 }  // namespace
@@ -106,10 +135,11 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   const bool mot20 = preproc.benchmark == "MOT20";
   EvalSequence sequence;
   sequence.num_frames = seq_length;
-  sequence.frame_numbers = StoredFrames(gt, tracker);
+  DistinctValues stored_frames = StoredFrames(gt, tracker);
+  const FrameBuckets gt_frames = BucketByFrame(gt, stored_frames);
+  const FrameBuckets tracker_frames = BucketByFrame(tracker, stored_frames);
+  sequence.frame_numbers = stored_frames.TakeSorted();
   const int num_stored = sequence.NumStoredFrames();
-  const FrameBuckets gt_frames = BucketByFrame(gt, sequence.frame_numbers);
-  const FrameBuckets tracker_frames = BucketByFrame(tracker, sequence.frame_numbers);
   auto keep_gt = [&](const MotRow& row) { return row.zero_marked != 0 && (!class_preproc || row.class_id == kPedestrianClass); };
 
   // distractor preprocessing: drop tracker boxes matched to gt of a distractor class
@@ -129,6 +159,10 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
                                           "class " + std::to_string(row->class_id) +
                                               " is not a MOTChallenge class (1..13); fix the gt or evaluate without --preproc"));
         }
+      }
+      // only a match to a distractor removes a box: frames without one need no matching
+      if (std::none_of(frame_gt.begin(), frame_gt.end(), [&](const MotRow* row) { return IsDistractor(row->class_id, mot20); })) {
+        continue;
       }
       ComputeBoxIou(frame_gt, frame_tracker, scores);
       for (double& score : scores) {
@@ -157,8 +191,10 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   }
   const size_t num_gt_dets = gt_id_list.size();
   const size_t num_tracker_dets = tracker_id_list.size();
-  sequence.gt_original_ids = SortedDistinct(std::move(gt_id_list));
-  sequence.tracker_original_ids = SortedDistinct(std::move(tracker_id_list));
+  const DistinctValues gt_id_ranks(std::move(gt_id_list));
+  const DistinctValues tracker_id_ranks(std::move(tracker_id_list));
+  sequence.gt_original_ids = gt_id_ranks.Sorted();
+  sequence.tracker_original_ids = tracker_id_ranks.Sorted();
   sequence.num_gt_ids = static_cast<int>(sequence.gt_original_ids.size());
   sequence.num_tracker_ids = static_cast<int>(sequence.tracker_original_ids.size());
 
@@ -167,6 +203,16 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
   sequence.similarity_begin.assign(static_cast<size_t>(num_stored) + 1, 0);
   sequence.gt_ids.reserve(num_gt_dets);
   sequence.tracker_ids.reserve(num_tracker_dets);
+  size_t num_similarities = 0;  // sized once: the IoU list is the largest array here
+  for (int t = 0; t < num_stored; ++t) {
+    const auto frame_gt = gt_frames.Frame(t);
+    const auto frame_tracker = tracker_frames.Frame(t);
+    const auto kept_gt = std::count_if(frame_gt.begin(), frame_gt.end(), [&](const MotRow* row) { return keep_gt(*row); });
+    const auto kept_tracker =
+        std::count_if(frame_tracker.begin(), frame_tracker.end(), [&](const MotRow* row) { return keep_tracker(*row); });
+    num_similarities += static_cast<size_t>(kept_gt) * static_cast<size_t>(kept_tracker);
+  }
+  sequence.similarity.reserve(num_similarities);
   std::vector<const MotRow*> kept_gt;
   std::vector<const MotRow*> kept_tracker;
   for (int t = 0; t < num_stored; ++t) {
@@ -179,10 +225,8 @@ EvalSequence PrepareSequence(std::span<const MotRow> gt, std::span<const MotRow>
     for (const MotRow* row : tracker_frames.Frame(t)) {
       if (keep_tracker(*row)) kept_tracker.push_back(row);
     }
-    for (const MotRow* row : kept_gt) sequence.gt_ids.push_back(Rank(sequence.gt_original_ids, row->id));
-    for (const MotRow* row : kept_tracker) {
-      sequence.tracker_ids.push_back(Rank(sequence.tracker_original_ids, row->id));
-    }
+    for (const MotRow* row : kept_gt) sequence.gt_ids.push_back(gt_id_ranks.Rank(row->id));
+    for (const MotRow* row : kept_tracker) sequence.tracker_ids.push_back(tracker_id_ranks.Rank(row->id));
     for (const MotRow* g : kept_gt) {
       for (const MotRow* p : kept_tracker) sequence.similarity.push_back(BoxIou(*g, *p));
     }

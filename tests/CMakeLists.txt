@@ -17,7 +17,7 @@ function(tgrsim_add_test name)
 endfunction()
 
 tgrsim_add_test(common_test
-  SOURCES common/input_error_test.cc
+  SOURCES common/input_error_test.cc common/mapped_file_test.cc
   LIBS tgrsim::common)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d ccalib)

@@ -6,6 +6,7 @@
 # TRACKEVAL_DIR: a checkout of TrackEval's public source, outside the project, run with Debian's
 # python3-numpy and python3-scipy (numpy 1.24 dropped the np.float / np.int aliases TrackEval
 # uses; they are put back before it is imported). CASE: TrackEval4x5000 (default) or TGRDBTest.
+# BASELINE=OTHER_BUILD adds a row for the tgrsim of another build (an older commit), in the same run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build="${BUILD:-build/release}"
@@ -31,6 +32,10 @@ time_runs() {
 
 time_runs tgrsim "${build}/apps/tgrsim" eval --gt-folder "${work}/case/gt" --trackers-folder "${work}/case/trackers" \
   --benchmark BENCH --split test --metrics HOTA,CLEAR,Identity --preproc
+if [[ -n "${BASELINE:-}" ]]; then
+  time_runs baseline "${BASELINE}/apps/tgrsim" eval --gt-folder "${work}/case/gt" --trackers-folder "${work}/case/trackers" \
+    --benchmark BENCH --split test --metrics HOTA,CLEAR,Identity --preproc
+fi
 time_runs trackeval /usr/bin/python3 -c "
 import sys, runpy, numpy as np
 np.float, np.int, np.bool = float, int, bool

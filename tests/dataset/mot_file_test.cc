@@ -1,7 +1,9 @@
 #include "dataset/mot_file.h"
 
 #include <cstdlib>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -204,6 +206,34 @@ TEST(ParseMotTextTest, NumbersReadExactlyAsStrtod) {
     const auto rows = ParseMotText(line, "t", MotFileKind::kTracker, 1);
     ASSERT_EQ(rows.size(), 1u) << sample;
     EXPECT_EQ(rows[0].x, std::strtod(sample, nullptr)) << sample;
+  }
+}
+
+TEST(ParseMotTextTest, RandomDecimalsReadExactlyAsStrtod) {
+  // seeded random fields of 1-18 digits, with and without sign and point, leading zeros included
+  std::mt19937 generator(20261217);
+  std::uniform_int_distribution<int> num_digits(1, 18);
+  std::uniform_int_distribution<int> digit(0, 9);
+  std::uniform_int_distribution<int> coin(0, 3);
+  std::string text;
+  std::vector<std::string> samples;
+  for (int k = 0; k < 20000; ++k) {
+    std::string sample = coin(generator) == 0 ? "-" : "";
+    const int n = num_digits(generator);
+    std::uniform_int_distribution<int> point_at(0, n);
+    const int point = coin(generator) == 0 ? -1 : point_at(generator);
+    for (int d = 0; d < n; ++d) {
+      if (d == point) sample += '.';
+      sample += static_cast<char>('0' + digit(generator));
+    }
+    if (point == n) sample += '.';
+    samples.push_back(sample);
+    text += "1," + std::to_string(k + 1) + "," + sample + ",0,1,1\n";
+  }
+  const auto rows = ParseMotText(text, "t", MotFileKind::kTracker, 1);
+  ASSERT_EQ(rows.size(), samples.size());
+  for (size_t k = 0; k < samples.size(); ++k) {
+    ASSERT_EQ(rows[k].x, std::strtod(samples[k].c_str(), nullptr)) << samples[k];
   }
 }
 

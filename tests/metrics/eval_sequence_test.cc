@@ -32,6 +32,26 @@ TEST(PrepareSequenceTest, RelabelsIdsBySortedValueAndKeepsFileOrderInFrames) {
   EXPECT_EQ(s.NumStoredFrames(), 2);
 }
 
+// Ids and frames far apart (ranked by sorting) and close together (ranked through a table) must
+// give the same sequence.
+TEST(PrepareSequenceTest, SparseIdsAndFramesRankLikeDenseOnes) {
+  constexpr int kFar = 1000000000;
+  const std::vector<dataset::MotRow> gt_dense = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 20, 0, 10, 10), Box(3, 3, 0, 0, 10, 10)};
+  const std::vector<dataset::MotRow> tracker_dense = {Box(1, 5, 0, 0, 10, 10), Box(3, 4, 1, 0, 10, 10)};
+  const std::vector<dataset::MotRow> gt_sparse = {Box(1, -kFar, 0, 0, 10, 10), Box(1, 7, 20, 0, 10, 10),
+                                                  Box(kFar, kFar, 0, 0, 10, 10)};
+  const std::vector<dataset::MotRow> tracker_sparse = {Box(1, kFar, 0, 0, 10, 10), Box(kFar, -5, 1, 0, 10, 10)};
+  const EvalSequence dense = testing::Prepare(gt_dense, tracker_dense, 3);
+  const EvalSequence sparse = testing::Prepare(gt_sparse, tracker_sparse, kFar);
+  EXPECT_THAT(sparse.frame_numbers, ElementsAre(1, kFar));
+  EXPECT_THAT(sparse.gt_original_ids, ElementsAre(-kFar, 7, kFar));
+  EXPECT_THAT(sparse.tracker_original_ids, ElementsAre(-5, kFar));
+  EXPECT_EQ(sparse.gt_ids, dense.gt_ids);
+  EXPECT_EQ(sparse.tracker_ids, dense.tracker_ids);
+  EXPECT_EQ(sparse.similarity, dense.similarity);
+  EXPECT_EQ(sparse.gt_begin, dense.gt_begin);
+}
+
 TEST(PrepareSequenceTest, DropsGroundTruthWithZeroConsiderFlag) {
   std::vector<dataset::MotRow> gt = {Box(1, 1, 0, 0, 10, 10), Box(1, 2, 50, 0, 10, 10)};
   gt[1].zero_marked = 0;
