@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/input_error.h"
+#include "common/yaml_fields.h"
 
 namespace tgrsim::camera_model {
 namespace {
@@ -36,16 +37,6 @@ double DoubleSphereMaxTheta(double xi, double alpha) {
   return std::acos(std::clamp(-w2, -1.0, 1.0));
 }
 
-constexpr const char* kKnownKeys[] = {"model", "width_px", "height_px", "fx_px", "fy_px", "cx_px",
-                                      "cy_px", "fov_deg",  "kb",        "xi",    "alpha"};
-
-ModelType ParseModel(const std::string& name, std::string_view label, int line) {
-  const NameTable<ModelType>& names = NamesOf(ModelType{});
-  if (const std::optional<ModelType> type = names.Find(name)) return *type;
-  throw InputError(LocatedMessage(
-      label, line, "model '" + name + "' is unknown (expected pinhole, equidistant, kannala_brandt, double_sphere)"));
-}
-
 }  // namespace
 
 const NameTable<ModelType>& NamesOf(ModelType) {
@@ -61,65 +52,65 @@ std::string_view ModelName(ModelType type) { return NamesOf(type).Name(type); }
 double CameraIntrinsics::MaxTheta() const { return 0.5 * fov_deg * kDegToRad; }
 
 void CameraIntrinsics::ValidateOrThrow() const {
-  if (width_px < 1) throw InputError("camera: width_px must be at least 1, got " + std::to_string(width_px));
-  if (height_px < 1) throw InputError("camera: height_px must be at least 1, got " + std::to_string(height_px));
+  if (width_px < 1) throw FieldError(width_px, "camera: width_px must be at least 1, got " + std::to_string(width_px));
+  if (height_px < 1) throw FieldError(height_px, "camera: height_px must be at least 1, got " + std::to_string(height_px));
   if (width_px > kMaxImageSidePx) {
-    throw InputError("camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " + std::to_string(width_px));
+    throw FieldError(width_px, "camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " + std::to_string(width_px));
   }
   if (height_px > kMaxImageSidePx) {
-    throw InputError("camera: height_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
+    throw FieldError(height_px, "camera: height_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
                      std::to_string(height_px));
   }
-  if (!Finite(fx_px) || fx_px <= 0.0) throw InputError("camera: fx_px must be positive, got " + Number(fx_px));
-  if (!Finite(fy_px) || fy_px <= 0.0) throw InputError("camera: fy_px must be positive, got " + Number(fy_px));
-  if (fx_px < kMinFocalPx) throw InputError("camera: fx_px must be at least 1 px, got " + Number(fx_px));
-  if (fy_px < kMinFocalPx) throw InputError("camera: fy_px must be at least 1 px, got " + Number(fy_px));
+  if (!Finite(fx_px) || fx_px <= 0.0) throw FieldError(fx_px, "camera: fx_px must be positive, got " + Number(fx_px));
+  if (!Finite(fy_px) || fy_px <= 0.0) throw FieldError(fy_px, "camera: fy_px must be positive, got " + Number(fy_px));
+  if (fx_px < kMinFocalPx) throw FieldError(fx_px, "camera: fx_px must be at least 1 px, got " + Number(fx_px));
+  if (fy_px < kMinFocalPx) throw FieldError(fy_px, "camera: fy_px must be at least 1 px, got " + Number(fy_px));
   if (!Finite(cx_px) || cx_px < -0.5 || cx_px > width_px - 0.5) {
-    throw InputError("camera: cx_px must lie in the image (-0.5.." + Number(width_px - 0.5) + "), got " + Number(cx_px));
+    throw FieldError(cx_px, "camera: cx_px must lie in the image (-0.5.." + Number(width_px - 0.5) + "), got " + Number(cx_px));
   }
   if (!Finite(cy_px) || cy_px < -0.5 || cy_px > height_px - 0.5) {
-    throw InputError("camera: cy_px must lie in the image (-0.5.." + Number(height_px - 0.5) + "), got " + Number(cy_px));
+    throw FieldError(cy_px, "camera: cy_px must lie in the image (-0.5.." + Number(height_px - 0.5) + "), got " + Number(cy_px));
   }
   if (!Finite(fov_deg) || fov_deg < kMinFovDeg) {
-    throw InputError("camera: fov_deg must be at least 1, got " + Number(fov_deg));
+    throw FieldError(fov_deg, "camera: fov_deg must be at least 1, got " + Number(fov_deg));
   }
   switch (model) {
     case ModelType::kPinhole:
       if (fov_deg >= 180.0) {
-        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the pinhole model (must be < 180)");
+        throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for the pinhole model (must be < 180)");
       }
       break;
     case ModelType::kEquidistant:
       if (fov_deg >= 360.0) {
-        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the equidistant model (must be < 360)");
+        throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for the equidistant model (must be < 360)");
       }
       break;
     case ModelType::kKannalaBrandt: {
       for (size_t k = 0; k < kb.size(); ++k) {
-        if (!Finite(kb[k])) throw InputError("camera: kb[" + std::to_string(k) + "] is not finite");
+        if (!Finite(kb[k])) throw FieldError(kb, "camera: kb[" + std::to_string(k) + "] is not finite");
       }
       if (fov_deg >= 360.0) {
-        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be < 360)");
+        throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be < 360)");
       }
       // the radius must grow with theta over the whole field of view, or unprojection is ambiguous
       const double max_theta = MaxTheta();
       for (int i = 0; i <= kMonotonicSamples; ++i) {
         const double theta = max_theta * i / kMonotonicSamples;
         if (!(KbRadiusDerivative(kb, theta) > 0.0)) {
-          throw InputError("camera: kannala_brandt radius stops growing at theta " + Number(theta / kDegToRad) +
+          throw FieldError(fov_deg, "camera: kannala_brandt radius stops growing at theta " + Number(theta / kDegToRad) +
                            " deg, inside fov_deg " + Number(fov_deg) + "; reduce fov_deg or fix kb");
         }
       }
       break;
     }
     case ModelType::kDoubleSphere: {
-      if (!Finite(xi) || xi <= -1.0 || xi > 1.0) throw InputError("camera: xi must lie in (-1, 1], got " + Number(xi));
+      if (!Finite(xi) || xi <= -1.0 || xi > 1.0) throw FieldError(xi, "camera: xi must lie in (-1, 1], got " + Number(xi));
       if (!Finite(alpha) || alpha < 0.0 || alpha >= 1.0) {
-        throw InputError("camera: alpha must lie in [0, 1), got " + Number(alpha));
+        throw FieldError(alpha, "camera: alpha must lie in [0, 1), got " + Number(alpha));
       }
       const double limit_deg = 2.0 * DoubleSphereMaxTheta(xi, alpha) / kDegToRad;
       if (fov_deg >= limit_deg) {
-        throw InputError("camera: fov_deg " + Number(fov_deg) + " is too wide for double_sphere with xi " + Number(xi) +
+        throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for double_sphere with xi " + Number(xi) +
                          ", alpha " + Number(alpha) + " (must be < " + Number(limit_deg) + ")");
       }
       break;
@@ -169,83 +160,27 @@ CameraIntrinsics DefaultFisheye(int width_px, int height_px, double fov_deg) {
 }
 
 CameraIntrinsics ParseCameraYaml(std::string_view text, std::string_view file_label) {
-  YAML::Node root;
-  try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
-    if (documents.size() != 1) {
-      throw InputError(std::string(file_label) + ": expected one YAML document, found " + std::to_string(documents.size()));
-    }
-    root = documents.front();
-  } catch (const YAML::Exception& error) {
-    throw InputError(LocatedMessage(file_label, error.mark.line + 1, "YAML syntax: " + error.msg));
-  }
-  if (!root.IsMap()) throw InputError(std::string(file_label) + ": expected a YAML map of camera intrinsics");
-  const int root_line = root.Mark().line + 1;
-  // every key once, and only keys this reader knows
-  {
-    std::vector<std::string> seen;
-    for (const auto& entry : root) {
-      const std::string key = entry.first.Scalar();
-      const int line = entry.first.Mark().line + 1;
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-        throw InputError(LocatedMessage(file_label, line, "key '" + key + "' is given twice"));
-      }
-      seen.push_back(key);
-      if (std::find(std::begin(kKnownKeys), std::end(kKnownKeys), key) == std::end(kKnownKeys)) {
-        throw InputError(LocatedMessage(file_label, line, "unknown key '" + key + "'"));
-      }
-    }
-  }
-  auto require = [&](const char* key) {
-    const YAML::Node node = root[key];
-    if (!node) throw InputError(LocatedMessage(file_label, root_line, std::string("missing key '") + key + "'"));
-    return node;
-  };
-  auto as_double = [&](const YAML::Node& node, const char* key) {
-    try {
-      const double value = node.as<double>();
-      if (!std::isfinite(value)) throw YAML::Exception(node.Mark(), "not finite");
-      return value;
-    } catch (const YAML::Exception&) {
-      throw InputError(LocatedMessage(file_label, node.Mark().line + 1,
-                                      std::string(key) + " must be a finite number, got '" + node.Scalar() + "'"));
-    }
-  };
-  auto as_int = [&](const YAML::Node& node, const char* key) {
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      throw InputError(LocatedMessage(file_label, node.Mark().line + 1,
-                                      std::string(key) + " must be an integer, got '" + node.Scalar() + "'"));
-    }
-  };
-
+  const std::string label(file_label);
+  const YAML::Node root = LoadOneYamlDocument(text, label);
+  YamlReader reader(root, label, "a map of camera intrinsics");
   CameraIntrinsics in;
-  const YAML::Node model = require("model");
-  in.model = ParseModel(model.Scalar(), file_label, model.Mark().line + 1);
-  in.width_px = as_int(require("width_px"), "width_px");
-  in.height_px = as_int(require("height_px"), "height_px");
-  in.fx_px = as_double(require("fx_px"), "fx_px");
-  in.fy_px = as_double(require("fy_px"), "fy_px");
-  in.cx_px = as_double(require("cx_px"), "cx_px");
-  in.cy_px = as_double(require("cy_px"), "cy_px");
-  in.fov_deg = as_double(require("fov_deg"), "fov_deg");
-  if (in.model == ModelType::kKannalaBrandt) {
-    const YAML::Node kb = require("kb");
-    if (!kb.IsSequence() || kb.size() != 4) {
-      throw InputError(LocatedMessage(file_label, kb.Mark().line + 1, "kb must be a list of 4 numbers (k1..k4)"));
-    }
-    for (size_t k = 0; k < 4; ++k) in.kb[k] = as_double(kb[k], "kb");
-  }
-  if (in.model == ModelType::kDoubleSphere) {
-    in.xi = as_double(require("xi"), "xi");
-    in.alpha = as_double(require("alpha"), "alpha");
-  }
-  try {
-    in.ValidateOrThrow();
-  } catch (const InputError& error) {
-    throw InputError(std::string(file_label) + ": " + error.what());
-  }
+  // camera.yaml spells every value out: nothing here falls back to a default
+  reader.Require({"model", "width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "fov_deg"});
+  reader.Choice("model", in.model);
+  reader.Value("width_px", in.width_px);
+  reader.Value("height_px", in.height_px);
+  reader.Value("fx_px", in.fx_px);
+  reader.Value("fy_px", in.fy_px);
+  reader.Value("cx_px", in.cx_px);
+  reader.Value("cy_px", in.cy_px);
+  reader.Value("fov_deg", in.fov_deg);
+  if (in.model == ModelType::kKannalaBrandt) reader.Require({"kb"});
+  if (in.model == ModelType::kDoubleSphere) reader.Require({"xi", "alpha"});
+  reader.Value("kb", in.kb);
+  reader.Value("xi", in.xi);
+  reader.Value("alpha", in.alpha);
+  reader.Finish();
+  ValidateAtKeyLine(reader, [&] { in.ValidateOrThrow(); });
   return in;
 }
 

@@ -15,6 +15,19 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An input error about one field of a config aggregate, thrown by its ValidateOrThrow: the field
+// is named by its address, so that a reader that filled the field (YamlReader) can say at which
+// line of which file the bad value stands.
+class FieldError : public InputError {
+ public:
+  template <class T>
+  FieldError(const T& field, const std::string& message) : InputError(message), field_(&field) {}
+  const void* field() const { return field_; }
+
+ private:
+  const void* field_;
+};
+
 // Returns "file:line: message", the form every input error located in a file takes.
 std::string LocatedMessage(std::string_view file, int line, std::string_view message);
 

@@ -18,4 +18,4 @@ add_library(tgrsim::scenarios ALIAS tgrsim_scenarios)
 target_include_directories(tgrsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_scenarios
   PUBLIC tgrsim::sim tgrsim::tracker tgrsim::metrics tgrsim::dataset tgrsim::camera_model tgrsim::common
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)
+  PRIVATE tgrsim::yaml nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)

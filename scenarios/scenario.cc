@@ -11,7 +11,7 @@
 #include "common/input_error.h"
 #include "scenarios/tracking_config.h"
 #include "scenarios/tracking_fields.h"
-#include "scenarios/yaml_fields.h"
+#include "common/yaml_fields.h"
 #include "sim/person.h"
 
 namespace tgrsim::scenarios {
@@ -55,7 +55,13 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("width_px", c.width_px);
     v.Value("height_px", c.height_px);
     v.Value("fov_deg", c.fov_deg);
-    v.CameraDefaults(c);  // reading: focal length and centre of the default fisheye for that size
+    v.OnRead([&] {  // focal length and centre of the default fisheye for that size, unless given below
+      const camera_model::CameraIntrinsics d = camera_model::DefaultFisheye(c.width_px, c.height_px, c.fov_deg);
+      c.fx_px = d.fx_px;
+      c.fy_px = d.fy_px;
+      c.cx_px = d.cx_px;
+      c.cy_px = d.cy_px;
+    });
     v.Value("fx_px", c.fx_px);
     v.Value("fy_px", c.fy_px);
     v.Value("cx_px", c.cx_px);
@@ -172,7 +178,9 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("standing_speed_mps", g.standing_speed_mps);
   });
   VisitTracking(v, s.tracking);
-  v.Criteria("pass", s.pass);
+  v.TextList(
+      "pass", s.pass, [](const std::string& text) { return ParseCriterion(text); },
+      [](const Criterion& c) { return c.Text(); }, "a criterion such as 'TGR_HOTA >= 0.6'");
   v.Section("events", [&] {
     v.Value("iou_threshold", s.events.iou_threshold);
     v.Value("min_absence_s", s.events.min_absence_s);
@@ -186,24 +194,24 @@ void VisitScenario(V& v, Scenario& s) {
 
 void OutputConfig::ValidateOrThrow() const {
   if (jpeg_quality < 1 || jpeg_quality > 100) {
-    throw InputError("output.jpeg_quality must lie in 1..100, got " + std::to_string(jpeg_quality));
+    throw FieldError(jpeg_quality, "output.jpeg_quality must lie in 1..100, got " + std::to_string(jpeg_quality));
   }
   if (!(min_visibility >= 0.0 && min_visibility <= 1.0)) {
-    throw InputError("output.min_visibility must lie in [0, 1], got " + ShortestText(min_visibility));
+    throw FieldError(min_visibility, "output.min_visibility must lie in [0, 1], got " + ShortestText(min_visibility));
   }
 }
 
 void Scenario::ValidateOrThrow() const {
   if (name.empty() || name.find_first_of("/\\\n") != std::string::npos) {
-    throw InputError("name must be a non-empty word without slashes, got '" + name + "'");
+    throw FieldError(name, "name must be a non-empty word without slashes, got '" + name + "'");
   }
   if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) {
-    throw InputError("duration_s must be >= 0 (0: the whole tour), got " + ShortestText(duration_s));
+    throw FieldError(duration_s, "duration_s must be >= 0 (0: the whole tour), got " + ShortestText(duration_s));
   }
   world.ValidateOrThrow();
   camera.ValidateOrThrow();
   if (camera.fov_deg > camera_model::kMaxCubeMapFovDeg) {
-    throw InputError("camera.fov_deg must be at most " + ShortestText(camera_model::kMaxCubeMapFovDeg) +
+    throw FieldError(camera.fov_deg, "camera.fov_deg must be at most " + ShortestText(camera_model::kMaxCubeMapFovDeg) +
                      " for the renderer, got " + ShortestText(camera.fov_deg));
   }
   renderer.ValidateOrThrow();
@@ -211,7 +219,7 @@ void Scenario::ValidateOrThrow() const {
   output.ValidateOrThrow();
   tracking.ValidateOrThrow();
   events.ValidateOrThrow();
-  if (timeout_s < 1) throw InputError("timeout_s must be at least 1, got " + std::to_string(timeout_s));
+  if (timeout_s < 1) throw FieldError(timeout_s, "timeout_s must be at least 1, got " + std::to_string(timeout_s));
 }
 
 Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {

@@ -2,7 +2,7 @@
 
 #include "common/input_error.h"
 #include "scenarios/tracking_fields.h"
-#include "scenarios/yaml_fields.h"
+#include "common/yaml_fields.h"
 
 namespace tgrsim::scenarios {
 

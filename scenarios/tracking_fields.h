@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "scenarios/yaml_fields.h"
+#include "common/yaml_fields.h"
 #include "tracker/sequence_tracking.h"
 
 namespace tgrsim::scenarios {

@@ -17,8 +17,8 @@ function(tgrsim_add_test name)
 endfunction()
 
 tgrsim_add_test(common_test
-  SOURCES common/input_error_test.cc common/mapped_file_test.cc
-  LIBS tgrsim::common)
+  SOURCES common/input_error_test.cc common/mapped_file_test.cc common/yaml_fields_test.cc
+  LIBS tgrsim::common tgrsim::yaml)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d ccalib)
 tgrsim_add_test(camera_model_test

@@ -113,17 +113,24 @@ TEST(CameraYamlTest, BadFilesNameFileLineAndValue) {
   EXPECT_EQ(YamlError(good), "");
   std::string text = good;
   text.replace(text.find("equidistant"), 11, "fisheye_xyz");
-  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:1: model 'fisheye_xyz' is unknown.*"));
+  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:1: model must be one of pinhole, equidistant, .*, got 'fisheye_xyz'"));
   text = good;
   text.replace(text.find("fx_px: "), 7, "fx_px: -");
-  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml: camera: fx_px must be positive, got -.*"));
+  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:4: camera: fx_px must be positive, got -.*"));
   text = good;
   text.replace(text.find("width_px: 1024"), 14, "width_px: wide");
-  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:2: width_px must be an integer, got 'wide'"));
+  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:2: width_px must be a whole number, got 'wide'"));
   text = good;
   text.replace(text.find("height_px: 1024"), 15, "height_px: 0");
-  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml: camera: height_px must be at least 1, got 0"));
+  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:3: camera: height_px must be at least 1, got 0"));
   EXPECT_THAT(YamlError("model: equidistant\n"), MatchesRegex("seq/camera\\.yaml:1: missing key 'width_px'"));
+  // a model's own keys are required with it, and a bad one is located at its line
+  EXPECT_THAT(YamlError(good.substr(0, good.find("\nfov_deg")) + "\nfov_deg: 185\nmodel_extra: 1\n"),
+              MatchesRegex("seq/camera\\.yaml:9: unknown key 'model_extra'"));
+  text = good;
+  text.replace(text.find("equidistant"), 11, "double_sphere");
+  EXPECT_THAT(YamlError(text), MatchesRegex("seq/camera\\.yaml:1: missing key 'xi'"));
+  EXPECT_THAT(YamlError(text + "xi: 2\nalpha: 0.5\n"), MatchesRegex("seq/camera\\.yaml:9: camera: xi must lie in \\(-1, 1\\], got 2"));
   EXPECT_THAT(YamlError("model: [unclosed\n"), MatchesRegex("seq/camera\\.yaml:[0-9]+: YAML syntax: .*"));
   EXPECT_THAT(YamlError(good + "fx_px: 1e9\n"), MatchesRegex("seq/camera\\.yaml:9: key 'fx_px' is given twice"));
   EXPECT_THAT(YamlError(good + "focal: 3\n"), MatchesRegex("seq/camera\\.yaml:9: unknown key 'focal'"));

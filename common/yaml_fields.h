@@ -1,12 +1,16 @@
 #pragma once
 
-// The strict YAML reader and the writer behind scenario files (scenario.h) and tracking configs
-// (tracking_config.h): one field table per config, visited by both, so a written file reads back
-// to the same values. Internal to scenarios/.
+// The strict YAML reader and the writer behind every YAML file the project reads: scenario files
+// (scenarios/scenario.h), tracking configs (scenarios/tracking_config.h) and camera.yaml
+// (camera_model/camera_intrinsics.h). A config's fields are named once, in a Visit function that
+// both a YamlReader and a YamlWriter walk, so a written file reads back to the same values. Each
+// field's line is taken from yaml-cpp's marks as it is read; a validator that throws a FieldError
+// (common/input_error.h) naming the field gets that line in its message.
 
 #include <array>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
@@ -18,28 +22,38 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
-#include "camera_model/camera_intrinsics.h"
 #include "common/field_visitor.h"
 #include "common/input_error.h"
 #include "common/name_table.h"
-#include "scenarios/criteria.h"
 
-namespace tgrsim::scenarios {
+namespace tgrsim {
 
-// Reads the fields a Visit function names (VisitScenario, VisitTracking) from a YAML tree,
-// strictly: unknown or repeated keys, wrong types and bad values throw InputError naming the file,
-// the line and the key path. Visit functions call Value / Choice / Section / List / OnRead.
+// Reads the fields a Visit function names (VisitScenario, VisitTracking, VisitCameraFile) from a
+// YAML tree, strictly: unknown or repeated keys, wrong types and bad values throw InputError naming
+// the file, the line and the key path. Visit functions call Value / Choice / Section / List /
+// TextList / OnRead; Require names keys that must be present.
 class YamlReader {
  public:
-  YamlReader(const YAML::Node& root, std::string label) : label_(std::move(label)) {
-    if (!root.IsMap()) throw InputError(LocatedMessage(label_, root.Mark().line + 1, "expected a YAML map (a scenario)"));
+  // `what` names the file's kind for the message when the root is not a map ("a scenario").
+  YamlReader(const YAML::Node& root, std::string label, std::string_view what = "a scenario") : label_(std::move(label)) {
+    if (!root.IsMap()) {
+      throw InputError(LocatedMessage(label_, root.Mark().line + 1, "expected a YAML map (" + std::string(what) + ")"));
+    }
     Enter(root, "");
   }
 
   // Throws for keys of the top level that no field names.
   void Finish() { Leave(); }
 
-  // Returns the line where a key path (or an alias, or "section: key") appears in the text.
+  // Returns the line of the key that was read into `field` (by its address), if one was.
+  std::optional<int> LineOfField(const void* field) const {
+    const auto found = field_lines_.find(field);
+    if (found == field_lines_.end()) return std::nullopt;
+    return found->second;
+  }
+
+  // Returns the line where a key path (or an alias, or "section: key") appears in a message, for
+  // validators that throw a plain InputError naming the key in their text.
   std::optional<int> LineOf(const std::string& message) const {
     size_t best_pos = std::string::npos;
     size_t best_len = 0;
@@ -64,7 +78,18 @@ class YamlReader {
     const int line = node.Mark().line + 1;
     Record(Path(key), line);
     if (!alias.empty()) Record(alias, line);
+    field_lines_[&value] = line;
     Convert(node, Path(key), value);
+  }
+
+  // Throws "missing key" (at the line of the current map) for the first key of `keys` not given.
+  void Require(std::initializer_list<const char*> keys) const {
+    const Frame& frame = frames_.back();
+    for (const char* key : keys) {
+      if (!frame.node[key]) {
+        throw Error(frame.node, "missing key '" + (frame.path.empty() ? std::string(key) : frame.path + "." + key) + "'");
+      }
+    }
   }
 
   // A key whose value is one of `names`; `index` becomes its place in the list (a list index,
@@ -80,6 +105,7 @@ class YamlReader {
     const YAML::Node node = Child(key);
     if (!node) return;
     Record(Path(key), node.Mark().line + 1);
+    field_lines_[&name] = node.Mark().line + 1;
     std::string text;
     Convert(node, Path(key), text);
     for (const std::string& n : names) {
@@ -100,6 +126,7 @@ class YamlReader {
     std::string name = table.Name(value);
     Choice(key, name, table.Names());
     value = *table.Find(name);
+    if (const auto line = LineOfField(&name)) field_lines_[&value] = *line;
   }
 
   void Section(const char* key, const std::function<void()>& body) {
@@ -119,43 +146,36 @@ class YamlReader {
     Record(Path(key), node.Mark().line + 1);
     if (!node.IsSequence()) throw Error(node, Path(key) + " must be a list");
     items.clear();
+    items.reserve(node.size());  // read in place: the fields keep the addresses their lines are kept by
     const std::string base = Path(key);
     for (size_t k = 0; k < node.size(); ++k) {
       const YAML::Node element = node[k];
       const std::string path = base + "[" + std::to_string(k) + "]";
       if (!element.IsMap()) throw Error(element, path + " must be a map of keys");
-      T item{};
+      T& item = items.emplace_back();
       Enter(element, path);
       const std::string alias = body(item, k);
       Record(alias, element.Mark().line + 1);
       Record(path, element.Mark().line + 1);
       Leave();
-      items.push_back(item);
     }
   }
 
-  // Camera defaults: unless given, focal length and principal point are the default fisheye's.
-  void CameraDefaults(camera_model::CameraIntrinsics& c) {
-    const camera_model::CameraIntrinsics d = camera_model::DefaultFisheye(c.width_px, c.height_px, c.fov_deg);
-    c.fx_px = d.fx_px;
-    c.fy_px = d.fy_px;
-    c.cx_px = d.cx_px;
-    c.cy_px = d.cy_px;
-  }
-
-  // A list of criterion texts ("TGR_HOTA >= 0.6"), each parsed and checked.
-  void Criteria(const char* key, std::vector<Criterion>& criteria) {
+  // A list of texts, each turned into an item by `parse` (which throws InputError for a bad one);
+  // `what` says what an item looks like, for messages ("a criterion such as 'HOTA >= 0.6'").
+  template <class T, class Parse, class Text>
+  void TextList(const char* key, std::vector<T>& items, Parse parse, Text /*text*/, const std::string& what) {
     const YAML::Node node = Child(key);
     if (!node) return;
     Record(Path(key), node.Mark().line + 1);
-    if (!node.IsSequence()) throw Error(node, Path(key) + " must be a list of criteria such as 'TGR_HOTA >= 0.6'");
-    criteria.clear();
+    if (!node.IsSequence()) throw Error(node, Path(key) + " must be a list, each " + what);
+    items.clear();
     for (size_t k = 0; k < node.size(); ++k) {
       const YAML::Node element = node[k];
       const std::string path = Path(key) + "[" + std::to_string(k) + "]";
-      if (!element.IsScalar()) throw Error(element, path + " must be a criterion such as 'TGR_HOTA >= 0.6'");
+      if (!element.IsScalar()) throw Error(element, path + " must be " + what);
       try {
-        criteria.push_back(ParseCriterion(element.Scalar()));
+        items.push_back(parse(element.Scalar()));
       } catch (const InputError& error) {
         throw Error(element, path + ": " + error.what());
       }
@@ -289,7 +309,8 @@ class YamlReader {
 
   std::string label_;
   std::vector<Frame> frames_;
-  std::map<std::string, int> lines_;
+  std::map<std::string, int> lines_;        // key path, alias or "section: key" -> line
+  std::map<const void*, int> field_lines_;  // address of a field read -> line of its key
 };
 
 // Writes the fields a Visit function names as YAML (every value spelled out).
@@ -341,11 +362,12 @@ class YamlWriter {
     }
     out_ << YAML::EndSeq;
   }
-  void CameraDefaults(const camera_model::CameraIntrinsics&) {}
   void OnRead(const std::function<void()>&) {}
-  void Criteria(const char* key, const std::vector<Criterion>& criteria) {
+  void Require(std::initializer_list<const char*>) const {}
+  template <class T, class Parse, class Text>
+  void TextList(const char* key, const std::vector<T>& items, Parse /*parse*/, Text text, const std::string& /*what*/) {
     out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
-    for (const Criterion& c : criteria) out_ << YAML::DoubleQuoted << c.Text();
+    for (const T& item : items) out_ << YAML::DoubleQuoted << text(item);
     out_ << YAML::EndSeq;
   }
 
@@ -376,24 +398,19 @@ class VisitorOf final : public FieldVisitor {
 
 // Loads text that must hold one YAML document (an empty file is an empty map: every default);
 // throws InputError naming label and line.
-inline YAML::Node LoadOneYamlDocument(std::string_view text, const std::string& label) {
-  try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
-    if (documents.empty()) return YAML::Node(YAML::NodeType::Map);
-    if (documents.size() != 1) {
-      throw InputError(label + ": expected one YAML document, found " + std::to_string(documents.size()));
-    }
-    return documents[0];
-  } catch (const YAML::Exception& error) {
-    throw InputError(LocatedMessage(label, error.mark.line + 1, "YAML syntax: " + error.msg));
-  }
-}
+YAML::Node LoadOneYamlDocument(std::string_view text, const std::string& label);
 
-// Runs a ValidateOrThrow and re-throws its message located at the line of the key it names.
+// Runs a ValidateOrThrow and re-throws its message located at the line of the key it is about: the
+// field a FieldError names, else a key path the message names.
 template <class F>
 void ValidateAtKeyLine(const YamlReader& reader, F validate) {
   try {
     validate();
+  } catch (const FieldError& error) {
+    std::optional<int> line = reader.LineOfField(error.field());
+    if (!line) line = reader.LineOf(error.what());
+    if (line) throw InputError(LocatedMessage(reader.label(), *line, error.what()));
+    throw InputError(reader.label() + ": " + error.what());
   } catch (const InputError& error) {
     const std::optional<int> line = reader.LineOf(error.what());
     if (line) throw InputError(LocatedMessage(reader.label(), *line, error.what()));
@@ -401,4 +418,4 @@ void ValidateAtKeyLine(const YamlReader& reader, F validate) {
   }
 }
 
-}  // namespace tgrsim::scenarios
+}  // namespace tgrsim
