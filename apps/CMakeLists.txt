@@ -20,7 +20,7 @@ add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_
 target_link_libraries(tgrsim-track PRIVATE tgrsim_cli tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset
   opencv_imgproc opencv_imgcodecs tgrsim::options)
 
-add_executable(tgrsim-sim sim_main.cc generate_command.cc render_command.cc run_command.cc tracking_flags.cc)
+add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc tracking_flags.cc)
 target_link_libraries(tgrsim-sim PRIVATE tgrsim_cli tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset
   tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
 

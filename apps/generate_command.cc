@@ -59,18 +59,6 @@ void AddPlanOptions(CLI::App* cmd, PlanArguments& args, const char* scenario_hel
   cmd->add_option("--duration", args.duration_s, "Cut every tour to this many seconds");
 }
 
-// Parses "i/N" into the dataset config; `command` names the command in the message.
-void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config) {
-  int index = 0;
-  int count = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2) {
-    throw InputError(std::string(command) + ": --shard must be i/N (for example 2/4), got '" + text + "'");
-  }
-  config->shard_index = index;
-  config->shard_count = count;
-}
-
 // The plan of a dataset command, with every tour cut to --duration when given.
 std::vector<scenarios::DatasetEntry> Plan(const scenarios::Scenario& base, const scenarios::DatasetConfig& config,
                                           const std::optional<double>& duration_s, const char* command) {
@@ -186,6 +174,18 @@ void RunReidData(const ReidDataArguments& args) {
 }
 
 }  // namespace
+
+// Parses "i/N" into the dataset config; `command` names the command in the message.
+void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config) {
+  int index = 0;
+  int count = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2) {
+    throw InputError(std::string(command) + ": --shard must be i/N (for example 2/4), got '" + text + "'");
+  }
+  config->shard_index = index;
+  config->shard_count = count;
+}
 
 void AddGenerateCommand(CLI::App& app) {
   auto args = std::make_shared<GenerateArguments>();

@@ -1,6 +1,10 @@
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
+
+#include "scenarios/dataset_plan.h"
 
 namespace tgrsim::apps {
 
@@ -15,5 +19,9 @@ void AddDatasetCommand(CLI::App& app);
 // Adds `tgrsim reid-data SCENARIO --out DIR [--groups N] [--seed N] [--shard i/N] [--duration S]
 // [--every K] [--min-visibility V]`: re-identification crops in the Market-1501 layout.
 void AddReidDataCommand(CLI::App& app);
+
+// Parses --shard "i/N" into the config (`command` names the command in the message); the config's
+// ValidateOrThrow then checks that it partitions.
+void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config);
 
 }  // namespace tgrsim::apps

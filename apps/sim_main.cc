@@ -1,6 +1,7 @@
 // tgrsim-sim: the commands that simulate and render (`tgrsim run`, `generate`, `dataset`,
-// `reid-data`, `render`): MuJoCo, the OSMesa renderer, video output.
+// `reid-data`, `experiment`, `render`): MuJoCo, the OSMesa renderer, video output.
 #include "apps/command_main.h"
+#include "apps/experiment_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
 #include "apps/run_command.h"
@@ -15,5 +16,6 @@ int main(int argc, char** argv) {
     tgrsim::apps::AddDatasetCommand(app);
     tgrsim::apps::AddReidDataCommand(app);
     tgrsim::apps::AddRunCommand(app);
+    tgrsim::apps::AddExperimentCommand(app);
   });
 }

@@ -82,6 +82,26 @@ class YamlReader {
     Convert(node, Path(key), value);
   }
 
+  // A key given one value or a list of them (a sweep); an empty list is refused.
+  template <class T>
+  void Sweep(const char* key, std::vector<T>& values) {
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    Record(Path(key), node.Mark().line + 1);
+    values.clear();
+    if (!node.IsSequence()) {
+      Convert(node, Path(key), values.emplace_back());
+      return;
+    }
+    if (node.size() == 0) throw Error(node, Path(key) + " is a sweep with no values");
+    for (size_t k = 0; k < node.size(); ++k) {
+      Convert(node[k], Path(key) + "[" + std::to_string(k) + "]", values.emplace_back());
+    }
+  }
+
+  // The line of the map being read (for messages about it as a whole).
+  int Line() const { return frames_.back().node.Mark().line + 1; }
+
   // Throws "missing key" (at the line of the current map) for the first key of `keys` not given.
   void Require(std::initializer_list<const char*> keys) const {
     const Frame& frame = frames_.back();

@@ -6,6 +6,8 @@ add_library(tgrsim_scenarios
   criteria.cc
   dataset_plan.cc
   event_config.cc
+  experiment.cc
+  experiment_report.cc
   generate.cc
   reid_crop_names.cc
   reid_data.cc

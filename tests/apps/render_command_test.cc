@@ -79,21 +79,21 @@ TEST_F(RenderCommandTest, WritesTheImagesAndTheCamera) {
 }
 
 TEST_F(RenderCommandTest, NegativeFocalLength) {
-  ExpectBadInput(Camera("equidistant", "-163", "180", "512"), ": camera: fx_px must be positive, got -163");
+  ExpectBadInput(Camera("equidistant", "-163", "180", "512"), ":4: camera: fx_px must be positive, got -163");
 }
 
 TEST_F(RenderCommandTest, UnknownModel) {
-  ExpectBadInput(Camera("fisheye62", "163", "180", "512"), ":1: model 'fisheye62' is unknown.*");
+  ExpectBadInput(Camera("fisheye62", "163", "180", "512"), ":1: model must be one of .*, got 'fisheye62'");
 }
 
 TEST_F(RenderCommandTest, FieldOfViewBeyondTheModel) {
-  ExpectBadInput(Camera("pinhole", "163", "200", "512"), ": camera: fov_deg 200 is too wide for the pinhole model.*");
+  ExpectBadInput(Camera("pinhole", "163", "200", "512"), ":8: camera: fov_deg 200 is too wide for the pinhole model.*");
   ExpectBadInput(Camera("equidistant", "163", "300", "512"),
                  ": camera: fov_deg 300 is beyond what the cube-map renderer covers.*");
 }
 
 TEST_F(RenderCommandTest, ZeroImageSize) {
-  ExpectBadInput(Camera("equidistant", "163", "180", "0"), ": camera: width_px must be at least 1, got 0");
+  ExpectBadInput(Camera("equidistant", "163", "180", "0"), ":2: camera: width_px must be at least 1, got 0");
 }
 
 TEST_F(RenderCommandTest, EmptyModelIsBadInputAndNeverWaitsOnStdin) {
@@ -144,7 +144,7 @@ TEST_F(RenderCommandTest, BadFlagsAreNamed) {
 }
 
 TEST_F(RenderCommandTest, HugeImageIsRejectedBeforeAnyWork) {
-  ExpectBadInput(Camera("equidistant", "163", "180", "1000000"), ": camera: width_px must be at most 8192, got 1000000");
+  ExpectBadInput(Camera("equidistant", "163", "180", "1000000"), ":2: camera: width_px must be at most 8192, got 1000000");
 }
 
 }  // namespace
