@@ -463,12 +463,12 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
       ++result.tracker_runs;
       did_work = true;
     }
-    ++done;
     if (did_work) {
       work_s += sequence_clock.Seconds();
       ++worked;
     }
-    step("done");
+    step(did_work ? "done" : "done (all from the cache)");
+    ++done;
   }
 
   // 4. scores, once every sequence of the plan is there

@@ -87,7 +87,7 @@ cv::Mat LinePlot(const std::string& title, const std::string& x_name, const std:
   const int plot_h = height - top - bottom;
   auto px = [&](double x) { return left + static_cast<int>(std::lround((x - x_min) / (x_max - x_min) * plot_w)); };
   auto py = [&](double y) { return top + plot_h - static_cast<int>(std::lround(y / y_top * plot_h)); };
-  PutText(image, title, {left, 25}, 0.6);
+  PutText(image, title, {left + 40, 22}, 0.6);
   cv::rectangle(image, {left, top}, {left + plot_w, top + plot_h}, {0, 0, 0}, 1);
   for (int k = 0; k <= 5; ++k) {
     const double y = y_top * k / 5.0;

@@ -100,12 +100,14 @@ tgrsim_add_test(tracker_test
 tgrsim_add_test(scenarios_test
   SOURCES
     scenarios/criteria_test.cc
+    scenarios/experiment_test.cc
     scenarios/run_stages_test.cc
     scenarios/dataset_plan_test.cc
     scenarios/scenario_test.cc
     scenarios/sequence_files_test.cc
     scenarios/tracking_config_test.cc
   LIBS tgrsim::scenarios)
+target_compile_definitions(scenarios_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 tgrsim_add_test(scenarios_render_test
   SOURCES scenarios/generate_test.cc scenarios/reid_data_test.cc
@@ -149,6 +151,13 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
   set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}")
 endforeach()
+
+# The paper's experiment at its ci scale: every variant of Tables II-V and Fig. 4 on a tiny synthetic
+# TGRDB test split; passes when the orderings checked at that scale hold (label experiment).
+add_test(NAME experiment.paper_ci
+  COMMAND tgrsim experiment "${PROJECT_SOURCE_DIR}/experiments/paper.yaml" --scale ci
+          --out "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
+set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1200)
 
 # reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
 add_test(NAME reid.train_smoke
