@@ -120,6 +120,7 @@ class YamlReader {
     for (size_t k = 0; k < names.size(); ++k) {
       if (names[k] == name) index = static_cast<int>(k);
     }
+    if (const auto line = LineOfField(&name)) field_lines_[&index] = *line;
   }
   void Choice(const char* key, std::string& name, const std::vector<std::string>& names) {
     const YAML::Node node = Child(key);

@@ -9,17 +9,17 @@ namespace tgrsim::scenarios {
 
 void EventConfig::ValidateOrThrow() const {
   if (!(iou_threshold > 0.0 && iou_threshold <= 1.0)) {
-    throw InputError("events.iou_threshold must lie in (0, 1], got " + ShortestText(iou_threshold));
+    throw FieldError(iou_threshold, "events.iou_threshold must lie in (0, 1], got " + ShortestText(iou_threshold));
   }
   if (!(min_absence_s > 0.0 && min_absence_s < 3600.0)) {
-    throw InputError("events.min_absence_s must lie in (0, 3600), got " + ShortestText(min_absence_s));
+    throw FieldError(min_absence_s, "events.min_absence_s must lie in (0, 3600), got " + ShortestText(min_absence_s));
   }
   if (!(grace_s >= 0.0 && grace_s < 3600.0))
-    throw InputError("events.grace_s must lie in [0, 3600), got " + ShortestText(grace_s));
+    throw FieldError(grace_s, "events.grace_s must lie in [0, 3600), got " + ShortestText(grace_s));
   if (!(settle_s >= 0.0 && settle_s < 3600.0))
-    throw InputError("events.settle_s must lie in [0, 3600), got " + ShortestText(settle_s));
+    throw FieldError(settle_s, "events.settle_s must lie in [0, 3600), got " + ShortestText(settle_s));
   if (!(entry_exit_s >= 0.0 && entry_exit_s < 3600.0)) {
-    throw InputError("events.entry_exit_s must lie in [0, 3600), got " + ShortestText(entry_exit_s));
+    throw FieldError(entry_exit_s, "events.entry_exit_s must lie in [0, 3600), got " + ShortestText(entry_exit_s));
   }
 }
 

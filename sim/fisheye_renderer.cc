@@ -47,14 +47,14 @@ void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matr
 
 void RendererConfig::ValidateOrThrow() const {
   if (face_size_px < kMinFaceSizePx || face_size_px > kMaxFaceSizePx || face_size_px % 2 != 0) {
-    throw InputError("renderer.face_size_px must be even and within " + std::to_string(kMinFaceSizePx) + ".." +
+    throw FieldError(face_size_px, "renderer.face_size_px must be even and within " + std::to_string(kMinFaceSizePx) + ".." +
                      std::to_string(kMaxFaceSizePx) + ", got " + std::to_string(face_size_px));
   }
   if (!(headlight_ambient >= 0.0f && headlight_ambient <= 1.0f)) {
-    throw InputError("renderer.headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
+    throw FieldError(headlight_ambient, "renderer.headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
   }
   if (!(znear_m > 0.0) || !std::isfinite(znear_m)) {
-    throw InputError("renderer.znear_m must be positive, got " + ShortestText(znear_m));
+    throw FieldError(znear_m, "renderer.znear_m must be positive, got " + ShortestText(znear_m));
   }
 }
 

@@ -174,10 +174,10 @@ Eigen::Matrix3d Mat3(const mjtNum* m) {
 
 void GroundTruthConfig::ValidateOrThrow() const {
   if (visibility_stride_px < 1 || visibility_stride_px > 16) {
-    throw InputError("ground_truth.visibility_stride_px must lie in 1..16, got " + std::to_string(visibility_stride_px));
+    throw FieldError(visibility_stride_px, "ground_truth.visibility_stride_px must lie in 1..16, got " + std::to_string(visibility_stride_px));
   }
   if (samples_per_circle < 8 || samples_per_circle > 256) {
-    throw InputError("ground_truth.samples_per_circle must lie in 8..256, got " + std::to_string(samples_per_circle));
+    throw FieldError(samples_per_circle, "ground_truth.samples_per_circle must lie in 8..256, got " + std::to_string(samples_per_circle));
   }
 }
 

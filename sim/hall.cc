@@ -46,7 +46,7 @@ void HallConfig::ValidateOrThrow() const {
     }
   }
   if (exhibits.size() != 4) {
-    throw InputError("hall.exhibits must list 4 exhibits, got " + std::to_string(exhibits.size()));
+    throw FieldError(exhibits, "hall.exhibits must list 4 exhibits, got " + std::to_string(exhibits.size()));
   }
   // inside the hall, clear of the walls by the object's own extent
   auto inside = [&](const Eigen::Vector2d& p, double radius, const std::string& what) {

@@ -24,13 +24,13 @@ void RobotConfig::ValidateOrThrow() const {
       throw InputError(std::string("robot.") + name + " must be positive, got " + ShortestText(value));
     }
   }
-  if (!std::isfinite(camera_up_m)) throw InputError("robot.camera_up_m must be finite");
+  if (!std::isfinite(camera_up_m)) throw FieldError(camera_up_m, "robot.camera_up_m must be finite");
   if (pan_height_m <= base_height_m) {
-    throw InputError("robot.pan_height_m " + ShortestText(pan_height_m) + " must be above the base (" +
+    throw FieldError(pan_height_m, "robot.pan_height_m " + ShortestText(pan_height_m) + " must be above the base (" +
                      ShortestText(base_height_m) + ")");
   }
   if (pan_limit_deg > 180.0 || tilt_limit_deg > 90.0) {
-    throw InputError("robot.pan_limit_deg must be <= 180 and robot.tilt_limit_deg <= 90");
+    throw FieldError(pan_limit_deg, "robot.pan_limit_deg must be <= 180 and robot.tilt_limit_deg <= 90");
   }
 }
 

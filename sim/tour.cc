@@ -63,14 +63,14 @@ void TourConfig::ValidateOrThrow() const {
     }
   }
   if (!(dwell_jitter_s >= 0.0 && dwell_jitter_s < dwell_s)) {
-    throw InputError("tour.dwell_jitter_s must lie in [0, dwell_s), got " + ShortestText(dwell_jitter_s));
+    throw FieldError(dwell_jitter_s, "tour.dwell_jitter_s must lie in [0, dwell_s), got " + ShortestText(dwell_jitter_s));
   }
-  if (head_hold_max_s < head_hold_min_s) throw InputError("tour.head_hold_max_s must be >= tour.head_hold_min_s");
+  if (head_hold_max_s < head_hold_min_s) throw FieldError(head_hold_max_s, "tour.head_hold_max_s must be >= tour.head_hold_min_s");
   if (!(head_random_share >= 0.0 && head_random_share <= 1.0)) {
-    throw InputError("tour.head_random_share must lie in [0, 1], got " + ShortestText(head_random_share));
+    throw FieldError(head_random_share, "tour.head_random_share must lie in [0, 1], got " + ShortestText(head_random_share));
   }
   if (!(max_tilt_deg >= 0.0 && max_tilt_deg <= 45.0)) {
-    throw InputError("tour.max_tilt_deg must lie in [0, 45], got " + ShortestText(max_tilt_deg));
+    throw FieldError(max_tilt_deg, "tour.max_tilt_deg must lie in [0, 45], got " + ShortestText(max_tilt_deg));
   }
 }
 

@@ -43,10 +43,10 @@ void VisitorConfig::ValidateOrThrow() const {
       throw InputError(std::string(name) + " must be positive, got " + ShortestText(value));
     }
   }
-  if (wander_max_m < wander_min_m) throw InputError("crowd.wander_max_m must be >= crowd.wander_min_m");
-  if (pause_max_s < pause_min_s) throw InputError("crowd.pause_max_s must be >= crowd.pause_min_s");
+  if (wander_max_m < wander_min_m) throw FieldError(wander_max_m, "crowd.wander_max_m must be >= crowd.wander_min_m");
+  if (pause_max_s < pause_min_s) throw FieldError(pause_max_s, "crowd.pause_max_s must be >= crowd.pause_min_s");
   if (!(stray_share >= 0.0 && stray_share <= 1.0)) {
-    throw InputError("crowd.stray_share must lie in [0, 1], got " + ShortestText(stray_share));
+    throw FieldError(stray_share, "crowd.stray_share must lie in [0, 1], got " + ShortestText(stray_share));
   }
 }
 

@@ -40,17 +40,17 @@ Eigen::Vector2d SpawnPoint(const HallConfig& hall, Eigen::Vector2d p_W, double r
 
 void WorldConfig::ValidateOrThrow() const {
   if (group_size < 5 || group_size > 6) {
-    throw InputError("group.size must be 5 or 6, got " + std::to_string(group_size));
+    throw FieldError(group_size, "group.size must be 5 or 6, got " + std::to_string(group_size));
   }
   if (shared_outfit < 0 || shared_outfit >= static_cast<int>(SharedOutfits().size())) {
-    throw InputError("group.shared_outfit must lie in 0.." + std::to_string(SharedOutfits().size() - 1) + ", got " +
+    throw FieldError(shared_outfit, "group.shared_outfit must lie in 0.." + std::to_string(SharedOutfits().size() - 1) + ", got " +
                      std::to_string(shared_outfit));
   }
   if (!(frame_rate_hz >= 1.0 && frame_rate_hz <= 120.0)) {
-    throw InputError("frame_rate_hz must lie in 1..120, got " + ShortestText(frame_rate_hz));
+    throw FieldError(frame_rate_hz, "frame_rate_hz must lie in 1..120, got " + ShortestText(frame_rate_hz));
   }
   if (crowd_substeps < 1 || crowd_substeps > 50) {
-    throw InputError("crowd_substeps must lie in 1..50, got " + std::to_string(crowd_substeps));
+    throw FieldError(crowd_substeps, "crowd_substeps must lie in 1..50, got " + std::to_string(crowd_substeps));
   }
   hall.ValidateOrThrow();
   robot.ValidateOrThrow();

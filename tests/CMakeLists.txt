@@ -153,11 +153,12 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
 endforeach()
 
 # The paper's experiment at its ci scale: every variant of Tables II-V and Fig. 4 on a tiny synthetic
-# TGRDB test split; passes when the orderings checked at that scale hold (label experiment).
+# TGRDB test split; passes when the orderings checked at that scale hold and the cache keeps its
+# promises (reuse, rerun of one variant, resume after SIGKILL; label experiment).
 add_test(NAME experiment.paper_ci
-  COMMAND tgrsim experiment "${PROJECT_SOURCE_DIR}/experiments/paper.yaml" --scale ci
-          --out "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
-set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1200)
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiments/paper_ci_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
+          "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
+set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500)
 
 # reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
 add_test(NAME reid.train_smoke

@@ -41,14 +41,14 @@ void BotSortConfig::ValidateOrThrow() const {
                      {"tracker.appearance_thresh", appearance_thresh},
                      {"tracker.feature_momentum", feature_momentum}});
   if (track_low_thresh > track_high_thresh) {
-    throw InputError("tracker.track_low_thresh must be at most tracker.track_high_thresh, got " + ShortestText(track_low_thresh) +
+    throw FieldError(track_low_thresh, "tracker.track_low_thresh must be at most tracker.track_high_thresh, got " + ShortestText(track_low_thresh) +
                      " > " + ShortestText(track_high_thresh));
   }
-  if (track_buffer < 0) throw InputError("tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
+  if (track_buffer < 0) throw FieldError(track_buffer, "tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
   if (!(aspect_ratio_thresh > 0.0))
-    throw InputError("tracker.aspect_ratio_thresh must be positive, got " + ShortestText(aspect_ratio_thresh));
-  if (!(min_box_area >= 0.0)) throw InputError("tracker.min_box_area must be >= 0, got " + ShortestText(min_box_area));
-  if (!(frame_rate_hz > 0.0)) throw InputError("tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
+    throw FieldError(aspect_ratio_thresh, "tracker.aspect_ratio_thresh must be positive, got " + ShortestText(aspect_ratio_thresh));
+  if (!(min_box_area >= 0.0)) throw FieldError(min_box_area, "tracker.min_box_area must be >= 0, got " + ShortestText(min_box_area));
+  if (!(frame_rate_hz > 0.0)) throw FieldError(frame_rate_hz, "tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
 }
 
 void BotSortConfig::Visit(FieldVisitor& v) {

@@ -15,8 +15,8 @@ void ByteTrackConfig::ValidateOrThrow() const {
                      {"tracker.second_match_thresh", second_match_thresh},
                      {"tracker.unconfirmed_thresh", unconfirmed_thresh},
                      {"tracker.duplicate_iou_distance", duplicate_iou_distance}});
-  if (track_buffer < 0) throw InputError("tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
-  if (!(frame_rate_hz > 0.0)) throw InputError("tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
+  if (track_buffer < 0) throw FieldError(track_buffer, "tracker.track_buffer must be >= 0, got " + std::to_string(track_buffer));
+  if (!(frame_rate_hz > 0.0)) throw FieldError(frame_rate_hz, "tracker.frame_rate_hz must be positive, got " + ShortestText(frame_rate_hz));
 }
 
 void ByteTrackConfig::Visit(FieldVisitor& v) {

@@ -15,18 +15,18 @@ constexpr double kInfiniteCost = 1e5;  // deep_sort's INFTY_COST
 }  // namespace
 
 void DeepSortConfig::ValidateOrThrow() const {
-  if (gallery_budget < 1) throw InputError("tracker.gallery_budget must be at least 1, got " + std::to_string(gallery_budget));
+  if (gallery_budget < 1) throw FieldError(gallery_budget, "tracker.gallery_budget must be at least 1, got " + std::to_string(gallery_budget));
   if (!(max_cosine_distance >= 0.0 && max_cosine_distance <= 2.0)) {
-    throw InputError("tracker.max_cosine_distance must lie in [0, 2], got " + ShortestText(max_cosine_distance));
+    throw FieldError(max_cosine_distance, "tracker.max_cosine_distance must lie in [0, 2], got " + ShortestText(max_cosine_distance));
   }
   if (!(max_iou_distance >= 0.0 && max_iou_distance <= 1.0)) {
-    throw InputError("tracker.max_iou_distance must lie in [0, 1], got " + ShortestText(max_iou_distance));
+    throw FieldError(max_iou_distance, "tracker.max_iou_distance must lie in [0, 1], got " + ShortestText(max_iou_distance));
   }
-  if (max_age < 0) throw InputError("tracker.max_age must be >= 0 (0: never deleted), got " + std::to_string(max_age));
-  if (n_init < 1) throw InputError("tracker.n_init must be at least 1, got " + std::to_string(n_init));
-  if (!std::isfinite(min_confidence)) throw InputError("tracker.min_confidence must be finite");
+  if (max_age < 0) throw FieldError(max_age, "tracker.max_age must be >= 0 (0: never deleted), got " + std::to_string(max_age));
+  if (n_init < 1) throw FieldError(n_init, "tracker.n_init must be at least 1, got " + std::to_string(n_init));
+  if (!std::isfinite(min_confidence)) throw FieldError(min_confidence, "tracker.min_confidence must be finite");
   if (matching_cascade && max_age == 0) {
-    throw InputError("tracker.matching_cascade needs a finite max_age (its depth), got max_age 0");
+    throw FieldError(matching_cascade, "tracker.matching_cascade needs a finite max_age (its depth), got max_age 0");
   }
 }
 

@@ -10,18 +10,18 @@ namespace tgrsim::tracker {
 
 void HogDetectorConfig::ValidateOrThrow() const {
   if (!(upscale >= 0.25 && upscale <= 4.0))
-    throw InputError("detector.hog.upscale must lie in [0.25, 4], got " + ShortestText(upscale));
-  if (!std::isfinite(hit_threshold)) throw InputError("detector.hog.hit_threshold must be finite");
+    throw FieldError(upscale, "detector.hog.upscale must lie in [0.25, 4], got " + ShortestText(upscale));
+  if (!std::isfinite(hit_threshold)) throw FieldError(hit_threshold, "detector.hog.hit_threshold must be finite");
   if (!(scale_step > 1.0 && scale_step <= 2.0)) {
-    throw InputError("detector.hog.scale_step must lie in (1, 2], got " + ShortestText(scale_step));
+    throw FieldError(scale_step, "detector.hog.scale_step must lie in (1, 2], got " + ShortestText(scale_step));
   }
   if (window_stride_px < 1 || window_stride_px > 64 || window_stride_px % 8 != 0) {
-    throw InputError("detector.hog.window_stride_px must be a multiple of 8 (the cell size) in 8..64, got " +
+    throw FieldError(window_stride_px, "detector.hog.window_stride_px must be a multiple of 8 (the cell size) in 8..64, got " +
                      std::to_string(window_stride_px));
   }
-  if (group_threshold < 0) throw InputError("detector.hog.group_threshold must be >= 0, got " + std::to_string(group_threshold));
+  if (group_threshold < 0) throw FieldError(group_threshold, "detector.hog.group_threshold must be >= 0, got " + std::to_string(group_threshold));
   if (!(shrink_width >= 0.0 && shrink_width < 0.5) || !(shrink_height >= 0.0 && shrink_height < 0.5)) {
-    throw InputError("detector.hog.shrink_width and detector.hog.shrink_height must lie in [0, 0.5)");
+    throw FieldError(shrink_width, "detector.hog.shrink_width and detector.hog.shrink_height must lie in [0, 0.5)");
   }
 }
 

@@ -93,14 +93,14 @@ std::vector<int> SortedWithout(std::vector<int> all, const std::vector<int>& rem
 
 void OcSortConfig::ValidateOrThrow() const {
   if (!(det_thresh >= 0.0 && det_thresh <= 1.0))
-    throw InputError("tracker.det_thresh must lie in [0, 1], got " + ShortestText(det_thresh));
+    throw FieldError(det_thresh, "tracker.det_thresh must lie in [0, 1], got " + ShortestText(det_thresh));
   if (!(iou_threshold > 0.0 && iou_threshold < 1.0)) {
-    throw InputError("tracker.iou_threshold must lie in (0, 1), got " + ShortestText(iou_threshold));
+    throw FieldError(iou_threshold, "tracker.iou_threshold must lie in (0, 1), got " + ShortestText(iou_threshold));
   }
-  if (max_age < 1) throw InputError("tracker.max_age must be at least 1, got " + std::to_string(max_age));
-  if (min_hits < 0) throw InputError("tracker.min_hits must be >= 0, got " + std::to_string(min_hits));
-  if (delta_t < 1) throw InputError("tracker.delta_t must be at least 1, got " + std::to_string(delta_t));
-  if (!(inertia >= 0.0 && inertia <= 10.0)) throw InputError("tracker.inertia must lie in [0, 10], got " + ShortestText(inertia));
+  if (max_age < 1) throw FieldError(max_age, "tracker.max_age must be at least 1, got " + std::to_string(max_age));
+  if (min_hits < 0) throw FieldError(min_hits, "tracker.min_hits must be >= 0, got " + std::to_string(min_hits));
+  if (delta_t < 1) throw FieldError(delta_t, "tracker.delta_t must be at least 1, got " + std::to_string(delta_t));
+  if (!(inertia >= 0.0 && inertia <= 10.0)) throw FieldError(inertia, "tracker.inertia must lie in [0, 10], got " + ShortestText(inertia));
 }
 
 void OcSortConfig::Visit(FieldVisitor& v) {

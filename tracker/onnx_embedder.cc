@@ -17,19 +17,19 @@ struct OnnxEmbedder::Network {
 };
 
 void OnnxEmbedderConfig::ValidateOrThrow() const {
-  if (model.empty()) throw InputError("embedder.model must name an .onnx file");
+  if (model.empty()) throw FieldError(model, "embedder.model must name an .onnx file");
   if (input_width_px < 8 || input_width_px > 2048 || input_height_px < 8 || input_height_px > 2048) {
-    throw InputError("embedder.input_width_px and input_height_px must lie in 8..2048, got " + std::to_string(input_width_px) +
+    throw FieldError(input_width_px, "embedder.input_width_px and input_height_px must lie in 8..2048, got " + std::to_string(input_width_px) +
                      " x " + std::to_string(input_height_px));
   }
   if (output_dim < 1 || output_dim > 65536) {
-    throw InputError("embedder.output_dim must lie in 1..65536, got " + std::to_string(output_dim));
+    throw FieldError(output_dim, "embedder.output_dim must lie in 1..65536, got " + std::to_string(output_dim));
   }
   for (int c = 0; c < 3; ++c) {
     if (!(std_rgb[static_cast<size_t>(c)] > 0.0) || !std::isfinite(std_rgb[static_cast<size_t>(c)])) {
-      throw InputError("embedder.std_rgb values must be > 0, got " + ShortestText(std_rgb[static_cast<size_t>(c)]));
+      throw FieldError(std_rgb, "embedder.std_rgb values must be > 0, got " + ShortestText(std_rgb[static_cast<size_t>(c)]));
     }
-    if (!std::isfinite(mean_rgb[static_cast<size_t>(c)])) throw InputError("embedder.mean_rgb values must be finite");
+    if (!std::isfinite(mean_rgb[static_cast<size_t>(c)])) throw FieldError(mean_rgb, "embedder.mean_rgb values must be finite");
   }
 }
 

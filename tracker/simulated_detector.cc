@@ -42,9 +42,9 @@ void SimulatedDetectorConfig::ValidateOrThrow() const {
       throw InputError(std::string(name) + " must be >= 0, got " + ShortestText(value));
     }
   }
-  if (visibility_full < visibility_zero) throw InputError("detector.visibility_full must be >= detector.visibility_zero");
-  if (height_full_px < height_zero_px) throw InputError("detector.height_full_px must be >= detector.height_zero_px");
-  if (width_full_px < width_zero_px) throw InputError("detector.width_full_px must be >= detector.width_zero_px");
+  if (visibility_full < visibility_zero) throw FieldError(visibility_full, "detector.visibility_full must be >= detector.visibility_zero");
+  if (height_full_px < height_zero_px) throw FieldError(height_full_px, "detector.height_full_px must be >= detector.height_zero_px");
+  if (width_full_px < width_zero_px) throw FieldError(width_full_px, "detector.width_full_px must be >= detector.width_zero_px");
 }
 
 void SimulatedDetectorConfig::Visit(FieldVisitor& v) {
