@@ -8,8 +8,10 @@
 #include <memory>
 #include <string>
 
+#include "apps/command_main.h"
 #include "apps/commands.h"
 #include "common/input_error.h"
+#include "scenarios/dataset_check.h"
 #include "scenarios/dataset_plan.h"
 #include "scenarios/generate.h"
 #include "scenarios/reid_data.h"
@@ -42,6 +44,7 @@ struct PlanArguments {
 
 struct DatasetArguments : PlanArguments {
   bool no_images{false};
+  std::string check;  // --check DIR: verify a dataset instead of writing one
 };
 
 struct ReidDataArguments : PlanArguments {
@@ -50,9 +53,9 @@ struct ReidDataArguments : PlanArguments {
 
 // The plan options of `dataset` and `reid-data`; the help texts say what each writes.
 void AddPlanOptions(CLI::App* cmd, PlanArguments& args, const char* scenario_help, const char* out_help, const char* groups_help,
-                    const char* shard_help) {
-  cmd->add_option("scenario", args.scenario, scenario_help)->required();
-  cmd->add_option("--out", args.out, out_help)->required();
+                    const char* shard_help, bool required = true) {
+  cmd->add_option("scenario", args.scenario, scenario_help)->required(required);
+  cmd->add_option("--out", args.out, out_help)->required(required);
   cmd->add_option("--groups", args.groups, groups_help);
   cmd->add_option("--seed", args.seed, "Seed of the whole dataset");
   cmd->add_option("--shard", args.shard, shard_help);
@@ -125,7 +128,18 @@ std::vector<scenarios::DatasetEntry> PlanOf(const PlanArguments& args, const cha
   return Plan(base, *config, args.duration_s, command);
 }
 
+void CheckDatasetFolder(const DatasetArguments& args) {
+  if (!args.scenario.empty() || !args.out.empty()) {
+    throw InputError("dataset: --check DIR takes no scenario and no --out (it checks the folder it names)");
+  }
+  const scenarios::DatasetCheck check = scenarios::CheckDataset(args.check);
+  std::cout << scenarios::FormatDatasetCheck(check, args.check);
+  if (!check.Complete()) throw ScenarioFailed("dataset " + args.check + " is incomplete");
+}
+
 void RunDataset(const DatasetArguments& args) {
+  if (!args.check.empty()) return CheckDatasetFolder(args);
+  if (args.scenario.empty() || args.out.empty()) throw InputError("dataset: give a scenario and --out DIR (or --check DIR)");
   scenarios::DatasetConfig config;
   const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "dataset", &config);
   const fs::path out = args.out;
@@ -137,17 +151,24 @@ void RunDataset(const DatasetArguments& args) {
   std::error_code error;
   fs::create_directories(out / "seqmaps", error);
   if (error) throw InputError(out.string() + ": cannot create folders (" + error.message() + ")");
+  // the plan first (what --check verifies), identical from every shard
+  scenarios::WriteDatasetPlan(out, scenarios::ReadScenarioFile(args.scenario), config, plan);
   WriteFileAtomically(out / "seqmaps" / "TGRSIM-train.txt", train_map);
   WriteFileAtomically(out / "seqmaps" / "TGRSIM-test.txt", test_map);
   int done = 0;
   for (size_t k = 0; k < plan.size(); ++k) {
     if (!scenarios::InShard(config, k)) continue;
     const scenarios::DatasetEntry& entry = plan[k];
+    const fs::path target = out / ("TGRSIM-" + entry.split) / entry.name;
+    // this shard owns the sequence: a staging folder beside it is a killed attempt's
+    if (const int removed = scenarios::RemoveStaleStaging(target); removed > 0) {
+      std::cout << entry.split << "/" << entry.name << ": removed " << removed << " staging folder(s) of an unfinished run\n";
+    }
     scenarios::WriteOptions options;
     options.images = !args.no_images;
     options.progress = Progress("dataset " + entry.name);
-    const scenarios::WriteReport report =
-        scenarios::WriteSequence(entry.scenario, out / ("TGRSIM-" + entry.split) / entry.name, options);
+    options.before_commit = [&](const fs::path& staged) { scenarios::WriteSequenceManifest(staged, entry, config); };
+    const scenarios::WriteReport report = scenarios::WriteSequence(entry.scenario, target, options);
     EndProgress();
     ++done;
     std::cout << entry.split << "/" << entry.name << ": " << Summary(report) << "\n";
@@ -204,8 +225,11 @@ void AddDatasetCommand(CLI::App& app) {
   auto args = std::make_shared<DatasetArguments>();
   CLI::App* cmd = app.add_subcommand("dataset", std::string(CommandSummary("dataset")));
   AddPlanOptions(cmd, *args, "Base scenario YAML file (world, camera, output)", "Dataset folder (TrackEval layout)",
-                 "Number of groups (TGRDB: 18)", "Generate shard i of N (1-based), e.g. 2/4");
+                 "Number of groups (TGRDB: 18)", "Generate shard i of N (1-based), e.g. 2/4", false);
   cmd->add_flag("--no-images", args->no_images, "Ground truth only");
+  cmd->add_option("--check", args->check,
+                  "Verify the dataset in DIR instead: every planned sequence present with a manifest matching its "
+                  "files; rewrites the seqmaps when complete, else names the shards to rerun (exit 1)");
   cmd->callback([args] { RunDataset(*args); });
 }
 

@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(tgrsim_scenarios
   criteria.cc
+  dataset_check.cc
   dataset_plan.cc
   event_config.cc
   experiment.cc

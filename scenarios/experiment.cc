@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <set>
 
+#include "common/fingerprint.h"
 #include "common/input_error.h"
 #include "common/stopwatch.h"
 #include "common/yaml_fields.h"
@@ -51,18 +52,6 @@ struct RawCheck {
   std::vector<std::string> scales;
   int line{0};
 };
-
-// 64-bit FNV-1a of a text: the stamp that says with which settings a cached stage was made.
-std::string Fingerprint(std::string_view text) {
-  uint64_t hash = 1469598103934665603ULL;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ULL;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
-  return hex;
-}
 
 std::string ValueText(double value) {
   std::string text = ShortestText(value);

@@ -194,6 +194,7 @@ WriteReport WriteSequence(const Scenario& scenario, const fs::path& out, const W
   WriteFileAtomically(dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
   WriteFileAtomically(dir / "camera.yaml", camera_model::FormatCameraYaml(scenario.camera));
   WriteFileAtomically(dir / "scenario.yaml", FormatScenarioYaml(scenario));
+  if (options.before_commit) options.before_commit(dir);
   folder.Commit();
 
   report.frames = static_cast<int>(frames.size());

@@ -59,6 +59,9 @@ struct WriteOptions {
   bool video{false};    // video.mp4 of the frames (needs images)
   // Called after every frame with (frames done, tour time, tour length when known or 0).
   std::function<void(int, double)> progress;
+  // Called with the staging folder once every file is in it, just before it is moved into place:
+  // what it writes there (a dataset's manifest) appears with the sequence or not at all.
+  std::function<void(const std::filesystem::path&)> before_commit;
 };
 
 // Figures of one WriteSequence run.

@@ -24,6 +24,10 @@ packages=(
   python3-onnx
   python3-numpy
   python3-pil
+  slurmctld              # scripts/slurm and the one-node cluster test (label slurm)
+  slurmd
+  slurm-client
+  munge
 )
 
 missing=()

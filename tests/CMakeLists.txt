@@ -100,6 +100,7 @@ tgrsim_add_test(tracker_test
 tgrsim_add_test(scenarios_test
   SOURCES
     scenarios/criteria_test.cc
+    scenarios/dataset_check_test.cc
     scenarios/experiment_test.cc
     scenarios/run_stages_test.cc
     scenarios/dataset_plan_test.cc
