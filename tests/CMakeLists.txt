@@ -161,6 +161,14 @@ add_test(NAME experiment.paper_ci
           "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
 set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500)
 
+# A sharded dataset through Slurm on a one-node cluster started from Debian's packages: equal to the
+# one-process dataset, and a cancelled shard named by `dataset --check` and rerun (label slurm; needs
+# root, as the daemons run as root in a private configuration).
+add_test(NAME slurm.dataset_on_cluster
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/dataset_on_cluster_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
+          "${CMAKE_BINARY_DIR}/slurm-test")
+set_tests_properties(slurm.dataset_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200 RUN_SERIAL TRUE)
+
 # reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
 add_test(NAME reid.train_smoke
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/reid/train_smoke_test.sh" "$<TARGET_FILE:tgrsim>" "$<TARGET_FILE:tracker_test>"

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Submits a sharded tgrsim job to Slurm: an array job whose task i of N runs
+# `tgrsim KIND TARGET --out DIR --shard i/N [ARGS]`, then a job that starts when every task has
+# succeeded (--dependency=afterok) and merges: `tgrsim dataset --check DIR` (dataset), the scoring
+# run that writes the tables (experiment), a crop count (reid-data). Prints both job ids.
+#
+#   scripts/slurm/submit.sh KIND TARGET --out DIR --shards N [options] [-- TGRSIM ARGS...]
+#     KIND            dataset | experiment | reid-data
+#     TARGET          the scenario (dataset, reid-data) or experiment file
+#     --out DIR       output folder on a filesystem every node sees
+#     --shards N      tasks in the array (default 4)
+#     --rerun LIST    only these shards (e.g. 2 or 1,3: what `tgrsim dataset --check` names)
+#     --tgrsim PATH   the tgrsim program (default: build/release/apps/tgrsim of this checkout)
+#     --partition P   Slurm partition (default: the cluster's default)
+#     --time T        time limit per task (default 08:00:00: a TGRDB shard of 1/10 takes ~40 min here)
+#     --mem M         memory per task (default 4G: a 1024 px tour peaks near 1.5 GB)
+#     --cpus-per-task C   (default 2: rendering and the image writer run side by side)
+#     --sbatch "OPTS" more sbatch options for both jobs (quoted, split on spaces)
+#   Everything after -- goes to tgrsim (e.g. -- --groups 18 --duration 60).
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+fail() { echo "submit.sh: $*" >&2; exit 2; }
+
+[[ $# -ge 2 ]] || usage
+kind="$1"; target="$2"; shift 2
+case "${kind}" in dataset|experiment|reid-data) ;; *) fail "KIND must be dataset, experiment or reid-data, got '${kind}'";; esac
+out=""; shards=4; rerun=""; tgrsim="${here}/../../build/release/apps/tgrsim"
+partition=""; time_limit="08:00:00"; mem="4G"; cpus=2; extra_sbatch=""; tgrsim_args=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --out) out="${2:?--out needs a folder}"; shift 2;;
+    --shards) shards="${2:?--shards needs a number}"; shift 2;;
+    --rerun) rerun="${2:?--rerun needs shard numbers}"; shift 2;;
+    --tgrsim) tgrsim="${2:?--tgrsim needs a path}"; shift 2;;
+    --partition) partition="${2:?}"; shift 2;;
+    --time) time_limit="${2:?}"; shift 2;;
+    --mem) mem="${2:?}"; shift 2;;
+    --cpus-per-task) cpus="${2:?}"; shift 2;;
+    --sbatch) extra_sbatch="${2:?}"; shift 2;;
+    --) shift; tgrsim_args=("$@"); break;;
+    *) fail "unknown option '$1' (see the header of scripts/slurm/submit.sh)";;
+  esac
+done
+[[ -n "${out}" ]] || fail "--out DIR is required"
+[[ "${shards}" =~ ^[1-9][0-9]*$ ]] || fail "--shards must be a whole number >= 1, got '${shards}'"
+[[ -f "${target}" ]] || fail "${target}: no such file"
+[[ -x "${tgrsim}" ]] || fail "${tgrsim}: not an executable (build it, or give --tgrsim)"
+for command in sbatch squeue; do
+  command -v "${command}" > /dev/null || fail "${command} is not on PATH (is this a Slurm login node?)"
+done
+array="1-${shards}"
+if [[ -n "${rerun}" ]]; then
+  [[ "${rerun}" =~ ^[0-9]+(,[0-9]+)*$ ]] || fail "--rerun must list shard numbers like 2 or 1,3, got '${rerun}'"
+  for shard in ${rerun//,/ }; do
+    (( shard >= 1 && shard <= shards )) || fail "--rerun shard ${shard} is outside 1..${shards}"
+  done
+  array="${rerun}"
+fi
+
+target="$(cd "$(dirname "${target}")" && pwd)/$(basename "${target}")"
+tgrsim="$(cd "$(dirname "${tgrsim}")" && pwd)/$(basename "${tgrsim}")"
+mkdir -p "${out}/slurm-logs"
+out="$(cd "${out}" && pwd)"
+common=(--parsable --mem "${mem}" --cpus-per-task "${cpus}" --time "${time_limit}")
+[[ -n "${partition}" ]] && common+=(--partition "${partition}")
+# shellcheck disable=SC2206  # the extra options are words
+[[ -n "${extra_sbatch}" ]] && common+=(${extra_sbatch})
+
+tasks=$(sbatch "${common[@]}" --job-name "tgrsim-${kind}" --array "${array}" \
+  --output "${out}/slurm-logs/%A_%a.out" \
+  "${here}/task.sh" "${tgrsim}" "${kind}" "${target}" "${out}" "${shards}" "${tgrsim_args[@]}")
+tasks="${tasks%%;*}"
+merge=$(sbatch "${common[@]}" --job-name "tgrsim-${kind}-merge" --dependency "afterok:${tasks}" \
+  --output "${out}/slurm-logs/%j_merge.out" \
+  "${here}/merge.sh" "${tgrsim}" "${kind}" "${target}" "${out}" "${tgrsim_args[@]}")
+merge="${merge%%;*}"
+echo "tasks ${tasks} (array ${array} of ${shards})"
+echo "merge ${merge} (after every task succeeded)"
+echo "logs  ${out}/slurm-logs/"
