@@ -161,6 +161,11 @@ add_test(NAME experiment.paper_ci
           "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
 set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500)
 
+# submit.sh's and dataset's refusals of bad input (no cluster needed).
+add_test(NAME slurm.submit_bad_input
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/submit_input_test.sh" "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:tgrsim>")
+set_tests_properties(slurm.submit_bad_input PROPERTIES LABELS unit TIMEOUT 120)
+
 # A sharded dataset through Slurm on a one-node cluster started from Debian's packages: equal to the
 # one-process dataset, and a cancelled shard named by `dataset --check` and rerun (label slurm; needs
 # root, as the daemons run as root in a private configuration).
