@@ -12,8 +12,8 @@
 #     --rerun LIST    only these shards (e.g. 2 or 1,3: what `tgrsim dataset --check` names)
 #     --tgrsim PATH   the tgrsim program (default: build/release/apps/tgrsim of this checkout)
 #     --partition P   Slurm partition (default: the cluster's default)
-#     --time T        time limit per task (default 08:00:00: a TGRDB shard of 1/10 takes ~40 min here)
-#     --mem M         memory per task (default 4G: a 1024 px tour peaks near 1.5 GB)
+#     --time T        time limit per task (default 08:00:00: a whole 1024 px tour takes ~3.2 min here)
+#     --mem M         memory per task (default 1G: a 1024 px tour peaks at 330 MiB, docs/benchmarks.md)
 #     --cpus-per-task C   (default 2: rendering and the image writer run side by side)
 #     --sbatch "OPTS" more sbatch options for both jobs (quoted, split on spaces)
 #   Everything after -- goes to tgrsim (e.g. -- --groups 18 --duration 60).
@@ -26,7 +26,7 @@ fail() { echo "submit.sh: $*" >&2; exit 2; }
 kind="$1"; target="$2"; shift 2
 case "${kind}" in dataset|experiment|reid-data) ;; *) fail "KIND must be dataset, experiment or reid-data, got '${kind}'";; esac
 out=""; shards=4; rerun=""; tgrsim="${here}/../../build/release/apps/tgrsim"
-partition=""; time_limit="08:00:00"; mem="4G"; cpus=2; extra_sbatch=""; tgrsim_args=()
+partition=""; time_limit="08:00:00"; mem="1G"; cpus=2; extra_sbatch=""; tgrsim_args=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --out) out="${2:?--out needs a folder}"; shift 2;;
