@@ -172,7 +172,7 @@ set_tests_properties(slurm.submit_bad_input PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME slurm.dataset_on_cluster
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/dataset_on_cluster_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/slurm-test")
-set_tests_properties(slurm.dataset_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200 RUN_SERIAL TRUE)
+set_tests_properties(slurm.dataset_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200)
 
 # reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
 add_test(NAME reid.train_smoke
