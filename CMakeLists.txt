@@ -10,6 +10,7 @@ option(TGRSIM_BUILD_TESTS "Build the unit tests" ON)
 option(TGRSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(TGRSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(TGRSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TGRSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; every library instrumented)" OFF)
 
 include(cmake/TgrsimOptions.cmake)
 
@@ -26,6 +27,9 @@ add_subdirectory(sim)
 add_subdirectory(tracker)
 add_subdirectory(scenarios)
 add_subdirectory(apps)
+if(TGRSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(TGRSIM_BUILD_TESTS)
   enable_testing()

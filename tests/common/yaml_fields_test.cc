@@ -1,5 +1,6 @@
 #include "common/yaml_fields.h"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@ namespace tgrsim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 
 struct Item {
   double size_m{1.0};
@@ -74,6 +76,38 @@ TEST(YamlReaderTest, TextListParsesEachItemAndLocatesABadOne) {
   EXPECT_EQ(ReadError("count: 1\ntags: ['4', '5']\n"), "");
   EXPECT_THAT(ReadError("count: 1\ntags:\n  - 4\n  - [5]\n"), HasSubstr("c.yaml:4: tags[1] must be a number"));
   EXPECT_THAT(ReadError("count: 1\ntags: 4\n"), HasSubstr("c.yaml:2: tags must be a list, each a number"));
+}
+
+// Inputs on which yaml-cpp 0.7 never returns (found by fuzz/fuzz_yaml): refused with their line.
+TEST(YamlReaderTest, PropertyBeforeACommaIsRefusedBeforeYamlCppLoops) {
+  for (const char* text : {"&a,\n", ",\x04==6", "  &a ,\n", "--- &a,\n", "- &a,\n", "!t,\n", "# c\n\n,", "&a\n,",
+                           "a: 1\n---\n,", "k:\n  - &a,\n"}) {
+    try {
+      LoadOneYamlDocument(text, "c.yaml");
+      FAIL() << "accepted: " << text;
+    } catch (const InputError& error) {
+      EXPECT_THAT(error.what(), MatchesRegex("c\\.yaml:[1-3]: YAML syntax: .* ',' cannot start a node")) << text;
+    }
+  }
+  // the same characters where they are valid YAML still read
+  EXPECT_NO_THROW(LoadOneYamlDocument("k: [&a 1, *a]\nj: \"&a,\"\n", "c.yaml"));
+}
+
+// Every input the YAML fuzzer found (tests/data/fuzz_regressions/yaml/): each reads or is refused
+// with an InputError naming the file; none may hang (the ctest timeout would end it).
+TEST(YamlReaderTest, FuzzFindingsReadOrAreRefused) {
+  const std::filesystem::path dir = std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "fuzz_regressions" / "yaml";
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++inputs;
+    const std::string text = ReadTextFile(entry.path());
+    try {
+      LoadOneYamlDocument(text, "found.yaml");
+    } catch (const InputError& error) {
+      EXPECT_THAT(error.what(), ::testing::StartsWith("found.yaml")) << entry.path();
+    }
+  }
+  EXPECT_GE(inputs, 3);
 }
 
 TEST(YamlWriterTest, WrittenConfigReadsBackToTheSameValues) {

@@ -1,0 +1,2 @@
+&aTjep`s/escnarios.md, "The suite")
+pass- "HOTA >= 0.68"
