@@ -120,8 +120,10 @@ void RunGenerate(const GenerateArguments& args) {
 }
 
 // The base scenario's plan (groups, seed, shard, --duration) and its config.
-std::vector<scenarios::DatasetEntry> PlanOf(const PlanArguments& args, const char* command, scenarios::DatasetConfig* config) {
+std::vector<scenarios::DatasetEntry> PlanOf(const PlanArguments& args, const char* command, scenarios::DatasetConfig* config,
+                                            scenarios::Scenario* base_out = nullptr) {
   const scenarios::Scenario base = scenarios::ReadScenarioFile(args.scenario);
+  if (base_out != nullptr) *base_out = base;
   config->groups = args.groups;
   config->seed = args.seed;
   ParseShard(args.shard, command, config);
@@ -141,7 +143,8 @@ void RunDataset(const DatasetArguments& args) {
   if (!args.check.empty()) return CheckDatasetFolder(args);
   if (args.scenario.empty() || args.out.empty()) throw InputError("dataset: give a scenario and --out DIR (or --check DIR)");
   scenarios::DatasetConfig config;
-  const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "dataset", &config);
+  scenarios::Scenario base;
+  const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "dataset", &config, &base);
   const fs::path out = args.out;
   // TrackEval's layout: <out>/TGRSIM-<split>/<sequence>/, <out>/seqmaps/TGRSIM-<split>.txt (all
   // sequences of the dataset, whichever shard this is, so that merged shards agree)
@@ -152,7 +155,7 @@ void RunDataset(const DatasetArguments& args) {
   fs::create_directories(out / "seqmaps", error);
   if (error) throw InputError(out.string() + ": cannot create folders (" + error.message() + ")");
   // the plan first (what --check verifies), identical from every shard
-  scenarios::WriteDatasetPlan(out, scenarios::ReadScenarioFile(args.scenario), config, plan);
+  scenarios::WriteDatasetPlan(out, base, config, plan);
   WriteFileAtomically(out / "seqmaps" / "TGRSIM-train.txt", train_map);
   WriteFileAtomically(out / "seqmaps" / "TGRSIM-test.txt", test_map);
   int done = 0;

@@ -55,11 +55,12 @@ void CameraIntrinsics::ValidateOrThrow() const {
   if (width_px < 1) throw FieldError(width_px, "camera: width_px must be at least 1, got " + std::to_string(width_px));
   if (height_px < 1) throw FieldError(height_px, "camera: height_px must be at least 1, got " + std::to_string(height_px));
   if (width_px > kMaxImageSidePx) {
-    throw FieldError(width_px, "camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " + std::to_string(width_px));
+    throw FieldError(width_px,
+                     "camera: width_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " + std::to_string(width_px));
   }
   if (height_px > kMaxImageSidePx) {
-    throw FieldError(height_px, "camera: height_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " +
-                     std::to_string(height_px));
+    throw FieldError(
+        height_px, "camera: height_px must be at most " + std::to_string(kMaxImageSidePx) + ", got " + std::to_string(height_px));
   }
   if (!Finite(fx_px) || fx_px <= 0.0) throw FieldError(fx_px, "camera: fx_px must be positive, got " + Number(fx_px));
   if (!Finite(fy_px) || fy_px <= 0.0) throw FieldError(fy_px, "camera: fy_px must be positive, got " + Number(fy_px));
@@ -82,7 +83,8 @@ void CameraIntrinsics::ValidateOrThrow() const {
       break;
     case ModelType::kEquidistant:
       if (fov_deg >= 360.0) {
-        throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for the equidistant model (must be < 360)");
+        throw FieldError(fov_deg,
+                         "camera: fov_deg " + Number(fov_deg) + " is too wide for the equidistant model (must be < 360)");
       }
       break;
     case ModelType::kKannalaBrandt: {
@@ -90,7 +92,8 @@ void CameraIntrinsics::ValidateOrThrow() const {
         if (!Finite(kb[k])) throw FieldError(kb, "camera: kb[" + std::to_string(k) + "] is not finite");
       }
       if (fov_deg >= 360.0) {
-        throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be < 360)");
+        throw FieldError(fov_deg,
+                         "camera: fov_deg " + Number(fov_deg) + " is too wide for the kannala_brandt model (must be < 360)");
       }
       // the radius must grow with theta over the whole field of view, or unprojection is ambiguous
       const double max_theta = MaxTheta();
@@ -98,7 +101,7 @@ void CameraIntrinsics::ValidateOrThrow() const {
         const double theta = max_theta * i / kMonotonicSamples;
         if (!(KbRadiusDerivative(kb, theta) > 0.0)) {
           throw FieldError(fov_deg, "camera: kannala_brandt radius stops growing at theta " + Number(theta / kDegToRad) +
-                           " deg, inside fov_deg " + Number(fov_deg) + "; reduce fov_deg or fix kb");
+                                        " deg, inside fov_deg " + Number(fov_deg) + "; reduce fov_deg or fix kb");
         }
       }
       break;
@@ -111,7 +114,7 @@ void CameraIntrinsics::ValidateOrThrow() const {
       const double limit_deg = 2.0 * DoubleSphereMaxTheta(xi, alpha) / kDegToRad;
       if (fov_deg >= limit_deg) {
         throw FieldError(fov_deg, "camera: fov_deg " + Number(fov_deg) + " is too wide for double_sphere with xi " + Number(xi) +
-                         ", alpha " + Number(alpha) + " (must be < " + Number(limit_deg) + ")");
+                                      ", alpha " + Number(alpha) + " (must be < " + Number(limit_deg) + ")");
       }
       break;
     }
@@ -157,6 +160,14 @@ CameraIntrinsics DefaultFisheye(int width_px, int height_px, double fov_deg) {
   intrinsics.cx_px = 0.5 * (width_px - 1);
   intrinsics.cy_px = 0.5 * (height_px - 1);
   return intrinsics;
+}
+
+void UseDefaultFocalAndCentre(CameraIntrinsics& intrinsics) {
+  const CameraIntrinsics d = DefaultFisheye(intrinsics.width_px, intrinsics.height_px, intrinsics.fov_deg);
+  intrinsics.fx_px = d.fx_px;
+  intrinsics.fy_px = d.fy_px;
+  intrinsics.cx_px = d.cx_px;
+  intrinsics.cy_px = d.cy_px;
 }
 
 CameraIntrinsics ParseCameraYaml(std::string_view text, std::string_view file_label) {

@@ -53,6 +53,10 @@ struct CameraIntrinsics {
 // inscribed (f = min(width, height) / 2 / (pi / 2)), principal point at the image centre.
 CameraIntrinsics DefaultFisheye(int width_px = 1024, int height_px = 1024, double fov_deg = 180.0);
 
+// Sets fx, fy, cx, cy to DefaultFisheye's for the intrinsics' own size and field of view (a
+// scenario's camera, or one resized, before any focal length of its own is applied).
+void UseDefaultFocalAndCentre(CameraIntrinsics& intrinsics);
+
 // Returns the same camera with its field of view opened as wide as its model stays one-to-one
 // (pinhole 178 degrees, equidistant 350, Kannala-Brandt up to where r(theta) stops growing, at most
 // 350, double sphere 1 degree inside its valid cone), never narrower than the camera's own. This is

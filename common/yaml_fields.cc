@@ -3,6 +3,19 @@
 namespace tgrsim {
 namespace {
 
+// Calls visit(line number, line) for each line of text (without its '\n').
+template <class F>
+void ForEachLine(std::string_view text, F visit) {
+  int line = 0;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    visit(++line, text.substr(pos, end - pos));
+    pos = end + 1;
+  }
+}
+
 // yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a document's first
 // node starts with ',' ("," or "&a," or "--- !t ,", properties and comment lines before it
 // included), and on "- &a," (found by fuzz/fuzz_yaml). Neither is valid YAML (',' cannot start a
@@ -12,14 +25,7 @@ void RefuseWhatYamlCppLoopsOn(std::string_view text, const std::string& label) {
     throw InputError(LocatedMessage(label, line, "YAML syntax: " + std::string(what) + " ',' cannot start a node"));
   };
   bool document_start = true;
-  int line = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view l = text.substr(pos, end - pos);
-    ++line;
-    pos = end + 1;
+  ForEachLine(text, [&](int line, std::string_view l) {
     size_t k = 0;
     auto skip_blanks = [&] {
       while (k < l.size() && (l[k] == ' ' || l[k] == '\t' || l[k] == '\r')) ++k;
@@ -32,14 +38,8 @@ void RefuseWhatYamlCppLoopsOn(std::string_view text, const std::string& label) {
       skip_blanks();
     };
     skip_blanks();
-    if (k == l.size() || l[k] == '#') {
-      if (end == text.size()) break;
-      continue;
-    }
-    if (document_start && l[k] == '%') {  // a directive
-      if (end == text.size()) break;
-      continue;
-    }
+    if (k == l.size() || l[k] == '#') return;
+    if (document_start && l[k] == '%') return;  // a directive
     if (l.substr(k, 3) == "---") {
       document_start = true;
       k += 3;
@@ -59,8 +59,7 @@ void RefuseWhatYamlCppLoopsOn(std::string_view text, const std::string& label) {
       skip_property();
       if (k < l.size() && l[k] == ',') fail(line, "an anchor or tag followed by ',':");
     }
-    if (end == text.size()) break;
-  }
+  });
 }
 
 // The documents a text holds, counted by their "---" markers at the start of a line (a marker before
@@ -74,12 +73,7 @@ struct DocumentCount {
 DocumentCount CountDocuments(std::string_view text) {
   DocumentCount count;
   bool open = false;  // a document has begun (by a marker or by content)
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view l = text.substr(pos, end - pos);
-    pos = end + 1;
+  ForEachLine(text, [&](int, std::string_view l) {
     const bool marker = l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
     size_t k = 0;
     while (k < l.size() && (l[k] == ' ' || l[k] == '\t' || l[k] == '\r')) ++k;
@@ -96,7 +90,7 @@ DocumentCount CountDocuments(std::string_view text) {
         open = true;
       }
     }
-  }
+  });
   return count;
 }
 

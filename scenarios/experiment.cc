@@ -26,9 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kEmbedderNames[] = {"learned", "builtin"};
-constexpr const char* kMetricNames[] = {"HOTA",  "DetA", "AssA",     "AssRe",   "AssPr",   "LocA",     "MOTA",    "IDF1",
-                                        "IDSW",  "IDP",  "IDR",      "MT",      "ML",      "TGR_HOTA", "TGR_AssA", "TGR_AssRe",
-                                        "TGR_AssPr", "TGR_DetA"};
+constexpr const char* kMetricNames[] = {"HOTA", "DetA",     "AssA",     "AssRe",     "AssPr",     "LocA",
+                                        "MOTA", "IDF1",     "IDSW",     "IDP",       "IDR",       "MT",
+                                        "ML",   "TGR_HOTA", "TGR_AssA", "TGR_AssRe", "TGR_AssPr", "TGR_DetA"};
 
 // A variant as written: a key given a list is swept.
 struct RawVariant {
@@ -53,11 +53,6 @@ struct RawCheck {
   int line{0};
 };
 
-std::string ValueText(double value) {
-  std::string text = ShortestText(value);
-  return text;
-}
-
 // Expands a variant's lists into one variant per combination, in the order the keys are listed.
 std::vector<ExperimentVariant> Expand(const RawVariant& raw) {
   std::vector<ExperimentVariant> out(1);
@@ -78,7 +73,7 @@ std::vector<ExperimentVariant> Expand(const RawVariant& raw) {
             w.name += "_" + value;
             w.sweep_names[key] = value;
           } else {
-            w.name += std::string("_") + key + ValueText(static_cast<double>(value));
+            w.name += std::string("_") + key + ShortestText(static_cast<double>(value));
             w.sweep[key] = static_cast<double>(value);
           }
         }
@@ -105,9 +100,7 @@ void CheckOneOf(const std::string& label, int line, const std::string& what, con
 void ParseCheckText(const RawCheck& raw, const std::string& label, ExperimentCheck* check) {
   const std::string& text = raw.check;
   const size_t op_at = text.find('>');
-  auto fail = [&](const std::string& why) {
-    throw InputError(LocatedMessage(label, raw.line, "check '" + text + "' " + why));
-  };
+  auto fail = [&](const std::string& why) { throw InputError(LocatedMessage(label, raw.line, "check '" + text + "' " + why)); };
   if (op_at == std::string::npos) fail("must read VARIANT.METRIC > VARIANT.METRIC (or >=)");
   const bool or_equal = op_at + 1 < text.size() && text[op_at + 1] == '=';
   check->op = or_equal ? ">=" : ">";
@@ -138,7 +131,8 @@ void ExperimentScale::ValidateOrThrow() const {
     }
   }
   if (!(duration_s >= 0.0)) {
-    throw FieldError(duration_s, "scale " + name + ": duration_s must be >= 0 (0: the whole tour), got " + ShortestText(duration_s));
+    throw FieldError(duration_s,
+                     "scale " + name + ": duration_s must be >= 0 (0: the whole tour), got " + ShortestText(duration_s));
   }
   if (image_px < 64 || image_px > 4096) {
     throw FieldError(image_px, "scale " + name + ": image_px must lie in 64..4096, got " + std::to_string(image_px));
@@ -220,15 +214,18 @@ Experiment ParseExperimentYaml(std::string_view text, std::string_view file_labe
   if (e.default_scale.empty()) e.default_scale = scales.front().name;
   CheckOneOf(label, r.LineOfField(&e.default_scale).value_or(1), "scale", e.default_scale, scale_names);
   const std::vector<std::string> embedders(std::begin(kEmbedderNames), std::end(kEmbedderNames));
-  for (const std::string& name : e.embedders) CheckOneOf(label, r.LineOfField(&e.embedders).value_or(1), "embedders", name, embedders);
+  for (const std::string& name : e.embedders)
+    CheckOneOf(label, r.LineOfField(&e.embedders).value_or(1), "embedders", name, embedders);
 
   const std::vector<std::string>& parts = NamesOf(tracker::FeatureParts{}).Names();
   std::set<std::string> names;
   for (const RawVariant& raw : raw_variants) {
-    if (!raw.tracker.empty()) CheckOneOf(label, raw.line, "variant " + raw.name + ": tracker", raw.tracker, tracker::TrackerNames());
+    if (!raw.tracker.empty())
+      CheckOneOf(label, raw.line, "variant " + raw.name + ": tracker", raw.tracker, tracker::TrackerNames());
     if (!raw.embedder.empty()) CheckOneOf(label, raw.line, "variant " + raw.name + ": embedder", raw.embedder, e.embedders);
     for (const std::string& f : raw.features) CheckOneOf(label, raw.line, "variant " + raw.name + ": features", f, parts);
-    for (const std::string& d : raw.distance) CheckOneOf(label, raw.line, "variant " + raw.name + ": distance", d, {"mean", "min"});
+    for (const std::string& d : raw.distance)
+      CheckOneOf(label, raw.line, "variant " + raw.name + ": distance", d, {"mean", "min"});
     for (ExperimentVariant& v : Expand(raw)) {
       if (!names.insert(v.name).second) {
         throw InputError(LocatedMessage(label, raw.line, "variant name '" + v.name + "' is given twice"));
@@ -246,7 +243,8 @@ Experiment ParseExperimentYaml(std::string_view text, std::string_view file_labe
     ParseCheckText(raw, label, &check);
     for (const std::string* variant : {&check.left, &check.right}) {
       if (names.count(*variant) == 0) {
-        throw InputError(LocatedMessage(label, raw.line, "check '" + raw.check + "' names variant '" + *variant + "', which no variant is"));
+        throw InputError(
+            LocatedMessage(label, raw.line, "check '" + raw.check + "' names variant '" + *variant + "', which no variant is"));
       }
     }
     if (!check.subset.empty()) CheckOneOf(label, raw.line, "check subset", check.subset, {"casual", "same_cloth"});
@@ -341,13 +339,9 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   Scenario base = ReadScenarioFile(experiment.scenario_file);
   base.camera.width_px = scale.image_px;
   base.camera.height_px = scale.image_px;
-  {  // the default fisheye for the scale's size, unless the scenario sets its own intrinsics
-    const camera_model::CameraIntrinsics d = camera_model::DefaultFisheye(scale.image_px, scale.image_px, base.camera.fov_deg);
-    base.camera.fx_px = d.fx_px;
-    base.camera.fy_px = d.fy_px;
-    base.camera.cx_px = d.cx_px;
-    base.camera.cy_px = d.cy_px;
-  }
+  // the scale's size replaces the scenario's: focal length and centre follow it (a scenario's own
+  // intrinsics are for its own size)
+  camera_model::UseDefaultFocalAndCentre(base.camera);
   base.duration_s = scale.duration_s;
   base.output.video = false;
   base.output.overlay = false;
@@ -376,7 +370,8 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   std::vector<Job> jobs;
   for (const ExperimentVariant& v : experiment.variants) {
     const tracker::TrackingOptions tracking = VariantOptions(base.tracking, v);
-    for (const std::string& embedder : EmbeddersOf(v, experiment, tracking.UsesAppearance())) jobs.push_back({&v, embedder, tracking});
+    for (const std::string& embedder : EmbeddersOf(v, experiment, tracking.UsesAppearance()))
+      jobs.push_back({&v, embedder, tracking});
   }
 
   ExperimentResult result;
@@ -386,7 +381,8 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
     if (options.progress) options.progress(line);
   };
   int done = 0;
-  const int in_shard = static_cast<int>(std::count_if(plan.begin(), plan.end(), [](const PlannedSequence& p) { return p.in_shard; }));
+  const int in_shard =
+      static_cast<int>(std::count_if(plan.begin(), plan.end(), [](const PlannedSequence& p) { return p.in_shard; }));
   double work_s = 0.0;
   int worked = 0;
   for (const PlannedSequence& p : plan) {
@@ -413,13 +409,15 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
       did_work = true;
     }
     // 2. detections and features, once per embedder
+    std::map<std::string, std::string> features_prints;  // embedder -> fingerprint of its feature set
     for (const std::string& embedder : experiment.embedders) {
       const fs::path features = options.out / "features" / scale.name / embedder / name;
       tracker::TrackingOptions embed = base.tracking;
       embed.tracker = tracker::MakeTrackerSpec("tgrmpt");  // uses appearance: every box gets its features
-      embed.embedder = embedder == "builtin" ? tracker::EmbedderKind::kBuiltin : tracker::EmbedderKind::kLearned;
+      embed.embedder = *NamesOf(tracker::EmbedderKind{}).Find(embedder);
       embed.parts = tracker::FeatureParts::kBoth;
       const std::string features_print = Fingerprint(sequence_print + FormatTrackingConfigYaml(embed));
+      features_prints[embedder] = features_print;
       if (!StampMatches(features / "experiment.stamp", features_print)) {
         step("embedding (" + embedder + ")");
         embed.export_features = features;
@@ -438,9 +436,9 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
       FieldSetter<std::string> hs("features_hs", (features / "det_hs.npy").string());
       run.detector.config->Visit(wb);
       run.detector.config->Visit(hs);
-      run.embedder = job.embedder == "builtin" ? tracker::EmbedderKind::kBuiltin : tracker::EmbedderKind::kLearned;
+      run.embedder = *NamesOf(tracker::EmbedderKind{}).Find(job.embedder);
       const fs::path tracks = options.out / "tracks" / scale.name / job.variant->name / job.embedder / (name + ".txt");
-      const std::string tracks_print = Fingerprint(ReadTextFile(features / "experiment.stamp") + FormatTrackingConfigYaml(run));
+      const std::string tracks_print = Fingerprint(features_prints.at(job.embedder) + FormatTrackingConfigYaml(run));
       const fs::path stamp = tracks.parent_path() / (name + ".stamp");
       if (StampMatches(stamp, tracks_print) && fs::exists(tracks)) continue;
       std::error_code error;
@@ -474,17 +472,31 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
     return result;
   }
   const metrics::MetricSelection metrics = metrics::MetricSelection::Parse("HOTA,CLEAR,Identity,TGR_HOTA");
+  struct GroundTruth {
+    fs::path file;
+    int seq_length{0};
+    std::vector<dataset::MotRow> rows;
+  };
+  std::vector<GroundTruth> truths;  // per planned sequence, read once for every variant
+  for (const PlannedSequence& p : plan) {
+    GroundTruth truth;
+    truth.file = p.dir / "gt" / "gt.txt";
+    truth.seq_length = dataset::ReadSeqInfo(p.dir / "seqinfo.ini").seq_length;
+    truth.rows = dataset::ReadMotFile(truth.file, dataset::MotFileKind::kGroundTruth, truth.seq_length);
+    truths.push_back(std::move(truth));
+  }
   for (const std::string subset : {"casual", "same_cloth"}) {
     for (const Job& job : jobs) {
       std::vector<metrics::SequenceScores> per_sequence;
       VariantScores scores;
-      for (const PlannedSequence& p : plan) {
+      for (size_t k = 0; k < plan.size(); ++k) {
+        const PlannedSequence& p = plan[k];
         if (p.subset != subset) continue;
-        const dataset::SeqInfo info = dataset::ReadSeqInfo(p.dir / "seqinfo.ini");
+        const GroundTruth& truth = truths[k];
         const fs::path tracks = options.out / "tracks" / scale.name / job.variant->name / job.embedder / (p.entry.name + ".txt");
-        metrics::EvalOptions eval;
-        eval.metrics = metrics;
-        per_sequence.push_back(metrics::EvaluateFiles(p.dir / "gt" / "gt.txt", tracks, info.seq_length, eval));
+        const std::vector<dataset::MotRow> rows = dataset::ReadMotFile(tracks, dataset::MotFileKind::kTracker, truth.seq_length);
+        per_sequence.push_back(metrics::ScoreSequence(
+            metrics::PrepareSequence(truth.rows, rows, truth.seq_length, {}, truth.file.string(), tracks.string()), metrics));
         for (const metrics::FieldGroup& group : metrics::SummaryFields(per_sequence.back())) {
           for (const metrics::NamedValue& field : group.fields) scores.sequences[p.entry.name][field.name] = field.value;
         }

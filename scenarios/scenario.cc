@@ -9,9 +9,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/input_error.h"
+#include "common/yaml_fields.h"
 #include "scenarios/tracking_config.h"
 #include "scenarios/tracking_fields.h"
-#include "common/yaml_fields.h"
 #include "sim/person.h"
 
 namespace tgrsim::scenarios {
@@ -55,13 +55,8 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("width_px", c.width_px);
     v.Value("height_px", c.height_px);
     v.Value("fov_deg", c.fov_deg);
-    v.OnRead([&] {  // focal length and centre of the default fisheye for that size, unless given below
-      const camera_model::CameraIntrinsics d = camera_model::DefaultFisheye(c.width_px, c.height_px, c.fov_deg);
-      c.fx_px = d.fx_px;
-      c.fy_px = d.fy_px;
-      c.cx_px = d.cx_px;
-      c.cy_px = d.cy_px;
-    });
+    // focal length and centre of the default fisheye for that size, unless given below
+    v.OnRead([&] { camera_model::UseDefaultFocalAndCentre(c); });
     v.Value("fx_px", c.fx_px);
     v.Value("fy_px", c.fy_px);
     v.Value("cx_px", c.cx_px);
@@ -179,8 +174,8 @@ void VisitScenario(V& v, Scenario& s) {
   });
   VisitTracking(v, s.tracking);
   v.TextList(
-      "pass", s.pass, [](const std::string& text) { return ParseCriterion(text); },
-      [](const Criterion& c) { return c.Text(); }, "a criterion such as 'TGR_HOTA >= 0.6'");
+      "pass", s.pass, [](const std::string& text) { return ParseCriterion(text); }, [](const Criterion& c) { return c.Text(); },
+      "a criterion such as 'TGR_HOTA >= 0.6'");
   v.Section("events", [&] {
     v.Value("iou_threshold", s.events.iou_threshold);
     v.Value("min_absence_s", s.events.min_absence_s);
@@ -212,7 +207,7 @@ void Scenario::ValidateOrThrow() const {
   camera.ValidateOrThrow();
   if (camera.fov_deg > camera_model::kMaxCubeMapFovDeg) {
     throw FieldError(camera.fov_deg, "camera.fov_deg must be at most " + ShortestText(camera_model::kMaxCubeMapFovDeg) +
-                     " for the renderer, got " + ShortestText(camera.fov_deg));
+                                         " for the renderer, got " + ShortestText(camera.fov_deg));
   }
   renderer.ValidateOrThrow();
   ground_truth.ValidateOrThrow();
