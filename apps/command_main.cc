@@ -1,5 +1,7 @@
 #include "apps/command_main.h"
 
+#include <signal.h>
+
 #include <exception>
 #include <iostream>
 
@@ -13,6 +15,9 @@ constexpr int kExitInternal = 3;  // a bug: an invariant broke
 }  // namespace
 
 int RunCommandLine(int argc, char** argv, const std::function<void(CLI::App&)>& add) {
+  // past `ulimit -f` a write must fail with EFBIG (and be reported as an input error with the
+  // file's name), not kill the process with SIGXFSZ midway through a file
+  signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tgrsim: synthetic tour-guide-robot tracking scenarios, tracker and evaluator", "tgrsim"};
   app.require_subcommand(1);
   try {

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "common/staged_folder.h"
+
 namespace tgrsim {
 
 std::string LocatedMessage(std::string_view file, int line, std::string_view message) {
@@ -60,9 +62,7 @@ std::string ReadTextFile(const std::filesystem::path& path) {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view text) {
   // a name of this process and call, so concurrent writers of one path never share a temporary
-  static std::atomic<unsigned> counter{0};
-  const std::filesystem::path temporary =
-      path.string() + ".tmp-tgrsim-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+  const std::filesystem::path temporary = path.string() + ".tmp-tgrsim-" + StagingSuffix();
   {
     std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
     if (!stream) {
@@ -71,9 +71,10 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view tex
     stream.write(text.data(), static_cast<std::streamsize>(text.size()));
     stream.flush();
     if (!stream) {
+      const int cause = errno;  // EFBIG past `ulimit -f`, ENOSPC on a full disk
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw InputError(path.string() + ": write failed");
+      throw InputError(path.string() + ": write failed (" + std::strerror(cause) + ")");
     }
   }
   std::error_code error;

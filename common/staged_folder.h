@@ -7,9 +7,10 @@
 namespace tgrsim {
 
 // A folder that appears complete or not at all: everything is written into a staging folder beside
-// the target (a name of this process), and Commit() moves it into place, replacing an earlier
-// folder of that name only once the new one is complete. Without Commit() the staging folder is
-// removed on destruction (an error or an interrupted run leaves nothing half-written).
+// the target (TARGET.tmp-tgrsim-HOST-PID-N, a name of this process), and Commit() moves it into
+// place, replacing an earlier folder of that name only once the new one is complete. Without
+// Commit() the staging folder is removed on destruction (an error leaves nothing half-written); what
+// a killed writer left (its process gone) is removed by the next StagedFolder of the same target.
 class StagedFolder {
  public:
   // Creates the staging folder (and the target's parent); throws InputError naming the target when
@@ -33,6 +34,15 @@ class StagedFolder {
   std::filesystem::path staging_;
   bool committed_{false};
 };
+
+// "HOST-PID-N": a name of this process and call for staging folders and temporary files; N counts up.
+std::string StagingSuffix();
+
+// Removes the staging folders, temporaries and set-aside folders (TARGET.tmp-tgrsim-*,
+// TARGET.old-tgrsim-*) that writers on this host left beside `target` and whose process is gone
+// (a writer of another host on a shared filesystem, or one still running, is left alone). Returns
+// how many it removed.
+int RemoveLeftoversOfDeadWriters(const std::filesystem::path& target);
 
 // Refuses a folder that a staged write would replace unless it is missing, empty, or an earlier
 // output of the same kind (it holds every one of `markers`); refuses the working directory and

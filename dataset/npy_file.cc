@@ -90,9 +90,10 @@ NpyMatrix ParseNpy(std::string_view bytes, std::string_view file_label) {
   while (!TrimSpaces(shape).empty()) {
     const size_t comma = shape.find(',');
     const std::string_view item = TrimSpaces(shape.substr(0, comma));
-    if (item.empty() || item.find_first_not_of("0123456789") != std::string_view::npos || item.size() > 12) {
+    if (item.empty() || item.find_first_not_of("0123456789") != std::string_view::npos) {
       throw fail("shape entry '" + std::string(item) + "' is not a size");
     }
+    if (item.size() > 12) throw fail("shape entry " + std::string(item) + " is more than the 12 digits a size may have here");
     dims.push_back(std::stoll(std::string(item)));
     if (comma == std::string_view::npos) break;
     shape = shape.substr(comma + 1);
@@ -109,11 +110,12 @@ NpyMatrix ParseNpy(std::string_view bytes, std::string_view file_label) {
   }
   const size_t data_start = prefix + header_length;
   const size_t available = bytes.size() - data_start;
-  const auto count = static_cast<size_t>(matrix.rows * matrix.cols);
+  // compared before multiplying: a shape of two 12-digit sizes would overflow
   if (matrix.cols != 0 && static_cast<size_t>(matrix.rows) > available / static_cast<size_t>(matrix.cols)) {
-    throw fail("shape (" + std::to_string(matrix.rows) + ", " + std::to_string(matrix.cols) +
-               ") needs more data than the file has");
+    throw fail("shape (" + std::to_string(matrix.rows) + ", " + std::to_string(matrix.cols) + ") needs more data than the file's " +
+               std::to_string(available) + " bytes");
   }
+  const size_t count = static_cast<size_t>(matrix.rows) * static_cast<size_t>(matrix.cols);
   if (count * static_cast<size_t>(dtype.bytes) != available) {
     throw fail("shape (" + std::to_string(matrix.rows) + ", " + std::to_string(matrix.cols) + ") of " +
                std::to_string(dtype.bytes) + "-byte values needs " + std::to_string(count * static_cast<size_t>(dtype.bytes)) +

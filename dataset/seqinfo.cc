@@ -61,6 +61,11 @@ SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label) {
       info.name = std::string(value);
     } else if (key == "seqlength") {
       info.seq_length = PositiveInt(value, "seqLength", file_label, line_number);
+      if (info.seq_length > kMaxSeqLength) {
+        throw InputError(LocatedMessage(file_label, line_number,
+                                        "seqLength " + std::to_string(info.seq_length) + " is more than the limit of " +
+                                            std::to_string(kMaxSeqLength) + " frames a sequence may have"));
+      }
       saw_length = true;
     } else if (key == "framerate") {
       double rate = 0.0;

@@ -7,6 +7,10 @@
 
 namespace tgrsim::dataset {
 
+// The most frames a sequence may have (11 h at 25 fps; MOTChallenge's longest has a few thousand):
+// evaluation keeps a few vectors per frame, so a larger seqLength is refused, not allocated.
+inline constexpr int kMaxSeqLength = 1'000'000;
+
 // The [Sequence] section of a MOTChallenge seqinfo.ini.
 struct SeqInfo {
   std::string name;                    // sequence name (may be empty when the file has none)
@@ -20,7 +24,7 @@ struct SeqInfo {
 
 // Parses seqinfo.ini text; keys are case-insensitive as Python's configparser reads them.
 // Throws InputError naming file_label and line for a missing [Sequence] section or seqLength,
-// or a value that is not a positive integer.
+// or a value that is not a positive integer (or a seqLength above kMaxSeqLength).
 SeqInfo ParseSeqInfo(std::string_view text, std::string_view file_label);
 
 // Reads and parses a seqinfo.ini file.

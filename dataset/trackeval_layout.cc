@@ -10,8 +10,10 @@
 namespace tgrsim::dataset {
 namespace {
 
+// A folder name: not empty, not "." or "..", no '/' and no control character (a NUL would cut the path).
 bool IsPlainName(std::string_view name) {
-  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string_view::npos;
+  return !name.empty() && name != "." && name != ".." &&
+         std::none_of(name.begin(), name.end(), [](char c) { return c == '/' || static_cast<unsigned char>(c) < 0x20; });
 }
 
 void RequireDirectory(const std::filesystem::path& path, std::string_view what) {
@@ -31,7 +33,10 @@ void RequireFile(const std::filesystem::path& path, std::string_view what) {
 }  // namespace
 
 std::vector<std::string> ReadSeqmap(const std::filesystem::path& path) {
-  const std::string text = ReadTextFile(path);
+  return ParseSeqmap(ReadTextFile(path), path.string());
+}
+
+std::vector<std::string> ParseSeqmap(std::string_view text, std::string_view file_label) {
   std::vector<std::string> names;
   std::set<std::string> seen;
   int line_number = 0;
@@ -39,7 +44,7 @@ std::vector<std::string> ReadSeqmap(const std::filesystem::path& path) {
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
-    const std::string_view line = std::string_view(text).substr(pos, end - pos);
+    const std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_number;
     if (line_number == 1) continue;  // header ("name")
@@ -47,15 +52,15 @@ std::vector<std::string> ReadSeqmap(const std::filesystem::path& path) {
     if (name.empty()) continue;
     if (!IsPlainName(name)) {
       throw InputError(
-          LocatedMessage(path.string(), line_number, "sequence name '" + std::string(name) + "' is not a plain folder name"));
+          LocatedMessage(file_label, line_number, "sequence name '" + std::string(name) + "' is not a plain folder name"));
     }
     if (!seen.insert(std::string(name)).second) {
-      throw InputError(LocatedMessage(path.string(), line_number, "sequence '" + std::string(name) + "' is listed twice"));
+      throw InputError(LocatedMessage(file_label, line_number, "sequence '" + std::string(name) + "' is listed twice"));
     }
     names.emplace_back(name);
   }
   if (names.empty()) {
-    throw InputError(path.string() + ": seqmap lists no sequences (expected a header line, then one name per line)");
+    throw InputError(std::string(file_label) + ": seqmap lists no sequences (expected a header line, then one name per line)");
   }
   return names;
 }

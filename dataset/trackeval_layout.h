@@ -12,6 +12,9 @@ namespace tgrsim::dataset {
 // Throws InputError naming the file for an unreadable or empty seqmap or a name given twice.
 std::vector<std::string> ReadSeqmap(const std::filesystem::path& path);
 
+// Parses seqmap text as ReadSeqmap does; file_label names it in messages ("LABEL:LINE: ...").
+std::vector<std::string> ParseSeqmap(std::string_view text, std::string_view file_label);
+
 // Where TrackEval's MOTChallenge layout keeps the files of one evaluation.
 //   gt_folder/<benchmark>-<split>/<seq>/{<gt_file>, seqinfo.ini}
 //   gt_folder/seqmaps/<benchmark>-<split>.txt

@@ -1,6 +1,8 @@
 #include "scenarios/generate.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,8 +19,6 @@ namespace tgrsim::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kMaxTourSeconds = 3600.0;
 
 const Scenario& Validated(const Scenario& scenario) {
   scenario.ValidateOrThrow();
@@ -63,7 +63,10 @@ class FrameWriter {
     } else {
       params = {cv::IMWRITE_PNG_COMPRESSION, 1};
     }
-    if (!cv::imwrite(path.string(), bgr, params)) throw InputError(path.string() + ": cannot be written");
+    errno = 0;
+    if (!cv::imwrite(path.string(), bgr, params)) {
+      throw InputError(path.string() + ": cannot be written" + (errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : ""));
+    }
     if (options_.video) Append(video_, "video.mp4", bgr);
     if (!job.overlay_bgr.empty()) Append(overlay_, "overlay.mp4", job.overlay_bgr);
   }
@@ -105,8 +108,8 @@ bool SequenceGenerator::Next(bool measure) {
   }
   const sim::TourState& tour = world_.tour();
   if (scenario_.duration_s > 0.0 && tour.time_s >= scenario_.duration_s - 1e-9) return false;
-  if (tour.time_s > kMaxTourSeconds) {
-    throw InputError("scenario '" + scenario_.name + "': the tour did not finish within " + ShortestText(kMaxTourSeconds) +
+  if (tour.time_s > sim::kMaxTourSeconds) {
+    throw InputError("scenario '" + scenario_.name + "': the tour did not finish within " + ShortestText(sim::kMaxTourSeconds) +
                      " s (is the group able to follow the robot?)");
   }
   const Eigen::Isometry3d X_WC = world_.CameraPose();

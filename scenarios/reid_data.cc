@@ -12,7 +12,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
+#include "common/staged_folder.h"
 #include "scenarios/generate.h"
+#include "scenarios/reid_crop_names.h"
 #include "scenarios/sequence_files.h"
 #include "tracker/appearance.h"
 #include "tracker/detection.h"
@@ -25,7 +27,31 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kParts[2] = {"wb", "hs"};
+constexpr const char* kSplitFolders[3] = {"bounding_box_train", "query", "bounding_box_test"};
+constexpr const char* kStagingFolder = ".tgrsim-staging";  // a sequence's crops until all are written
 constexpr double kMatchIou = 0.5;
+
+// Removes the crops of one sequence (its group's identities, its round's camera) from the layout:
+// what a writer killed while moving them into place left without their manifest.
+int RemoveCropsOf(const fs::path& out, const DatasetEntry& entry) {
+  int removed = 0;
+  std::error_code error;
+  for (const char* part : kParts) {
+    for (const char* folder : kSplitFolders) {
+      for (const auto& file : fs::directory_iterator(out / part / folder, error)) {
+        try {
+          const ReidCropKey key = ParseReidCropName(file.path().filename().string());
+          if (key.identity / 10 != entry.group || key.camera != entry.round + 1) continue;
+        } catch (const InputError&) {
+          continue;  // not a crop of ours
+        }
+        std::error_code ignored;
+        if (fs::remove(file.path(), ignored)) ++removed;
+      }
+    }
+  }
+  return removed;
+}
 
 // One crop of one sequence, kept in memory until the sequence is done (queries are drawn per
 // identity and part over the whole sequence).
@@ -94,7 +120,7 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
   ReidDataReport report;
   std::error_code error;
   for (const char* part : kParts) {
-    for (const char* folder : {"bounding_box_train", "query", "bounding_box_test"}) {
+    for (const char* folder : kSplitFolders) {
       fs::create_directories(out / part / folder, error);
       if (error) throw InputError((out / part / folder).string() + ": cannot create the folder (" + error.message() + ")");
     }
@@ -176,19 +202,39 @@ ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const Datase
       }
     }
 
+    // The sequence's crops are written into a staging folder, then moved into place, its manifest
+    // last: a sequence without a manifest is incomplete. What a killed writer left is cleaned here.
+    const fs::path manifest_path = out / "manifests" / (entry.name + ".txt");
+    const fs::path staging_target = out / kStagingFolder / entry.name;
+    fs::remove(manifest_path, error);
+    if (RemoveLeftoversOfDeadWriters(staging_target) > 0) RemoveCropsOf(out, entry);
+    StagedFolder staging(staging_target);
     std::string manifest;
+    std::vector<fs::path> relatives;
     for (size_t c = 0; c < crops.size(); ++c) {
       const CropRecord& crop = crops[c];
       const char* folder = entry.split == "train" ? "bounding_box_train" : is_query[c] ? "query" : "bounding_box_test";
       const fs::path relative =
           fs::path(kParts[crop.part]) / folder / ReidCropName(crop.identity, entry.round, crop.chunk, crop.frame, crop.box_index);
-      WriteFileAtomically(out / relative, std::string_view(reinterpret_cast<const char*>(crop.jpeg.data()), crop.jpeg.size()));
+      if (relatives.empty() || relatives.back().parent_path() != relative.parent_path()) {
+        fs::create_directories(staging.path() / relative.parent_path(), error);
+      }
+      WriteFileAtomically(staging.path() / relative,
+                          std::string_view(reinterpret_cast<const char*>(crop.jpeg.data()), crop.jpeg.size()));
+      relatives.push_back(relative);
       manifest += relative.string() + "\n";
       (entry.split == "train" ? report.train_crops : is_query[c] ? report.query_crops : report.gallery_crops) += 1;
     }
-    WriteFileAtomically(out / "manifests" / (entry.name + ".txt"), manifest);
+    WriteFileAtomically(staging.path() / "manifest.txt", manifest);
+    for (const fs::path& relative : relatives) {
+      fs::rename(staging.path() / relative, out / relative, error);
+      if (error) throw InputError((out / relative).string() + ": cannot be written (" + error.message() + ")");
+    }
+    fs::rename(staging.path() / "manifest.txt", manifest_path, error);
+    if (error) throw InputError(manifest_path.string() + ": cannot be written (" + error.message() + ")");
     ++report.sequences;
   }
+  fs::remove(out / kStagingFolder, error);  // when no other shard is still writing
   report.total_s = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }

@@ -43,9 +43,11 @@ struct ReidDataReport {
 // OUT/hs/... Crops come from the simulated detector's boxes (the scenario's detector config), each
 // matched to the ground-truth person it covers (IoU >= 0.5); train groups go to
 // bounding_box_train, test groups to query (queries_per_camera crops of one chunk, drawn with the
-// dataset seed, per identity, round and part) and bounding_box_test (the rest). Every file is written
-// atomically; OUT/manifests/<sequence>.txt, listing the sequence's files, is written last, so a
-// sequence without a manifest is incomplete. Progress is called after every frame with
+// dataset seed, per identity, round and part) and bounding_box_test (the rest). A sequence's crops
+// are written into OUT/.tgrsim-staging/<sequence>.tmp-tgrsim-HOST-PID-N/ and moved into place when
+// all are written; OUT/manifests/<sequence>.txt, listing them, comes last, so a sequence without a
+// manifest is incomplete. A rerun of a sequence whose writer was killed (on this host) removes what
+// it left, staged or already moved into place. Progress is called after every frame with
 // (sequence name, frames done). Throws InputError for a scenario without a camera image.
 ReidDataReport WriteReidData(const std::vector<DatasetEntry>& plan, const DatasetConfig& dataset, const ReidDataConfig& config,
                              const std::filesystem::path& out, const std::function<void(const std::string&, int)>& progress = {});

@@ -9,8 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-#include <sys/wait.h>
+#include <signal.h>
 
+#include "common/child_process.h"
 #include "common/input_error.h"
 #include "common/ordered_worker.h"
 #include "common/staged_folder.h"
@@ -64,23 +65,50 @@ std::string Quoted(const std::string& text) {
   return out + "'";
 }
 
-// Runs the external tracker: COMMAND SEQUENCE_DIR OUTPUT_FILE through /bin/sh; throws InputError
-// when it cannot start, exits non-zero or dies.
-void RunTrackerCommand(const std::string& command, const fs::path& sequence, const fs::path& output) {
-  const std::string line = command + " " + Quoted(sequence.string()) + " " + Quoted(output.string()) + " </dev/null";
+// Runs the external tracker: COMMAND SEQUENCE_DIR OUTPUT_FILE through /bin/sh in a process group
+// of its own, within the scenario's time and output-size limits. Throws InputError when it cannot
+// start, exits non-zero, dies, runs out of time or writes no (or too large an) output file; returns
+// the tail of what it printed.
+std::string RunTrackerCommand(const std::string& command, const Scenario& scenario, const fs::path& sequence,
+                              const fs::path& output) {
+  const std::string line = command + " " + Quoted(sequence.string()) + " " + Quoted(output.string());
   std::fflush(nullptr);
-  const int status = std::system(line.c_str());
-  if (status == -1) throw InputError("tracker command '" + command + "': cannot be started");
-  if (WIFSIGNALED(status)) {
-    throw InputError("tracker command '" + command + "' was killed by signal " + std::to_string(WTERMSIG(status)));
+  ChildLimits limits;
+  limits.timeout_s = scenario.tracker_timeout_s;
+  limits.max_file_bytes = scenario.TrackerMaxOutputBytes();
+  const ChildResult result = RunBoundedCommand(line, limits);
+  const std::string said = result.output_bytes == 0 ? std::string()
+                                                     : "; it printed " + std::to_string(result.output_bytes) +
+                                                           " bytes, ending:\n" + PrintableTail(result.output_tail, 5);
+  const std::string name = "tracker command '" + command + "'";
+  // a write past RLIMIT_FSIZE raises SIGXFSZ: the command dies of it, or its shell reports 128 + it
+  if ((result.end == ChildResult::End::kSignaled && result.signal == SIGXFSZ) ||
+      (result.end == ChildResult::End::kExited && result.exit_status == 128 + SIGXFSZ)) {
+    throw InputError(name + " wrote a file larger than tracker_max_output_mb = " +
+                     std::to_string(scenario.tracker_max_output_mb) + " MB and was stopped" + said);
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-    throw InputError("tracker command '" + command + "' exited with status " + std::to_string(WEXITSTATUS(status)) +
-                     (WEXITSTATUS(status) == 127 ? " (command not found?)" : ""));
+  switch (result.end) {
+    case ChildResult::End::kNotStarted:
+      throw InputError(name + ": cannot be started (" + result.error + ")");
+    case ChildResult::End::kTimedOut:
+      throw InputError(name + " did not end within tracker_timeout_s = " + ShortestText(scenario.tracker_timeout_s) +
+                       " s; its process group was ended" + said);
+    case ChildResult::End::kSignaled:
+      throw InputError(name + " was killed by signal " + std::to_string(result.signal) + said);
+    case ChildResult::End::kExited:
+      if (result.exit_status != 0) {
+        throw InputError(name + " exited with status " + std::to_string(result.exit_status) +
+                         (result.exit_status == 127 ? " (command not found?)" : "") + said);
+      }
   }
-  if (!fs::is_regular_file(output)) {
-    throw InputError("tracker command '" + command + "' wrote no output file " + output.string());
+  std::error_code error;
+  if (!fs::is_regular_file(output, error)) throw InputError(name + " wrote no output file " + output.string() + said);
+  const uintmax_t bytes = fs::file_size(output, error);
+  if (!error && bytes >= static_cast<uintmax_t>(scenario.TrackerMaxOutputBytes())) {
+    throw InputError(name + ": its output " + output.string() + " reached tracker_max_output_mb = " +
+                     std::to_string(scenario.tracker_max_output_mb) + " MB");
   }
+  return result.output_tail;
 }
 
 nlohmann::json NumberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
@@ -238,7 +266,8 @@ std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const 
     WriteFileAtomically(paths.input_dir / "det" / "det_hs.txt",
                         dataset::FormatMotText(run.det_hs, dataset::MotFileKind::kDetection));
     output = paths.dir / "tracker_input" / (scenario.name + ".txt");
-    RunTrackerCommand(options.tracker_command, paths.input_dir, output);
+    const std::string printed = RunTrackerCommand(options.tracker_command, scenario, paths.input_dir, output);
+    WriteFileAtomically(paths.dir / "tracker_log.txt", printed);
   }
   std::vector<dataset::MotRow> tracks = dataset::ReadMotFile(output, dataset::MotFileKind::kTracker, info.seq_length);
   timings->external_s += stopwatch.Seconds();
@@ -263,9 +292,9 @@ std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const 
 }
 
 RunScores ScoreRun(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracks, int seq_length,
-                   const metrics::IdEventConfig& events, const std::string& tracker_name) {
+                   const metrics::IdEventConfig& events, const std::string& tracker_label) {
   RunScores out;
-  const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", tracker_name);
+  const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", tracker_label);
   const metrics::SequenceScores scores = metrics::ScoreSequence(prepared, {});
   for (const metrics::FieldGroup& group : metrics::SummaryFields(scores)) {
     for (const metrics::NamedValue& field : group.fields) out.figures[field.name] = field.value;
@@ -340,8 +369,12 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   WriteFileAtomically(tracker_data / (scenario.name + ".txt"), dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
   // 3. score, 4. judge
   const Stopwatch score;
+  // a message about a row names the file it came from
+  const std::string tracker_label = !options.tracker_output.empty() ? options.tracker_output.string()
+                                    : options.External() ? "output of tracker command '" + options.tracker_command + "'"
+                                                         : result.tracker_name;
   RunScores scores = ScoreRun(layout.gt, tracks, layout.info.seq_length, scenario.events.InFrames(scenario.world.frame_rate_hz),
-                              result.tracker_name);
+                              tracker_label);
   result.figures = std::move(scores.figures);
   result.timeline = std::move(scores.timeline);
   result.verdicts = Judge(scenario.pass, result.figures);

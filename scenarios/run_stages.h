@@ -56,13 +56,14 @@ std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const 
                                                 const dataset::SeqInfo& info, const RunPaths& paths, RunTimings* timings);
 
 // Every evaluator field and harness figure of a tracker's rows against the ground truth, and the
-// id timeline they come from.
+// id timeline they come from. tracker_label names the rows' file in messages (a row of a class
+// other than pedestrian is an InputError at its line).
 struct RunScores {
   std::map<std::string, double> figures;
   metrics::IdTimeline timeline;
 };
 RunScores ScoreRun(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracks, int seq_length,
-                   const metrics::IdEventConfig& events, const std::string& tracker_name);
+                   const metrics::IdEventConfig& events, const std::string& tracker_label);
 
 // metrics.json of a run (criteria, figures, timings).
 std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result);

@@ -41,6 +41,8 @@ void VisitScenario(V& v, Scenario& s) {
   v.Value("duration_s", s.duration_s);
   v.Value("long", s.long_run);
   v.Value("timeout_s", s.timeout_s);
+  v.Value("tracker_timeout_s", s.tracker_timeout_s);
+  v.Value("tracker_max_output_mb", s.tracker_max_output_mb);
   v.Value("frame_rate_hz", w.frame_rate_hz);
   v.Value("crowd_substeps", w.crowd_substeps);
   v.Section("group", [&] {
@@ -215,6 +217,14 @@ void Scenario::ValidateOrThrow() const {
   tracking.ValidateOrThrow();
   events.ValidateOrThrow();
   if (timeout_s < 1) throw FieldError(timeout_s, "timeout_s must be at least 1, got " + std::to_string(timeout_s));
+  if (!(tracker_timeout_s > 0.0 && tracker_timeout_s <= 7 * 86400.0)) {
+    throw FieldError(tracker_timeout_s,
+                     "tracker_timeout_s must lie in (0, 604800] (a week), got " + ShortestText(tracker_timeout_s));
+  }
+  if (tracker_max_output_mb < 1 || tracker_max_output_mb > 65536) {
+    throw FieldError(tracker_max_output_mb,
+                     "tracker_max_output_mb must lie in [1, 65536], got " + std::to_string(tracker_max_output_mb));
+  }
 }
 
 Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {

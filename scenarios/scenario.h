@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -52,6 +53,12 @@ struct Scenario {
   EventConfig events;
   bool long_run{false};  // key `long`: a full-length run, ctest label `full` as well
   int timeout_s{900};    // ctest's timeout for the scenario's test
+  // `tgrsim run --tracker-command`: the command's process group is ended after this long, and a
+  // file it writes may not reach this size (a larger write fails; a larger output is refused).
+  double tracker_timeout_s{1800.0};
+  int tracker_max_output_mb{256};
+
+  int64_t TrackerMaxOutputBytes() const { return int64_t{tracker_max_output_mb} << 20; }
 
   // Throws InputError naming the first bad value (dotted key names, as in the YAML file).
   void ValidateOrThrow() const;

@@ -3,13 +3,14 @@
 # 30) on a seed corpus made from the project's test data and example files, with its dictionary, a
 # per-input time limit and an RSS limit. New corpus entries stay in build/fuzz/corpus/<target>/;
 # a crash input is written to build/fuzz/findings/<target>/ and the script exits 1.
-#   scripts/fuzz.sh [SECONDS] [TARGET ...]      targets: mot_text seqinfo npy yaml
+#   scripts/fuzz.sh [SECONDS] [TARGET ...]      targets: mot_text seqinfo seqmap npy yaml tracker_output
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(mot_text seqinfo npy yaml)
+all_targets=(mot_text seqinfo seqmap npy yaml tracker_output)
+[[ ${#targets[@]} -gt 0 ]] || targets=("${all_targets[@]}")
 scripts/setup.sh > /dev/null
 cmake --preset fuzz > /dev/null
 cmake --build build/fuzz --target "${targets[@]/#/fuzz_}"
@@ -29,10 +30,18 @@ for target in "${targets[@]}"; do
   case "${target}" in
     mot_text)
       seed mot_text 0 tests/data/mot/*/gt/*/*/gt/gt.txt
-      seed mot_text 1 tests/data/mot/*/trackers/*/*/*/data/*.txt;;
+      seed mot_text 1 tests/data/mot/*/trackers/*/*/data/*.txt;;
     seqinfo)
       mkdir -p "${corpus_root}/seqinfo"
       for f in tests/data/mot/*/gt/*/*/seqinfo.ini; do cp "${f}" "${corpus_root}/seqinfo/seed_$(basename "$(dirname "${f}")").ini"; done;;
+    seqmap)
+      mkdir -p "${corpus_root}/seqmap"
+      for f in tests/data/mot/*/gt/seqmaps/*.txt; do cp "${f}" "${corpus_root}/seqmap/seed_$(basename "${f}")"; done;;
+    tracker_output)
+      mkdir -p "${corpus_root}/tracker_output"
+      for f in tests/data/mot/*/trackers/*/*/data/*.txt; do
+        head -c 65536 "${f}" > "${corpus_root}/tracker_output/seed_$(basename "$(dirname "$(dirname "${f}")")")_$(basename "${f}")"
+      done;;
     npy)
       seed npy 0 tests/data/npy/*.npy
       seed npy 1 tests/data/npy/*.npy
@@ -45,7 +54,7 @@ for target in "${targets[@]}"; do
       printf '\x02model: equidistant\nwidth_px: 512\nheight_px: 512\nfx_px: 163\nfy_px: 163\ncx_px: 255.5\ncy_px: 255.5\nfov_deg: 180\n' \
         > "${corpus_root}/yaml/seed_camera.yaml"
       printf '\x04TGR_HOTA >= 0.6' > "${corpus_root}/yaml/seed_criterion";;
-    *) echo "fuzz.sh: unknown target '${target}' (mot_text seqinfo npy yaml)" >&2; exit 2;;
+    *) echo "fuzz.sh: unknown target '${target}' (${all_targets[*]})" >&2; exit 2;;
   esac
 done
 

@@ -150,13 +150,27 @@ TourScript::TourScript(const HallConfig& hall, const TourConfig& config, uint64_
                        ") leaves no room for the robot");
     }
   }
+  // the shortest the tour can last: the greeting, each stop at its shortest, each drive at full speed
+  double shortest_s = config_.greeting_s;
   for (size_t k = 0; k < stops_.size(); ++k) {
     const Eigen::Vector2d& from = stops_[k];
     const Eigen::Vector2d& to = stops_[(k + 1) % stops_.size()];
-    if (PlanPath(hall_, from, to, config_.robot_radius_m).empty()) {
+    const std::vector<Eigen::Vector2d> path = PlanPath(hall_, from, to, config_.robot_radius_m);
+    if (path.empty()) {
       throw InputError("tour: no path for the robot from stop " + std::to_string(k) + " to stop " +
                        std::to_string((k + 1) % stops_.size()));
     }
+    if (k + 1 < stops_.size()) {
+      for (size_t j = 1; j < path.size(); ++j) shortest_s += (path[j] - path[j - 1]).norm() / config_.speed_mps;
+      shortest_s += config_.dwell_s - config_.dwell_jitter_s;
+    }
+  }
+  if (shortest_s > kMaxTourSeconds) {
+    throw InputError("tour: it would last at least " + ShortestText(shortest_s) + " s (greeting, " +
+                     std::to_string(hall_.exhibits.size()) + " stops of at least " +
+                     ShortestText(config_.dwell_s - config_.dwell_jitter_s) +
+                     " s, the drives at speed_mps), more than the limit of " + ShortestText(kMaxTourSeconds) +
+                     " s a sequence may last");
   }
   state_.p_W = stops_[0];
   // facing the visitors, who gather from the hall: toward its centre (or, from the centre, away

@@ -11,6 +11,10 @@
 
 namespace tgrsim::sim {
 
+// The longest a tour may last (90,000 frames at 25 fps): a longer one is refused before it starts,
+// or (when its drives take longer than planned) stopped with an InputError when it passes this.
+inline constexpr double kMaxTourSeconds = 3600.0;
+
 // Timing and motion of the robot's tour (paper, section III: ~22 s at each exhibit).
 struct TourConfig {
   double greeting_s{7.0};         // the group gathers in front of the robot at the start

@@ -60,8 +60,17 @@ TEST(NpyFileTest, RejectsWhatItCannotRead) {
   cut.resize(cut.size() - 8);
   EXPECT_THAT(MessageOf([&] { ParseNpy(cut, "cut.npy"); }), HasSubstr("needs 120 data bytes, the file has 112"));
   std::string big_shape = ReadTextFile(Fixture("grid_f8_c.npy"));
-  big_shape.replace(big_shape.find("(3, 5)"), 6, "(9999999999, 5)");
-  EXPECT_THAT(MessageOf([&] { ParseNpy(big_shape, "big.npy"); }), HasSubstr("needs more data than the file has"));
+  big_shape.replace(big_shape.find("(3, 5)"), 6, "(9999999999, 5)");  // 9 bytes longer: the data start moves
+  EXPECT_THAT(MessageOf([&] { ParseNpy(big_shape, "big.npy"); }), HasSubstr("needs more data than the file's 129 bytes"));
+  // a feature file claiming 10^12 rows, or a shape whose product overflows 64 bits: refused, not allocated
+  for (const char* shape : {"(999999999999, 5)", "(999999999999, 999999999999)"}) {
+    std::string huge = ReadTextFile(Fixture("grid_f8_c.npy"));
+    huge.replace(huge.find("(3, 5)"), 6, shape);
+    EXPECT_THAT(MessageOf([&] { ParseNpy(huge, "huge.npy"); }), HasSubstr("needs more data than the file's")) << shape;
+  }
+  std::string claim = ReadTextFile(Fixture("grid_f8_c.npy"));
+  claim.replace(claim.find("(3, 5)"), 6, "(1000000000000, 5)");
+  EXPECT_THAT(MessageOf([&] { ParseNpy(claim, "claim.npy"); }), HasSubstr("more than the 12 digits a size may have"));
   std::string bad_shape = ReadTextFile(Fixture("grid_f8_c.npy"));
   bad_shape.replace(bad_shape.find("(3, 5)"), 6, "(3, x)");
   EXPECT_THAT(MessageOf([&] { ParseNpy(bad_shape, "x.npy"); }), HasSubstr("shape entry 'x'"));

@@ -44,6 +44,10 @@ TEST(ParseSeqInfoTest, BadLengthNamesLineAndValue) {
               MatchesRegex("seq/seqinfo\\.ini:2: seqLength must be a positive integer, got 'abc'"));
   EXPECT_THAT(ParseError("[Sequence]\n\nseqLength=0\n"),
               MatchesRegex("seq/seqinfo\\.ini:3: seqLength must be a positive integer, got '0'"));
+  // well-formed but absurd: 10^9 frames would be allocated per frame by the evaluation
+  EXPECT_THAT(ParseError("[Sequence]\nseqLength=1000000000\n"),
+              MatchesRegex("seq/seqinfo\\.ini:2: seqLength 1000000000 is more than the limit of 1000000 frames.*"));
+  EXPECT_EQ(ParseSeqInfo("[Sequence]\nseqLength=1000000\n", "s").seq_length, 1000000);
 }
 
 TEST(FormatSeqInfoTest, RoundTrips) {

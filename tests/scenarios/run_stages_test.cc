@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "dataset/mot_file.h"
 
 namespace tgrsim::scenarios {
 namespace {
@@ -48,6 +49,35 @@ TEST(RunStagesTest, ScoreRunCountsAnIdSwitchByHand) {
   EXPECT_EQ(s.figures.at("REAPPEARANCES"), 0.0);
   EXPECT_TRUE(std::isnan(s.figures.at("REAPPEAR_SAME_ID")));  // no re-appearance: not a number
   EXPECT_EQ(s.figures.at("SETTLED_IDSW") + s.figures.at("ENTRY_EXIT_IDSW"), 1.0);
+}
+
+// Every tracker output the fuzzer found (tests/data/fuzz_regressions/tracker_output/): scored, or
+// refused with an InputError naming the tracker file and the row's line.
+TEST(RunStagesTest, FuzzFoundTrackerOutputsScoreOrNameTheirFile) {
+  std::vector<dataset::MotRow> gt;
+  for (int f = 1; f <= 200; ++f) gt.push_back(Row(f, 1, 100.0));
+  const std::filesystem::path dir = std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "fuzz_regressions" / "tracker_output";
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++inputs;
+    try {
+      const std::vector<dataset::MotRow> tracks =
+          dataset::ParseMotText(ReadTextFile(entry.path()), "found.txt", dataset::MotFileKind::kTracker, 200);
+      ScoreRun(gt, tracks, 200, metrics::IdEventConfig{}, "found.txt");
+    } catch (const InputError& error) {
+      EXPECT_THAT(error.what(), ::testing::StartsWith("found.txt:")) << entry.path();
+    }
+  }
+  EXPECT_GE(inputs, 1);
+  // the first finding: a row of class 120 at line 11, named by the tracker file (it named the tracker)
+  const std::vector<dataset::MotRow> tracks = dataset::ParseMotText(ReadTextFile(dir / "class_120_row.txt"), "found.txt",
+                                                                    dataset::MotFileKind::kTracker, 200);
+  try {
+    ScoreRun(gt, tracks, 200, metrics::IdEventConfig{}, "found.txt");
+    ADD_FAILURE() << "a class-120 row was scored";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), ::testing::StartsWith("found.txt:11: class 120"));
+  }
 }
 
 TEST(RunStagesTest, MetricsJsonHoldsCriteriaFiguresAndNullForNan) {

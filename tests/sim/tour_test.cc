@@ -138,5 +138,23 @@ TEST(TourTest, BadConfigsAreNamed) {
   }
 }
 
+// A tour that cannot fit in kMaxTourSeconds is refused before its first step, naming the limit: a
+// 10^7-second stop, or drives at 1 mm/s (the hall's stops are metres apart).
+TEST(TourTest, ATourLongerThanTheLimitIsRefusedUpFront) {
+  for (const auto& [dwell_s, speed_mps] : {std::pair{1e7, 0.8}, std::pair{22.0, 0.001}}) {
+    TourConfig config;
+    config.dwell_s = dwell_s;
+    config.speed_mps = speed_mps;
+    try {
+      TourScript(HallConfig{}, config, 1);
+      FAIL() << "a tour with dwell_s " << dwell_s << " and speed_mps " << speed_mps << " was planned";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("more than the limit of 3600 s"), std::string::npos) << error.what();
+    }
+  }
+  // the default tour (4 stops of about 22 s) is well inside it
+  EXPECT_NO_THROW(TourScript(HallConfig{}, TourConfig{}, 1));
+}
+
 }  // namespace
 }  // namespace tgrsim::sim
