@@ -17,7 +17,8 @@ function(tgrsim_add_test name)
 endfunction()
 
 tgrsim_add_test(common_test
-  SOURCES common/input_error_test.cc common/mapped_file_test.cc common/yaml_fields_test.cc
+  SOURCES common/child_process_test.cc common/input_error_test.cc common/mapped_file_test.cc common/staged_folder_test.cc
+    common/yaml_fields_test.cc
   LIBS tgrsim::common tgrsim::yaml)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d ccalib)
@@ -160,6 +161,23 @@ add_test(NAME experiment.paper_ci
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiments/paper_ci_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
 set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500)
+
+# Faults on purpose (label faults, release and sanitizer builds): each writing command killed with
+# SIGKILL at 20 seeded moments (nothing incomplete under a final name; the next run completes,
+# equal to an uninterrupted run, and cleans what the killed ones left), writes that fail (ulimit -f,
+# a read-only folder, a path through a file) and external trackers that hang, write gigabytes or
+# print garbage (tests/faults/).
+foreach(kill_command generate run dataset reid-data)
+  string(REPLACE "-" "_" kill_test_name "${kill_command}")
+  add_test(NAME "faults.kill_${kill_test_name}"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/faults/kill_test.sh" "${kill_command}" "$<TARGET_FILE:tgrsim>"
+            "${CMAKE_BINARY_DIR}/fault-tests/kill_${kill_test_name}" "${CMAKE_CURRENT_SOURCE_DIR}/faults/tiny.yaml")
+  set_tests_properties("faults.kill_${kill_test_name}" PROPERTIES LABELS faults TIMEOUT 900)
+endforeach()
+add_test(NAME faults.write_failures
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/faults/write_failure_test.sh" "$<TARGET_FILE:tgrsim>"
+          "${CMAKE_BINARY_DIR}/fault-tests/write_failures" "${CMAKE_CURRENT_SOURCE_DIR}/faults/tiny.yaml")
+set_tests_properties(faults.write_failures PROPERTIES LABELS faults TIMEOUT 600)
 
 # submit.sh's and dataset's refusals of bad input (no cluster needed).
 add_test(NAME slurm.submit_bad_input
