@@ -9,7 +9,9 @@ if(TGRSIM_WARNINGS_AS_ERRORS)
   target_compile_options(tgrsim_options INTERFACE -Werror)
 endif()
 if(TGRSIM_SANITIZE)
-  target_compile_options(tgrsim_options INTERFACE
+  # -O1, as the sanitizers' authors advise: at -O0 Eigen's expression templates and the renderer's
+  # per-pixel loops ran 20-30x slower than the release build (the asan suite's time went to them)
+  target_compile_options(tgrsim_options INTERFACE -O1
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(tgrsim_options INTERFACE -fsanitize=address,undefined)
 endif()

@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (preset fuzz: clang, ASan + UBSan) and runs each for SECONDS (default
 # 30) on a seed corpus made from the project's test data and example files, with its dictionary, a
 # per-input time limit and an RSS limit. New corpus entries stay in build/fuzz/corpus/<target>/;
-# a crash input is written to build/fuzz/findings/<target>/ and the script exits 1.
+# a crash input is written to build/fuzz/findings/<target>/ and the script exits 1. The inputs of
+# earlier findings (tests/data/fuzz_regressions/<target>/) are replayed first. CI runs it with 20 s.
 #   scripts/fuzz.sh [SECONDS] [TARGET ...]      targets: mot_text seqinfo seqmap npy yaml tracker_output
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -62,6 +63,16 @@ status=0
 for target in "${targets[@]}"; do
   findings="build/fuzz/findings/${target}"
   mkdir -p "${findings}"
+  # every input found so far first (each run once), then the time-limited search
+  regressions=(tests/data/fuzz_regressions/"${target}"/*)
+  if [[ -f "${regressions[0]}" ]]; then
+    if ! build/fuzz/fuzz/"fuzz_${target}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 "${regressions[@]}" \
+         > "build/fuzz/${target}.replay.log" 2>&1; then
+      status=1
+      echo "fuzz_${target}: a regression input fails again (log: build/fuzz/${target}.replay.log)"
+    fi
+    echo "== fuzz_${target}: ${#regressions[@]} regression inputs replayed"
+  fi
   echo "== fuzz_${target}: ${seconds} s"
   if ! build/fuzz/fuzz/"fuzz_${target}" "${corpus_root}/${target}" -dict="fuzz/dicts/${target}.dict" \
        -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 \

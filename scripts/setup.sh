@@ -28,6 +28,8 @@ packages=(
   slurmd
   slurm-client
   munge
+  clang                  # the fuzz preset (scripts/fuzz.sh): clang with libFuzzer
+  libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes for clang
 )
 
 missing=()

@@ -2,7 +2,8 @@
 add_library(tgrsim_test_support INTERFACE)
 target_include_directories(tgrsim_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tgrsim_test_support INTERFACE
-  TGRSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  TGRSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TGRSIM_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures")  # sequences generated once per build (tests/apps/cli_test_support.h)
 target_link_libraries(tgrsim_test_support INTERFACE GTest::gtest GTest::gmock GTest::gtest_main tgrsim::options)
 
 # tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label]) adds one gtest executable.

@@ -143,6 +143,7 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   std::string err;
   const fs::path report = root_ / "report";
   const fs::path good = Scenario("bad", "  - HOTA >= 0.05\n");
+  // the cases that generate before they fail do so for 1 s of the tour (enough to reach the failure)
   EXPECT_EQ(Run("run " + Scenario("typo", "  - HOTTA >= 0.5\n").string() + " --out " + report.string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("typo.yaml:8: pass[0]: criterion 'HOTTA >= 0.5': unknown metric 'HOTTA'"));
   EXPECT_EQ(Run("run " + Scenario("op", "  - HOTA => 0.5\n").string() + " --out " + report.string(), &err), 2);
@@ -153,23 +154,23 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --detections files", &err), 2);
   EXPECT_THAT(err, HasSubstr("reads a sequence's files; a generated tour has none"));
   std::ofstream(root_ / "garbage.txt") << "1,1,10,10,20,40,1,-1,-1,-1\n2,1,ten,10,20,40,1,-1,-1,-1\n";
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-output " +
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-output " +
                     (root_ / "garbage.txt").string(),
                 &err),
             2);
   EXPECT_THAT(err, HasSubstr("garbage.txt:2:"));
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command false", &err), 2);
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-command false", &err), 2);
   EXPECT_THAT(err, HasSubstr("tracker command 'false' exited with status 1"));
   std::ofstream(root_ / "writes_garbage.sh") << "#!/bin/sh\necho 'frame id x' > \"$2\"\n";
   fs::permissions(root_ / "writes_garbage.sh", fs::perms::owner_all);
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command " +
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-command " +
                     (root_ / "writes_garbage.sh").string(),
                 &err),
             2);
   EXPECT_THAT(err, HasSubstr("bad.txt:1:"));
   std::ofstream(root_ / "crashes.sh") << "#!/bin/sh\nkill -SEGV $$\n";
   fs::permissions(root_ / "crashes.sh", fs::perms::owner_all);
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --tracker-command " +
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-command " +
                     (root_ / "crashes.sh").string(),
                 &err),
             2);

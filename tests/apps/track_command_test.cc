@@ -28,13 +28,13 @@ class TrackCommandTest : public ::testing::Test {
     root_ = new fs::path(fs::temp_directory_path() / ("tgrsim_track_cli_" + std::to_string(getpid())));
     fs::remove_all(*root_);
     fs::create_directories(*root_);
-    std::ofstream(*root_ / "small.yaml") << "name: small\nseed: 3\ngroup: {seed: 2, size: 5}\n"
-                                            "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n";
-    for (const char* images : {"", " --no-images"}) {
-      const std::string out = (*root_ / (std::string(images).empty() ? "seq" : "seq_noimg")).string();
-      const std::string command = "timeout 300 " + std::string(TGRSIM_BINARY) + " generate " + (*root_ / "small.yaml").string() +
-                                  " --out " + out + " --duration 5" + images + " >/dev/null 2>&1 </dev/null";
-      ASSERT_EQ(std::system(command.c_str()), 0);
+    std::ofstream(*root_ / "small.yaml") << tgrsim::testing::kSmall;
+    // the two sequences are generated once per build and copied: the cases write into them
+    for (const char* images : {"", "--no-images"}) {
+      const std::string name = std::string(images).empty() ? "seq" : "seq_noimg";
+      const fs::path cached = tgrsim::testing::CachedSequence("track_command/" + name, tgrsim::testing::kSmall, std::string("--duration 5 ") + images);
+      ASSERT_FALSE(cached.empty()) << "tgrsim generate failed for " << name;
+      fs::copy(cached, *root_ / name, fs::copy_options::recursive);
     }
   }
   static void TearDownTestSuite() {

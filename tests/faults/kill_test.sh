@@ -15,8 +15,8 @@ cd "${work}"
 case "${kind}" in
   generate) args=(generate "${scenario}");;
   run) args=(run "${scenario}" --no-video);;
-  dataset) args=(dataset "${scenario}" --groups 1 --duration 1);;
-  reid-data) args=(reid-data "${scenario}" --groups 1 --duration 1);;
+  dataset) args=(dataset "${scenario}" --groups 1 --duration 0.4);;  # 5 sequences of 10 frames
+  reid-data) args=(reid-data "${scenario}" --groups 1 --duration 0.4 --every 1);;
   *) echo "kill_test.sh: unknown command '${kind}'" >&2; exit 2;;
 esac
 
