@@ -19,10 +19,11 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// In the child between fork and exec: only async-signal-safe calls.
-[[noreturn]] void ExecShell(const char* command_line, int output_fd, int64_t max_file_bytes) {
+// In the child between fork and exec: only async-signal-safe calls (argv is built before the fork).
+[[noreturn]] void ExecShell(char* const argv[], int output_fd, int64_t max_file_bytes, pid_t parent) {
   setpgid(0, 0);
   prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(127);  // the parent died before the line above
   // dispositions this process set (SIGXFSZ, SIGPIPE ignored) must not reach the command
   signal(SIGXFSZ, SIG_DFL);
   signal(SIGPIPE, SIG_DFL);
@@ -37,7 +38,7 @@ double SecondsSince(Clock::time_point start) { return std::chrono::duration<doub
     const rlimit limit{static_cast<rlim_t>(max_file_bytes), static_cast<rlim_t>(max_file_bytes)};
     setrlimit(RLIMIT_FSIZE, &limit);
   }
-  execl("/bin/sh", "sh", "-c", command_line, static_cast<char*>(nullptr));
+  execv("/bin/sh", argv);
   _exit(127);
 }
 
@@ -51,6 +52,9 @@ ChildResult RunBoundedCommand(const std::string& command_line, const ChildLimits
     result.error = std::string("no pipe: ") + std::strerror(errno);
     return result;
   }
+  std::string sh = "sh", dash_c = "-c", line = command_line;
+  char* const argv[] = {sh.data(), dash_c.data(), line.data(), nullptr};
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     result.error = std::string("fork failed: ") + std::strerror(errno);
@@ -60,7 +64,7 @@ ChildResult RunBoundedCommand(const std::string& command_line, const ChildLimits
   }
   if (pid == 0) {
     // the write end must survive exec: dup2 onto 1 and 2 clears O_CLOEXEC on the copies
-    ExecShell(command_line.c_str(), fds[1], limits.max_file_bytes);
+    ExecShell(argv, fds[1], limits.max_file_bytes, parent);
   }
   setpgid(pid, pid);  // also here, so the group exists before any kill below
   close(fds[1]);
@@ -105,6 +109,12 @@ ChildResult RunBoundedCommand(const std::string& command_line, const ChildLimits
     }
   }
   close(read_fd);
+  // signals are delivered asynchronously: wait (up to a second) until no process of the group is
+  // left, so that nothing of the command still runs when this returns
+  for (int k = 0; k < 100 && kill(-pid, 0) == 0; ++k) {
+    kill(-pid, SIGKILL);
+    usleep(10000);
+  }
   if (tail.size() > limits.max_output_bytes) tail.erase(0, tail.size() - limits.max_output_bytes);
   result.seconds = SecondsSince(start);
   if (term_sent) {

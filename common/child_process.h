@@ -27,8 +27,9 @@ struct ChildResult {
 
 // Runs `command_line` through /bin/sh -c in a process group of its own, stdin from /dev/null and
 // stdout + stderr into a pipe this process drains (so a command that prints without end neither
-// blocks nor fills memory). When the shell ends, whatever is left of its group is killed; when the
-// timeout passes first, the group gets SIGTERM, then SIGKILL after grace_s. The command also dies
+// blocks nor fills memory). When the shell ends, whatever is left of its group is killed (and waited
+// for, up to a second, until it is gone); when the timeout passes first, the group gets SIGTERM,
+// then SIGKILL after grace_s. The command also dies
 // with this process (PR_SET_PDEATHSIG on the shell). Never throws for the command's behaviour.
 ChildResult RunBoundedCommand(const std::string& command_line, const ChildLimits& limits);
 
