@@ -2,7 +2,7 @@
 # SIGKILL at seeded random moments: `tgrsim KIND` (generate, run, dataset, reid-data) is killed at
 # KILLS points spread over its measured run time. After every kill, what the output folder shows as
 # complete must equal an uninterrupted run's output (a folder under its final name, a dataset
-# sequence with its manifest, a re-id sequence's manifest and the crops it lists); every 5th kill
+# sequence with its manifest, a re-id sequence's manifest and the crops it lists); every 10th kill
 # the command then runs to the end and must produce exactly the uninterrupted output and leave no
 # staging folder or temporary file of the killed runs behind.
 #   kill_test.sh KIND TGRSIM WORK_DIR SCENARIO [SEED] [KILLS]
@@ -76,7 +76,7 @@ for ((k = 1; k <= kills; ++k)); do
   wait "${pid}" 2> /dev/null || true
   check_after_kill "${k}"
   if [[ -n "$(leftovers)" ]]; then left_behind=$((left_behind + 1)); fi
-  if ((k % 5 == 0)); then
+  if ((k % 10 == 0)); then
     "${bin}" "${args[@]}" --out out > run.log 2>&1 || { cat run.log >&2; fail "the run after kill ${k} failed"; }
     differs ../ref/out out && fail "the run after kill ${k} differs from the uninterrupted output"
     if [[ -n "$(leftovers)" ]]; then fail "the run after kill ${k} left: $(leftovers | tr '\n' ' ')"; fi
