@@ -130,12 +130,11 @@ ChildResult RunBoundedCommand(const std::string& command_line, const ChildLimits
 }
 
 std::string PrintableTail(const std::string& text, int max_lines) {
-  size_t begin = text.size();
-  int lines = 0;
-  // a last line without its newline counts as one
+  // trailing newlines dropped; a last line without its newline counts as one
   size_t end = text.size();
   while (end > 0 && text[end - 1] == '\n') --end;
-  begin = end;
+  size_t begin = end;
+  int lines = 0;
   while (begin > 0) {
     if (text[begin - 1] == '\n' && ++lines >= max_lines) break;
     --begin;

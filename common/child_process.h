@@ -29,8 +29,8 @@ struct ChildResult {
 // stdout + stderr into a pipe this process drains (so a command that prints without end neither
 // blocks nor fills memory). When the shell ends, whatever is left of its group is killed (and waited
 // for, up to a second, until it is gone); when the timeout passes first, the group gets SIGTERM,
-// then SIGKILL after grace_s. The command also dies
-// with this process (PR_SET_PDEATHSIG on the shell). Never throws for the command's behaviour.
+// then SIGKILL after grace_s. The shell also dies with this process (PR_SET_PDEATHSIG). Never
+// throws for the command's behaviour.
 ChildResult RunBoundedCommand(const std::string& command_line, const ChildLimits& limits);
 
 // Returns text with every byte that is not printable ASCII, a tab or a newline shown as '?', cut

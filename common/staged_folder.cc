@@ -51,7 +51,7 @@ std::string StagingSuffix() {
   return ThisHost() + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
 }
 
-int RemoveLeftoversOfDeadWriters(const fs::path& target) {
+int RemoveLeftovers(const fs::path& target, LeftoverOwners owners) {
   std::error_code error;
   fs::path clean = target;
   if (clean.filename().empty()) clean = clean.parent_path();
@@ -64,7 +64,9 @@ int RemoveLeftoversOfDeadWriters(const fs::path& target) {
     for (const char* mark : {".tmp-tgrsim-", ".old-tgrsim-"}) {
       const std::string prefix = name + mark;
       if (leftover.size() <= prefix.size() || leftover.compare(0, prefix.size(), prefix) != 0) continue;
-      if (!WriterIsGone(std::string_view(leftover).substr(prefix.size()))) continue;
+      if (owners == LeftoverOwners::kDeadWritersOfThisHost && !WriterIsGone(std::string_view(leftover).substr(prefix.size()))) {
+        continue;
+      }
       std::error_code ignored;
       if (fs::remove_all(entry.path(), ignored) > 0 && !ignored) ++removed;
     }

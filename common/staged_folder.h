@@ -38,11 +38,19 @@ class StagedFolder {
 // "HOST-PID-N": a name of this process and call for staging folders and temporary files; N counts up.
 std::string StagingSuffix();
 
+// Whose leftovers RemoveLeftovers takes: those of writers on this host whose process is gone (a
+// writer of another host on a shared filesystem, or one still running, is left alone), or every
+// writer's (for a caller that owns the target alone, such as a dataset shard its sequences).
+enum class LeftoverOwners { kDeadWritersOfThisHost, kAnyWriter };
+
 // Removes the staging folders, temporaries and set-aside folders (TARGET.tmp-tgrsim-*,
-// TARGET.old-tgrsim-*) that writers on this host left beside `target` and whose process is gone
-// (a writer of another host on a shared filesystem, or one still running, is left alone). Returns
-// how many it removed.
-int RemoveLeftoversOfDeadWriters(const std::filesystem::path& target);
+// TARGET.old-tgrsim-*) beside `target` of the given owners; returns how many it removed.
+int RemoveLeftovers(const std::filesystem::path& target, LeftoverOwners owners);
+
+// RemoveLeftovers(target, kDeadWritersOfThisHost): what StagedFolder does before it stages.
+inline int RemoveLeftoversOfDeadWriters(const std::filesystem::path& target) {
+  return RemoveLeftovers(target, LeftoverOwners::kDeadWritersOfThisHost);
+}
 
 // Refuses a folder that a staged write would replace unless it is missing, empty, or an earlier
 // output of the same kind (it holds every one of `markers`); refuses the working directory and

@@ -7,6 +7,7 @@
 
 #include "common/fingerprint.h"
 #include "common/input_error.h"
+#include "common/staged_folder.h"
 
 namespace tgrsim::scenarios {
 namespace {
@@ -95,19 +96,7 @@ void WriteSequenceManifest(const fs::path& sequence_dir, const DatasetEntry& ent
   WriteFileAtomically(sequence_dir / kManifestFile, j.dump(1) + "\n");
 }
 
-int RemoveStaleStaging(const fs::path& sequence_dir) {
-  std::error_code error;
-  const fs::path parent = sequence_dir.parent_path();
-  if (!fs::is_directory(parent, error)) return 0;
-  const std::string prefix = sequence_dir.filename().string() + kStagingMark;
-  int removed = 0;
-  for (const auto& entry : fs::directory_iterator(parent, error)) {
-    if (entry.path().filename().string().rfind(prefix, 0) != 0) continue;
-    fs::remove_all(entry.path(), error);
-    if (!error) ++removed;
-  }
-  return removed;
-}
+int RemoveStaleStaging(const fs::path& sequence_dir) { return RemoveLeftovers(sequence_dir, LeftoverOwners::kAnyWriter); }
 
 DatasetCheck CheckDataset(const fs::path& dir) {
   std::error_code error;

@@ -23,7 +23,8 @@ void WriteDatasetPlan(const std::filesystem::path& dir, const Scenario& base, co
 // checksum of every file below the folder.
 void WriteSequenceManifest(const std::filesystem::path& sequence_dir, const DatasetEntry& entry, const DatasetConfig& config);
 
-// Removes staging folders (NAME.tmp-tgrsim-*) left beside `sequence_dir` by a killed writer; returns
+// Removes staging and set-aside folders (NAME.tmp-tgrsim-*, NAME.old-tgrsim-*) left beside
+// `sequence_dir` by any writer (a shard owns its sequences, whichever host ran it before); returns
 // how many it removed.
 int RemoveStaleStaging(const std::filesystem::path& sequence_dir);
 
