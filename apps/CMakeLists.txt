@@ -14,14 +14,14 @@ target_compile_definitions(tgrsim PRIVATE TGRSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tgrsim PRIVATE tgrsim::options)
 
 add_executable(tgrsim-eval eval_main.cc eval_command.cc)
-target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::scenarios tgrsim::metrics tgrsim::dataset tgrsim::options)
+target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset tgrsim::options)
 
 add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc tracking_flags.cc)
-target_link_libraries(tgrsim-track PRIVATE tgrsim_cli tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset
+target_link_libraries(tgrsim-track PRIVATE tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
   opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc tracking_flags.cc)
-target_link_libraries(tgrsim-sim PRIVATE tgrsim_cli tgrsim::tracker tgrsim::scenarios tgrsim::metrics tgrsim::dataset
+target_link_libraries(tgrsim-sim PRIVATE tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
   tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 foreach(program tgrsim-eval tgrsim-track tgrsim-sim)

@@ -13,7 +13,7 @@
 #include "common/input_error.h"
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
-#include "scenarios/report_images.h"
+#include "harness/report_images.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -62,7 +62,7 @@ void RunDraw(const DrawArguments& args) {
   }
   for (const dataset::MotRow& row : wb) {
     if (row.frame_index != args.frame) continue;
-    const cv::Scalar colour = row.zero_marked != 0 ? scenarios::IdColour(row.id) : cv::Scalar(150, 150, 150);
+    const cv::Scalar colour = row.zero_marked != 0 ? harness::IdColour(row.id) : cv::Scalar(150, 150, 150);
     const cv::Rect rect = ToRect(row);
     cv::rectangle(image, rect, colour, 2);
     char text[48];

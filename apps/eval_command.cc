@@ -15,11 +15,11 @@
 #include "common/input_error.h"
 #include "dataset/seqinfo.h"
 #include "dataset/trackeval_layout.h"
+#include "harness/scenario.h"
 #include "metrics/eval_sequence.h"
 #include "metrics/evaluator.h"
 #include "metrics/id_events.h"
 #include "metrics/report.h"
-#include "scenarios/scenario.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -50,7 +50,7 @@ struct EvalArguments {
 // The id-event figures `tgrsim run` reports (re-appearances with their id back, switches at the
 // border) of a prepared sequence, with a scenario's default event settings at its frame rate.
 nlohmann::json EventFigures(const metrics::EvalSequence& sequence, double frame_rate_hz) {
-  const metrics::IdTimeline t = metrics::ComputeIdTimeline(sequence, scenarios::EventConfig{}.InFrames(frame_rate_hz));
+  const metrics::IdTimeline t = metrics::ComputeIdTimeline(sequence, harness::EventConfig{}.InFrames(frame_rate_hz));
   auto share = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
   return {{"REAPPEARANCES", t.reappearances},
           {"REAPPEAR_SAME_ID", share(t.ReappearSameIdShare())},

@@ -11,11 +11,11 @@
 #include "apps/command_main.h"
 #include "apps/commands.h"
 #include "common/input_error.h"
-#include "scenarios/dataset_check.h"
-#include "scenarios/dataset_plan.h"
-#include "scenarios/generate.h"
-#include "scenarios/reid_data.h"
-#include "scenarios/scenario.h"
+#include "dataset_builder/dataset_check.h"
+#include "dataset_builder/dataset_plan.h"
+#include "dataset_builder/reid_data.h"
+#include "harness/generate.h"
+#include "harness/scenario.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -48,7 +48,7 @@ struct DatasetArguments : PlanArguments {
 };
 
 struct ReidDataArguments : PlanArguments {
-  scenarios::ReidDataConfig config;
+  dataset_builder::ReidDataConfig config;
 };
 
 // The plan options of `dataset` and `reid-data`; the help texts say what each writes.
@@ -63,13 +63,13 @@ void AddPlanOptions(CLI::App* cmd, PlanArguments& args, const char* scenario_hel
 }
 
 // The plan of a dataset command, with every tour cut to --duration when given.
-std::vector<scenarios::DatasetEntry> Plan(const scenarios::Scenario& base, const scenarios::DatasetConfig& config,
-                                          const std::optional<double>& duration_s, const char* command) {
-  std::vector<scenarios::DatasetEntry> plan = scenarios::PlanDataset(base, config);
+std::vector<dataset_builder::DatasetEntry> Plan(const harness::Scenario& base, const dataset_builder::DatasetConfig& config,
+                                                const std::optional<double>& duration_s, const char* command) {
+  std::vector<dataset_builder::DatasetEntry> plan = dataset_builder::PlanDataset(base, config);
   if (duration_s) {
     if (!(*duration_s > 0.0))
       throw InputError(std::string(command) + ": --duration must be positive, got " + ShortestText(*duration_s));
-    for (scenarios::DatasetEntry& entry : plan) entry.scenario.duration_s = *duration_s;
+    for (dataset_builder::DatasetEntry& entry : plan) entry.scenario.duration_s = *duration_s;
   }
   return plan;
 }
@@ -90,7 +90,7 @@ void EndProgress() {
   if (isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\n");
 }
 
-std::string Summary(const scenarios::WriteReport& r) {
+std::string Summary(const harness::WriteReport& r) {
   char line[256];
   std::snprintf(line, sizeof(line),
                 "%d frames in %.1f s (%.1f fps; simulate %.1f s, render %.1f s, ground truth %.1f s, waiting for the "
@@ -101,7 +101,7 @@ std::string Summary(const scenarios::WriteReport& r) {
 }
 
 void RunGenerate(const GenerateArguments& args) {
-  scenarios::Scenario scenario = scenarios::ReadScenarioFile(args.scenario);
+  harness::Scenario scenario = harness::ReadScenarioFile(args.scenario);
   if (args.seed) scenario.world.seed = *args.seed;
   if (args.duration_s) {
     if (!(*args.duration_s > 0.0)) {
@@ -109,20 +109,20 @@ void RunGenerate(const GenerateArguments& args) {
     }
     scenario.duration_s = *args.duration_s;
   }
-  scenarios::WriteOptions options;
+  harness::WriteOptions options;
   options.images = !args.no_images;
   options.overlay = args.overlay;
   options.video = args.video;
   options.progress = Progress("generate " + scenario.name);
-  const scenarios::WriteReport report = scenarios::WriteSequence(scenario, args.out, options);
+  const harness::WriteReport report = harness::WriteSequence(scenario, args.out, options);
   EndProgress();
   std::cout << "Generated " << scenario.name << ": " << Summary(report) << "; wrote " << args.out << "\n";
 }
 
 // The base scenario's plan (groups, seed, shard, --duration) and its config.
-std::vector<scenarios::DatasetEntry> PlanOf(const PlanArguments& args, const char* command, scenarios::DatasetConfig* config,
-                                            scenarios::Scenario* base_out = nullptr) {
-  const scenarios::Scenario base = scenarios::ReadScenarioFile(args.scenario);
+std::vector<dataset_builder::DatasetEntry> PlanOf(const PlanArguments& args, const char* command,
+                                                  dataset_builder::DatasetConfig* config, harness::Scenario* base_out = nullptr) {
+  const harness::Scenario base = harness::ReadScenarioFile(args.scenario);
   if (base_out != nullptr) *base_out = base;
   config->groups = args.groups;
   config->seed = args.seed;
@@ -134,44 +134,44 @@ void CheckDatasetFolder(const DatasetArguments& args) {
   if (!args.scenario.empty() || !args.out.empty()) {
     throw InputError("dataset: --check DIR takes no scenario and no --out (it checks the folder it names)");
   }
-  const scenarios::DatasetCheck check = scenarios::CheckDataset(args.check);
-  std::cout << scenarios::FormatDatasetCheck(check, args.check);
+  const dataset_builder::DatasetCheck check = dataset_builder::CheckDataset(args.check);
+  std::cout << dataset_builder::FormatDatasetCheck(check, args.check);
   if (!check.Complete()) throw ScenarioFailed("dataset " + args.check + " is incomplete");
 }
 
 void RunDataset(const DatasetArguments& args) {
   if (!args.check.empty()) return CheckDatasetFolder(args);
   if (args.scenario.empty() || args.out.empty()) throw InputError("dataset: give a scenario and --out DIR (or --check DIR)");
-  scenarios::DatasetConfig config;
-  scenarios::Scenario base;
-  const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "dataset", &config, &base);
+  dataset_builder::DatasetConfig config;
+  harness::Scenario base;
+  const std::vector<dataset_builder::DatasetEntry> plan = PlanOf(args, "dataset", &config, &base);
   const fs::path out = args.out;
   // TrackEval's layout: <out>/TGRSIM-<split>/<sequence>/, <out>/seqmaps/TGRSIM-<split>.txt (all
   // sequences of the dataset, whichever shard this is, so that merged shards agree)
   std::string train_map = "name\n";
   std::string test_map = "name\n";
-  for (const scenarios::DatasetEntry& entry : plan) (entry.split == "test" ? test_map : train_map) += entry.name + "\n";
+  for (const dataset_builder::DatasetEntry& entry : plan) (entry.split == "test" ? test_map : train_map) += entry.name + "\n";
   std::error_code error;
   fs::create_directories(out / "seqmaps", error);
   if (error) throw InputError(out.string() + ": cannot create folders (" + error.message() + ")");
   // the plan first (what --check verifies), identical from every shard
-  scenarios::WriteDatasetPlan(out, base, config, plan);
+  dataset_builder::WriteDatasetPlan(out, base, config, plan);
   WriteFileAtomically(out / "seqmaps" / "TGRSIM-train.txt", train_map);
   WriteFileAtomically(out / "seqmaps" / "TGRSIM-test.txt", test_map);
   int done = 0;
   for (size_t k = 0; k < plan.size(); ++k) {
-    if (!scenarios::InShard(config, k)) continue;
-    const scenarios::DatasetEntry& entry = plan[k];
+    if (!dataset_builder::InShard(config, k)) continue;
+    const dataset_builder::DatasetEntry& entry = plan[k];
     const fs::path target = out / ("TGRSIM-" + entry.split) / entry.name;
     // this shard owns the sequence: a staging folder beside it is a killed attempt's
-    if (const int removed = scenarios::RemoveStaleStaging(target); removed > 0) {
+    if (const int removed = dataset_builder::RemoveStaleStaging(target); removed > 0) {
       std::cout << entry.split << "/" << entry.name << ": removed " << removed << " staging folder(s) of an unfinished run\n";
     }
-    scenarios::WriteOptions options;
+    harness::WriteOptions options;
     options.images = !args.no_images;
     options.progress = Progress("dataset " + entry.name);
-    options.before_commit = [&](const fs::path& staged) { scenarios::WriteSequenceManifest(staged, entry, config); };
-    const scenarios::WriteReport report = scenarios::WriteSequence(entry.scenario, target, options);
+    options.before_commit = [&](const fs::path& staged) { dataset_builder::WriteSequenceManifest(staged, entry, config); };
+    const harness::WriteReport report = harness::WriteSequence(entry.scenario, target, options);
     EndProgress();
     ++done;
     std::cout << entry.split << "/" << entry.name << ": " << Summary(report) << "\n";
@@ -181,12 +181,12 @@ void RunDataset(const DatasetArguments& args) {
 }
 
 void RunReidData(const ReidDataArguments& args) {
-  scenarios::DatasetConfig config;
-  const std::vector<scenarios::DatasetEntry> plan = PlanOf(args, "reid-data", &config);
+  dataset_builder::DatasetConfig config;
+  const std::vector<dataset_builder::DatasetEntry> plan = PlanOf(args, "reid-data", &config);
   args.config.ValidateOrThrow();
   const bool terminal = isatty(fileno(stderr)) != 0;
-  const scenarios::ReidDataReport report =
-      scenarios::WriteReidData(plan, config, args.config, args.out, [terminal](const std::string& name, int frame) {
+  const dataset_builder::ReidDataReport report =
+      dataset_builder::WriteReidData(plan, config, args.config, args.out, [terminal](const std::string& name, int frame) {
         if (terminal && frame % 50 == 0) std::fprintf(stderr, "\rreid-data %s: frame %d   ", name.c_str(), frame);
       });
   EndProgress();
@@ -200,7 +200,7 @@ void RunReidData(const ReidDataArguments& args) {
 }  // namespace
 
 // Parses "i/N" into the dataset config; `command` names the command in the message.
-void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config) {
+void ParseShard(const std::string& text, const char* command, dataset_builder::DatasetConfig* config) {
   int index = 0;
   int count = 0;
   char tail = 0;

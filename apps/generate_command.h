@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "scenarios/dataset_plan.h"
+#include "dataset_builder/dataset_plan.h"
 
 namespace tgrsim::apps {
 
@@ -22,6 +22,6 @@ void AddReidDataCommand(CLI::App& app);
 
 // Parses --shard "i/N" into the config (`command` names the command in the message); the config's
 // ValidateOrThrow then checks that it partitions.
-void ParseShard(const std::string& text, const char* command, scenarios::DatasetConfig* config);
+void ParseShard(const std::string& text, const char* command, dataset_builder::DatasetConfig* config);
 
 }  // namespace tgrsim::apps

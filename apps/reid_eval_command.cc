@@ -15,9 +15,9 @@
 
 #include "apps/commands.h"
 #include "common/input_error.h"
+#include "dataset_builder/reid_data.h"
+#include "harness/report_images.h"
 #include "metrics/reid_metrics.h"
-#include "scenarios/reid_data.h"
-#include "scenarios/report_images.h"
 #include "tracker/appearance.h"
 #include "tracker/deep_sort_tracker.h"
 #include "tracker/onnx_embedder.h"
@@ -57,7 +57,7 @@ std::vector<metrics::ReidSample> EmbedFolder(const fs::path& folder, const track
     std::vector<cv::Mat> crops;
     const size_t end = std::min(files.size(), start + kBatch);
     for (size_t k = start; k < end; ++k) {
-      const scenarios::ReidCropKey key = scenarios::ParseReidCropName(files[k].filename().string());
+      const dataset_builder::ReidCropKey key = dataset_builder::ParseReidCropName(files[k].filename().string());
       cv::Mat crop = cv::imread(files[k].string(), cv::IMREAD_COLOR);
       if (crop.empty()) throw InputError(files[k].string() + ": not a readable image");
       crops.push_back(crop);
@@ -162,10 +162,10 @@ void RunReidEval(const ReidEvalArguments& args) {
   // what TGRMPT's threshold sees: fused features, mean distance over a gallery of 50, per round kind
   std::vector<metrics::ReidSample> fused = parts["wb+hs"].first;
   fused.insert(fused.end(), parts["wb+hs"].second.begin(), parts["wb+hs"].second.end());
-  std::vector<scenarios::DistancePanel> panels;
+  std::vector<harness::DistancePanel> panels;
   for (const bool casual : {true, false}) {
     const metrics::ReidDistances d = metrics::WithinRoundDistances(OfRounds(fused, casual), 50);
-    scenarios::DistancePanel panel;
+    harness::DistancePanel panel;
     panel.title = std::string(casual ? "casual" : "same-cloth") + " rounds, wb+hs, within a round";
     panel.same = d.same;
     panel.different = d.different;
@@ -173,7 +173,7 @@ void RunReidEval(const ReidEvalArguments& args) {
   }
   const std::string name = args.embedder.rfind("onnx:", 0) == 0 ? "onnx" : args.embedder;
   const fs::path histogram = args.histogram.empty() ? dir / ("reid_distances_" + name + ".png") : fs::path(args.histogram);
-  const cv::Mat image = scenarios::DrawDistanceHistogram(
+  const cv::Mat image = harness::DrawDistanceHistogram(
       panels, args.tau, "reid-eval " + dir.filename().string() + ", embedder " + args.embedder + ": distances of the test split");
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", image, png)) throw InputError(histogram.string() + ": cannot be encoded");

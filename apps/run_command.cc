@@ -13,8 +13,8 @@
 #include "apps/commands.h"
 #include "apps/tracking_flags.h"
 #include "common/input_error.h"
-#include "scenarios/run.h"
-#include "scenarios/scenario.h"
+#include "harness/run.h"
+#include "harness/scenario.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -34,7 +34,7 @@ struct RunArguments {
 
 // A progress line on stderr (rewritten on a terminal, every 500 frames otherwise): frames done,
 // frames per second, tour time and phase, and the time left when the length is known.
-std::function<void(int, double, const std::string&)> Progress(const scenarios::Scenario& scenario) {
+std::function<void(int, double, const std::string&)> Progress(const harness::Scenario& scenario) {
   const bool terminal = isatty(fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
   const int expected = scenario.duration_s > 0.0 ? static_cast<int>(scenario.duration_s * scenario.world.frame_rate_hz) : 0;
@@ -60,23 +60,23 @@ std::function<void(int, double, const std::string&)> Progress(const scenarios::S
 }
 
 void RunRun(const RunArguments& args) {
-  scenarios::Scenario scenario = scenarios::ReadScenarioFile(args.scenario);
+  harness::Scenario scenario = harness::ReadScenarioFile(args.scenario);
   if (args.seed) scenario.world.seed = *args.seed;
   if (args.duration_s) {
     if (!(*args.duration_s > 0.0)) throw InputError("run: --duration must be positive, got " + ShortestText(*args.duration_s));
     scenario.duration_s = *args.duration_s;
   }
   scenario.tracking = args.flags.Apply(scenario.tracking);
-  scenarios::RunOptions options;
+  harness::RunOptions options;
   options.report_dir = args.out.empty() ? fs::path("tgrsim-runs") / scenario.name : fs::path(args.out);
   options.video = !args.no_video;
   options.tracker_output = args.tracker_output;
   options.tracker_command = args.tracker_command;
   options.progress = Progress(scenario);
-  const scenarios::RunResult result = scenarios::RunScenario(scenario, options);
+  const harness::RunResult result = harness::RunScenario(scenario, options);
   if (isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\n");
-  std::cout << scenarios::FormatRunSummary(scenario, result);
-  const scenarios::RunTimings& t = result.timings;
+  std::cout << harness::FormatRunSummary(scenario, result);
+  const harness::RunTimings& t = result.timings;
   char line[400];
   std::snprintf(line, sizeof(line),
                 "%d frames in %.1f s (%.1f fps): simulate %.1f s, render %.1f s, ground truth %.1f s, detect %.1f s, "

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "common/input_error.h"
-#include "scenarios/tracking_config.h"
+#include "harness/tracking_config.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -54,7 +54,7 @@ void TrackingFlags::AddTo(CLI::App* cmd, const std::string& config_help) {
 }
 
 tracker::TrackingOptions TrackingFlags::Apply(const tracker::TrackingOptions& base) const {
-  tracker::TrackingOptions options = config.empty() ? base : scenarios::ReadTrackingConfigFile(config);
+  tracker::TrackingOptions options = config.empty() ? base : harness::ReadTrackingConfigFile(config);
   if (tracker_name) {
     CheckChoice("--tracker", *tracker_name, tracker::TrackerNames());
     options.tracker = tracker::MakeTrackerSpec(*tracker_name);

@@ -8,10 +8,10 @@ target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_bench PRIVATE TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(render_bench PRIVATE tgrsim::sim benchmark::benchmark tgrsim::options)
 
-add_executable(generate_bench scenarios/generate_bench.cc)
+add_executable(generate_bench harness/generate_bench.cc)
 target_include_directories(generate_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(generate_bench PRIVATE TGRSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(generate_bench PRIVATE tgrsim::scenarios benchmark::benchmark tgrsim::options)
+target_link_libraries(generate_bench PRIVATE tgrsim::harness benchmark::benchmark tgrsim::options)
 
 add_executable(track_bench tracker/track_bench.cc)
 target_include_directories(track_bench PRIVATE ${PROJECT_SOURCE_DIR})

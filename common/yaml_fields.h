@@ -1,7 +1,7 @@
 #pragma once
 
 // The strict YAML reader and the writer behind every YAML file the project reads: scenario files
-// (scenarios/scenario.h), tracking configs (scenarios/tracking_config.h) and camera.yaml
+// (harness/scenario.h), tracking configs (harness/tracking_config.h) and camera.yaml
 // (camera_model/camera_intrinsics.h). A config's fields are named once, in a Visit function that
 // both a YamlReader and a YamlWriter walk, so a written file reads back to the same values. Each
 // field's line is taken from yaml-cpp's marks as it is read; a validator that throws a FieldError

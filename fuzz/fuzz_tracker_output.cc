@@ -1,6 +1,6 @@
 // An external tracker's output as `tgrsim run` takes it: the MOTChallenge tracker file parsed with
 // the sequence's length (dataset/mot_file.h), then scored against a fixed ground truth with every
-// metric and the id timeline (scenarios/run_stages.h ScoreRun). Whatever the rows, the scores must
+// metric and the id timeline (harness/run_stages.h ScoreRun). Whatever the rows, the scores must
 // be figures the report can hold: shares in [0, 1], counts not negative, nothing NaN but the
 // shares that are undefined when nothing happened.
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "dataset/mot_file.h"
 #include "fuzz/fuzz_check.h"
-#include "scenarios/run_stages.h"
+#include "harness/run_stages.h"
 
 namespace {
 
@@ -40,7 +40,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   tgrsim::fuzz::ExpectParsedOrInputError([&] {
     const std::vector<tgrsim::dataset::MotRow> tracks = tgrsim::dataset::ParseMotText(
         tgrsim::fuzz::AsText(data, size), tgrsim::fuzz::kLabel, tgrsim::dataset::MotFileKind::kTracker, kSeqLength);
-    const tgrsim::scenarios::RunScores scores = tgrsim::scenarios::ScoreRun(gt, tracks, kSeqLength, {}, std::string(tgrsim::fuzz::kLabel));
+    const tgrsim::harness::RunScores scores =
+        tgrsim::harness::ScoreRun(gt, tracks, kSeqLength, {}, std::string(tgrsim::fuzz::kLabel));
     for (const char* share : {"HOTA", "DetA", "AssA", "LocA", "IDF1", "IDP", "IDR", "MOTP", "TGR_HOTA", "REAPPEAR_SAME_ID"}) {
       CheckShare(scores.figures, share);
     }

@@ -99,22 +99,23 @@ tgrsim_add_test(tracker_test
     tracker/simulated_detector_test.cc
   LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs)
 
-tgrsim_add_test(scenarios_test
+# The harness and the two libraries built on it (datasets, the paper's experiment), in one executable.
+tgrsim_add_test(harness_test
   SOURCES
-    scenarios/criteria_test.cc
-    scenarios/dataset_check_test.cc
-    scenarios/experiment_test.cc
-    scenarios/run_stages_test.cc
-    scenarios/dataset_plan_test.cc
-    scenarios/scenario_test.cc
-    scenarios/sequence_files_test.cc
-    scenarios/tracking_config_test.cc
-  LIBS tgrsim::scenarios)
-target_compile_definitions(scenarios_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    harness/criteria_test.cc
+    harness/run_stages_test.cc
+    harness/scenario_test.cc
+    harness/sequence_files_test.cc
+    harness/tracking_config_test.cc
+    dataset_builder/dataset_check_test.cc
+    dataset_builder/dataset_plan_test.cc
+    experiment/experiment_test.cc
+  LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness)
+target_compile_definitions(harness_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-tgrsim_add_test(scenarios_render_test
-  SOURCES scenarios/generate_test.cc scenarios/reid_data_test.cc
-  LIBS tgrsim::scenarios
+tgrsim_add_test(harness_render_test
+  SOURCES harness/generate_test.cc dataset_builder/reid_data_test.cc
+  LIBS tgrsim::dataset_builder tgrsim::harness
   LABEL slow)
 
 tgrsim_add_test(sim_render_test
@@ -159,7 +160,7 @@ endforeach()
 # TGRDB test split; passes when the orderings checked at that scale hold and the cache keeps its
 # promises (reuse, rerun of one variant, resume after SIGKILL; label experiment).
 add_test(NAME experiment.paper_ci
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiments/paper_ci_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiment/paper_ci_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
 set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500)
 

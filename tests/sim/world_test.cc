@@ -75,7 +75,7 @@ TEST(WorldTest, WholeRoundKeepsEveryoneApartFollowsOutOfViewAndComesBack) {
               stats.min_clearance_m, 100.0 * stats.transit_in_view / std::max(1L, stats.transit_person_frames));
   EXPECT_GE(stats.min_clearance_m, 0.0);  // nobody interpenetrates anybody or anything
   // fewer than 5% of transit person-frames in view (head centres here; the rendered ground truth is
-  // checked the same way in tests/scenarios/generate_test.cc)
+  // checked the same way in tests/harness/generate_test.cc)
   EXPECT_LT(static_cast<double>(stats.transit_in_view), 0.05 * static_cast<double>(stats.transit_person_frames));
   ASSERT_EQ(stats.seen_after_transit.size(), 4u);
   for (size_t stop = 0; stop < 4; ++stop) {

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "dataset/mot_file.h"
+#include "harness/sequence_files.h"
+#include "metrics/id_events.h"
+
+namespace tgrsim::harness {
+
+// A stable BGR colour per id (overlays, drawings).
+cv::Scalar IdColour(int id);
+
+// Draws the ground truth of a frame onto a BGR image: whole-body boxes (green, grey when below the
+// consider threshold), head-shoulder boxes (yellow) and ids.
+void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibility);
+
+// Draws one frame of a run's overlay video onto a BGR image: the ground truth thin in white (id
+// and visibility above the box, grey below the consider threshold), the tracker's boxes thick in
+// their id's colour with "T<id>" inside the bottom edge, and the frame, time and phase.
+void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility);
+
+// Draws the id timeline of a run (BGR): one row per ground-truth person over the frames, coloured by
+// the tracker id assigned (white: not in the ground truth, grey: in it without a track), tour
+// phases marked above, id switches as black ticks, re-appearances as triangles (green: the old id
+// came back, red: it did not), a time axis and a legend. phases[k] is frame k + 1's phase label.
+cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
+                       const std::string& title);
+
+// One panel of a distance histogram: the distances of same-person and different-person pairs.
+struct DistancePanel {
+  std::string title;
+  std::vector<double> same;
+  std::vector<double> different;
+};
+
+// Draws histograms (BGR) of cosine distances, one panel per entry side by side: the share of
+// same-person pairs per bin in green, different-person pairs in red (each normalised to its own
+// count), the threshold tau as a vertical line, and per panel the share of same pairs above tau
+// and of different pairs at or below it.
+cv::Mat DrawDistanceHistogram(const std::vector<DistancePanel>& panels, double tau, const std::string& title);
+
+}  // namespace tgrsim::harness

@@ -1,0 +1,426 @@
+#include "harness/run.h"
+
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/child_process.h"
+#include "common/input_error.h"
+#include "common/ordered_worker.h"
+#include "common/staged_folder.h"
+#include "common/stopwatch.h"
+#include "dataset/seqinfo.h"
+#include "harness/generate.h"
+#include "harness/report_images.h"
+#include "harness/run_stages.h"
+#include "harness/sequence_files.h"
+#include "harness/tracking_config.h"
+#include "metrics/evaluator.h"
+#include "metrics/report.h"
+#include "tracker/mot_boxes.h"
+
+namespace tgrsim::harness {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kBenchmark = "TGRSIM";
+constexpr const char* kSplit = "test";
+
+// An MPEG-4 writer opened on the first frame.
+class Mp4 {
+ public:
+  Mp4(fs::path path, double fps) : path_(std::move(path)), fps_(fps) {}
+  void Write(const cv::Mat& bgr) {
+    if (!writer_.isOpened()) {
+      writer_.open(path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, bgr.size());
+      if (!writer_.isOpened()) throw InputError(path_.string() + ": OpenCV cannot open an MPEG-4 video writer");
+    }
+    writer_.write(bgr);
+  }
+  void Close() { writer_.release(); }
+
+ private:
+  fs::path path_;
+  double fps_;
+  cv::VideoWriter writer_;
+};
+
+// MOTChallenge detection rows (id -1, 1-based boxes) of one frame's boxes.
+void AppendDetectionRows(int frame, const std::vector<tracker::Tlwh>& boxes, const std::vector<double>& confidences,
+                         std::vector<dataset::MotRow>* rows) {
+  for (size_t k = 0; k < boxes.size(); ++k) rows->push_back(tracker::ToMotRow(frame, boxes[k], confidences[k]));
+}
+
+std::string Quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs the external tracker: COMMAND SEQUENCE_DIR OUTPUT_FILE through /bin/sh in a process group
+// of its own, within the scenario's time and output-size limits. Throws InputError when it cannot
+// start, exits non-zero, dies, runs out of time or writes no (or too large an) output file; returns
+// the tail of what it printed.
+std::string RunTrackerCommand(const std::string& command, const Scenario& scenario, const fs::path& sequence,
+                              const fs::path& output) {
+  const std::string line = command + " " + Quoted(sequence.string()) + " " + Quoted(output.string());
+  std::fflush(nullptr);
+  ChildLimits limits;
+  limits.timeout_s = scenario.tracker_timeout_s;
+  limits.max_file_bytes = scenario.TrackerMaxOutputBytes();
+  const ChildResult result = RunBoundedCommand(line, limits);
+  const std::string said = result.output_bytes == 0 ? std::string()
+                                                    : "; it printed " + std::to_string(result.output_bytes) +
+                                                          " bytes, ending:\n" + PrintableTail(result.output_tail, 5);
+  const std::string name = "tracker command '" + command + "'";
+  // a write past RLIMIT_FSIZE raises SIGXFSZ: the command dies of it, or its shell reports 128 + it
+  if ((result.end == ChildResult::End::kSignaled && result.signal == SIGXFSZ) ||
+      (result.end == ChildResult::End::kExited && result.exit_status == 128 + SIGXFSZ)) {
+    throw InputError(name + " wrote a file larger than tracker_max_output_mb = " +
+                     std::to_string(scenario.tracker_max_output_mb) + " MB and was stopped" + said);
+  }
+  switch (result.end) {
+    case ChildResult::End::kNotStarted: throw InputError(name + ": cannot be started (" + result.error + ")");
+    case ChildResult::End::kTimedOut:
+      throw InputError(name + " did not end within tracker_timeout_s = " + ShortestText(scenario.tracker_timeout_s) +
+                       " s; its process group was ended" + said);
+    case ChildResult::End::kSignaled: throw InputError(name + " was killed by signal " + std::to_string(result.signal) + said);
+    case ChildResult::End::kExited:
+      if (result.exit_status != 0) {
+        throw InputError(name + " exited with status " + std::to_string(result.exit_status) +
+                         (result.exit_status == 127 ? " (command not found?)" : "") + said);
+      }
+  }
+  std::error_code error;
+  if (!fs::is_regular_file(output, error)) throw InputError(name + " wrote no output file " + output.string() + said);
+  const uintmax_t bytes = fs::file_size(output, error);
+  if (!error && bytes >= static_cast<uintmax_t>(scenario.TrackerMaxOutputBytes())) {
+    throw InputError(name + ": its output " + output.string() +
+                     " reached tracker_max_output_mb = " + std::to_string(scenario.tracker_max_output_mb) + " MB");
+  }
+  return result.output_tail;
+}
+
+nlohmann::json NumberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vector<FrameRecord>& frames) {
+  std::string out =
+      "frame,time_s,phase,event,gt_id,previous_tracker_id,tracker_id,recovered,absent_frames,settled_tracker_id,"
+      "settled_recovered,near_entry_exit\n";
+  for (const metrics::IdEvent& e : timeline.events) {
+    const FrameRecord& f = frames[static_cast<size_t>(e.frame - 1)];
+    const bool reappearance = e.kind == metrics::IdEventKind::kReappearance;
+    char line[256];
+    std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d\n", e.frame, f.time_s, f.phase.c_str(),
+                  metrics::IdEventName(e.kind).c_str(), e.gt_id, e.previous_tracker_id, e.tracker_id,
+                  reappearance && e.recovered ? 1 : 0, e.absent_frames, reappearance ? e.settled_tracker_id : -1,
+                  reappearance && e.settled_recovered ? 1 : 0, e.near_entry_exit ? 1 : 0);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace
+
+RunPaths RunPaths::Of(const fs::path& dir, const std::string& name) {
+  RunPaths p;
+  p.dir = dir;
+  p.sequence_dir = dir / "gt" / (std::string(kBenchmark) + "-" + kSplit) / name;
+  p.input_dir = dir / "tracker_input" / name;
+  return p;
+}
+
+void CheckRunInput(const Scenario& scenario, const RunOptions& options) {
+  scenario.ValidateOrThrow();
+  if (!options.tracker_output.empty() && !options.tracker_command.empty()) {
+    throw InputError("run: give a tracker output or a tracker command, not both");
+  }
+  if (!options.tracker_output.empty() && !fs::is_regular_file(options.tracker_output)) {
+    throw InputError(options.tracker_output.string() + ": no such tracker output file");
+  }
+  if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
+    throw InputError("run: detector.source " + scenario.tracking.detector.name +
+                     " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
+  }
+  CheckReplaceableFolder(options.report_dir, {"metrics.json", "scenario.yaml"}, "tgrsim run report");
+}
+
+GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& options, const RunPaths& paths) {
+  const bool external = options.External();
+  const double fps = scenario.world.frame_rate_hz;
+  const double min_visibility = scenario.output.min_visibility;
+  const tracker::SequenceContext context{scenario.camera.width_px, scenario.camera.height_px, fps};
+  std::error_code error;
+  // external trackers read frames and detections from a sequence folder of their own
+  if (external) fs::create_directories(paths.input_dir / "img1", error);
+  if (external) fs::create_directories(paths.input_dir / "det", error);
+
+  GeneratedRun run;
+  std::unique_ptr<tracker::SequenceTracker> tracker;
+  if (!external) tracker = std::make_unique<tracker::SequenceTracker>(scenario.tracking, context);
+  // an external tracker gets the scenario's detections
+  const std::unique_ptr<tracker::DetectionSource> detector = scenario.tracking.detector.config->Make(context);
+  const bool colour = external || options.video || (tracker && tracker->NeedsImages());
+  SequenceGenerator generator(scenario, colour);
+  {
+    Mp4 overlay(paths.dir / "overlay.mp4", fps);
+    OrderedWorker worker;  // after what its tasks use: it stops first
+    double report_s = 0.0;
+    while (generator.Next()) {
+      const FrameRecord& record = generator.frame();
+      run.frames.push_back(record);
+      const std::vector<tracker::TruthBox> truth = DetectorTruth(record, min_visibility);
+      cv::Mat bgr;
+      if (colour) cv::cvtColor(generator.images().color_rgb, bgr, cv::COLOR_RGB2BGR);
+      if (tracker) {
+        std::vector<dataset::MotRow> rows = tracker->Step(record.frame, truth, bgr);
+        if (options.video) {
+          const Stopwatch draw;
+          worker.Push([&overlay, canvas = bgr, record, rows, min_visibility]() mutable {  // bgr is this frame's own
+            DrawRunOverlay(canvas, record, rows, min_visibility);
+            overlay.Write(canvas);
+          });
+          report_s += draw.Seconds();
+        }
+        run.tracks.insert(run.tracks.end(), rows.begin(), rows.end());
+      } else {
+        const Stopwatch write;
+        const tracker::FrameDetections d = detector->Detect({record.frame, truth, bgr});
+        AppendDetectionRows(record.frame, d.wb, d.wb_confidence, &run.det_wb);
+        AppendDetectionRows(record.frame, d.hs, d.hs_confidence, &run.det_hs);
+        char name[32];
+        std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
+        worker.Push([path = paths.input_dir / "img1" / name, bgr]() {
+          if (!cv::imwrite(path.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 95}))
+            throw InputError(path.string() + ": cannot be written");
+        });
+        run.timings.external_s += write.Seconds();
+      }
+      if (options.progress) options.progress(static_cast<int>(run.frames.size()), record.time_s, record.phase);
+    }
+    const Stopwatch wait;
+    worker.Finish();
+    overlay.Close();
+    report_s += wait.Seconds();
+    run.timings.report_s += report_s;
+  }
+  if (run.frames.empty()) throw InputError("scenario '" + scenario.name + "': the sequence has no frames");
+  if (tracker) {
+    const tracker::TrackingReport& r = tracker->Report();
+    run.timings.detect_s = r.detect_s;
+    run.timings.embed_s = r.embed_s;
+    run.timings.track_s = r.track_s;
+  }
+  run.timings.frames = static_cast<int>(run.frames.size());
+  run.timings.simulate_s = generator.simulate_s();
+  run.timings.render_s = generator.render_s();
+  run.timings.ground_truth_s = generator.ground_truth_s();
+  return run;
+}
+
+GroundTruthLayout WriteGroundTruthLayout(const Scenario& scenario, const std::vector<FrameRecord>& frames,
+                                         const RunPaths& paths) {
+  const double min_visibility = scenario.output.min_visibility;
+  std::error_code error;
+  fs::create_directories(paths.sequence_dir / "gt", error);
+  if (error) throw InputError(paths.dir.string() + ": cannot create folders (" + error.message() + ")");
+  GroundTruthLayout layout;
+  layout.gt = GroundTruthRows(frames, GtBox::kWholeBody, min_visibility);
+  WriteFileAtomically(paths.sequence_dir / "gt" / "gt.txt",
+                      dataset::FormatMotText(layout.gt, dataset::MotFileKind::kGroundTruth));
+  WriteFileAtomically(
+      paths.sequence_dir / "gt" / "gt_hs.txt",
+      dataset::FormatMotText(GroundTruthRows(frames, GtBox::kHeadShoulder, min_visibility), dataset::MotFileKind::kGroundTruth));
+  dataset::SeqInfo& info = layout.info;
+  info.name = scenario.name;
+  info.seq_length = static_cast<int>(frames.size());
+  info.frame_rate = scenario.world.frame_rate_hz;
+  info.image_width_px = scenario.camera.width_px;
+  info.image_height_px = scenario.camera.height_px;
+  info.image_ext = ".jpg";
+  WriteFileAtomically(paths.sequence_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+  fs::create_directories(paths.dir / "gt" / "seqmaps", error);
+  WriteFileAtomically(paths.dir / "gt" / "seqmaps" / (std::string(kBenchmark) + "-" + kSplit + ".txt"),
+                      "name\n" + scenario.name + "\n");
+  return layout;
+}
+
+std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const RunOptions& options, const GeneratedRun& run,
+                                                const dataset::SeqInfo& info, const RunPaths& paths, RunTimings* timings) {
+  const Stopwatch stopwatch;
+  fs::path output = options.tracker_output;
+  if (!options.tracker_command.empty()) {
+    WriteFileAtomically(paths.input_dir / "seqinfo.ini", dataset::FormatSeqInfo(info));
+    WriteFileAtomically(paths.input_dir / "det" / "det_wb.txt",
+                        dataset::FormatMotText(run.det_wb, dataset::MotFileKind::kDetection));
+    WriteFileAtomically(paths.input_dir / "det" / "det_hs.txt",
+                        dataset::FormatMotText(run.det_hs, dataset::MotFileKind::kDetection));
+    output = paths.dir / "tracker_input" / (scenario.name + ".txt");
+    const std::string printed = RunTrackerCommand(options.tracker_command, scenario, paths.input_dir, output);
+    WriteFileAtomically(paths.dir / "tracker_log.txt", printed);
+  }
+  std::vector<dataset::MotRow> tracks = dataset::ReadMotFile(output, dataset::MotFileKind::kTracker, info.seq_length);
+  timings->external_s += stopwatch.Seconds();
+  if (options.video) {
+    const Stopwatch draw;
+    std::vector<std::vector<dataset::MotRow>> by_frame(static_cast<size_t>(info.seq_length) + 1);
+    for (const dataset::MotRow& row : tracks) by_frame[static_cast<size_t>(row.frame_index)].push_back(row);
+    Mp4 overlay(paths.dir / "overlay.mp4", scenario.world.frame_rate_hz);
+    for (const FrameRecord& record : run.frames) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
+      cv::Mat bgr = cv::imread((paths.input_dir / "img1" / name).string(), cv::IMREAD_COLOR);
+      DrawRunOverlay(bgr, record, by_frame[static_cast<size_t>(record.frame)], scenario.output.min_visibility);
+      overlay.Write(bgr);
+    }
+    overlay.Close();
+    timings->report_s += draw.Seconds();
+  }
+  std::error_code error;
+  fs::remove_all(paths.dir / "tracker_input", error);  // the frames are large; the report keeps the tracker's rows
+  return tracks;
+}
+
+RunScores ScoreRun(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracks, int seq_length,
+                   const metrics::IdEventConfig& events, const std::string& tracker_label) {
+  RunScores out;
+  const metrics::EvalSequence prepared = metrics::PrepareSequence(gt, tracks, seq_length, {}, "gt.txt", tracker_label);
+  const metrics::SequenceScores scores = metrics::ScoreSequence(prepared, {});
+  for (const metrics::FieldGroup& group : metrics::SummaryFields(scores)) {
+    for (const metrics::NamedValue& field : group.fields) out.figures[field.name] = field.value;
+  }
+  out.timeline = metrics::ComputeIdTimeline(prepared, events);
+  const metrics::IdTimeline& t = out.timeline;
+  out.figures["REAPPEARANCES"] = t.reappearances;
+  out.figures["REAPPEAR_SAME_ID"] = t.ReappearSameIdShare();
+  out.figures["LOST_TRACKS"] = t.lost;
+  out.figures["EVENT_IDSW"] = t.id_switches;
+  out.figures["REAPPEAR_SAME_ID_1S"] = t.ReappearSettledSameIdShare();
+  out.figures["ENTRY_EXIT_IDSW"] = t.id_switches_near_entry_exit;
+  out.figures["SETTLED_IDSW"] = t.id_switches - t.id_switches_near_entry_exit;
+  return out;
+}
+
+std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result) {
+  nlohmann::json json;
+  json["scenario"] = scenario.name;
+  json["tracker"] = result.tracker_name;
+  json["passed"] = result.passed;
+  json["frames"] = result.timings.frames;
+  nlohmann::json criteria = nlohmann::json::array();
+  for (const Verdict& v : result.verdicts) {
+    criteria.push_back({{"criterion", v.criterion.Text()}, {"value", NumberOrNull(v.value)}, {"passed", v.passed}});
+  }
+  json["criteria"] = criteria;
+  nlohmann::json figures;
+  for (const auto& [name, value] : result.figures) figures[name] = NumberOrNull(value);
+  json["metrics"] = figures;
+  const RunTimings& t = result.timings;
+  json["timings_s"] = {
+      {"total", t.total_s},   {"simulate", t.simulate_s}, {"render", t.render_s}, {"ground_truth", t.ground_truth_s},
+      {"detect", t.detect_s}, {"embed", t.embed_s},       {"track", t.track_s},   {"external_tracker", t.external_s},
+      {"score", t.score_s},   {"report", t.report_s}};
+  json["fps"] = t.frames / std::max(t.total_s, 1e-9);
+  return json.dump(2) + "\n";
+}
+
+void WriteReportImages(const Scenario& scenario, const RunResult& result, const std::vector<FrameRecord>& frames,
+                       const RunPaths& paths) {
+  std::vector<std::string> phases;
+  for (const FrameRecord& f : frames) phases.push_back(f.phase);
+  const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
+                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person");
+  if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
+    throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
+  }
+  WriteFileAtomically(paths.dir / "events.csv", FormatEventsCsv(result.timeline, frames));
+  WriteFileAtomically(paths.dir / "scenario.yaml", FormatScenarioYaml(scenario));
+}
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const Stopwatch start;
+  CheckRunInput(scenario, options);
+  StagedFolder folder(options.report_dir);
+  const RunPaths paths = RunPaths::Of(folder.path(), scenario.name);
+
+  // 1. generate and track (or collect the external tracker's input)
+  GeneratedRun run = GenerateAndTrack(scenario, options, paths);
+  RunResult result;
+  result.tracker_name = options.External() ? "external" : scenario.tracking.tracker.name;
+  result.timings = run.timings;
+  // 2. the ground truth in TrackEval's layout, and the tracker's output beside it
+  const GroundTruthLayout layout = WriteGroundTruthLayout(scenario, run.frames, paths);
+  const std::vector<dataset::MotRow> tracks =
+      options.External() ? RunExternalTracker(scenario, options, run, layout.info, paths, &result.timings)
+                         : std::move(run.tracks);
+  const fs::path tracker_data = paths.dir / "trackers" / (std::string(kBenchmark) + "-" + kSplit) / result.tracker_name / "data";
+  std::error_code error;
+  fs::create_directories(tracker_data, error);
+  WriteFileAtomically(tracker_data / (scenario.name + ".txt"), dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
+  // 3. score, 4. judge
+  const Stopwatch score;
+  // a message about a row names the file it came from
+  const std::string tracker_label = !options.tracker_output.empty() ? options.tracker_output.string()
+                                    : options.External() ? "output of tracker command '" + options.tracker_command + "'"
+                                                         : result.tracker_name;
+  RunScores scores =
+      ScoreRun(layout.gt, tracks, layout.info.seq_length, scenario.events.InFrames(scenario.world.frame_rate_hz), tracker_label);
+  result.figures = std::move(scores.figures);
+  result.timeline = std::move(scores.timeline);
+  result.verdicts = Judge(scenario.pass, result.figures);
+  result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
+  result.timings.score_s = score.Seconds();
+  // 5. the report
+  const Stopwatch files;
+  WriteReportImages(scenario, result, run.frames, paths);
+  result.timings.report_s += files.Seconds();
+  result.timings.total_s = start.Seconds();
+  WriteFileAtomically(paths.dir / "metrics.json", FormatMetricsJson(scenario, result));
+  WriteFileAtomically(paths.dir / "summary.txt", FormatRunSummary(scenario, result));
+  folder.Commit();
+  return result;
+}
+
+std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof(line), "Scenario %s, tracker %s, %d frames\n", scenario.name.c_str(), result.tracker_name.c_str(),
+                result.timings.frames);
+  out += line;
+  auto figure = [&](const char* name) {
+    const auto it = result.figures.find(name);
+    return it == result.figures.end() ? std::nan("") : it->second;
+  };
+  std::snprintf(line, sizeof(line), "  %-9s %-9s %-9s %-9s %-9s %-6s %-6s %-13s %-13s %-9s %-6s\n", "HOTA", "TGR_HOTA", "MOTA",
+                "IDF1", "AssA", "IDSW", "Frag", "re-id back", "held at 1 s", "IDSW e/x", "lost");
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "  %-9.3f %-9.3f %-9.3f %-9.3f %-9.3f %-6.0f %-6.0f %3.0f of %-6.0f %3.0f of %-6.0f %-9.0f %-6.0f\n",
+                figure("HOTA"), figure("TGR_HOTA"), figure("MOTA"), figure("IDF1"), figure("AssA"), figure("IDSW"),
+                figure("Frag"), static_cast<double>(result.timeline.reappearances_recovered), figure("REAPPEARANCES"),
+                static_cast<double>(result.timeline.reappearances_settled_recovered), figure("REAPPEARANCES"),
+                figure("ENTRY_EXIT_IDSW"), figure("LOST_TRACKS"));
+  out += line;
+  for (const Verdict& v : result.verdicts) {
+    std::snprintf(line, sizeof(line), "  %s  %-28s measured %s\n", v.passed ? "PASS" : "FAIL", v.criterion.Text().c_str(),
+                  std::isnan(v.value) ? "n/a" : ShortestText(std::round(v.value * 1e4) / 1e4).c_str());
+    out += line;
+  }
+  std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(),
+                result.verdicts.empty() ? "no criteria (passes)"
+                : result.passed         ? "PASSED"
+                                        : "FAILED");
+  out += line;
+  return out;
+}
+
+}  // namespace tgrsim::harness

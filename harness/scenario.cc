@@ -1,0 +1,258 @@
+#include "harness/scenario.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/input_error.h"
+#include "common/yaml_fields.h"
+#include "harness/tracking_config.h"
+#include "harness/tracking_fields.h"
+#include "sim/person.h"
+
+namespace tgrsim::harness {
+
+const NameTable<ImageFormat>& NamesOf(ImageFormat) {
+  static const NameTable<ImageFormat> kNames = {{ImageFormat::kJpeg, "jpg"}, {ImageFormat::kPng, "png"}};
+  return kNames;
+}
+
+namespace {
+
+const std::vector<std::string>& OutfitNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const sim::Outfit& outfit : sim::SharedOutfits()) out.push_back(outfit.name);
+    return out;
+  }();
+  return names;
+}
+
+// The scenario's fields, once, for both reading and writing: `v` is a Reader or a Writer.
+template <class V>
+void VisitScenario(V& v, Scenario& s) {
+  sim::WorldConfig& w = s.world;
+  v.Value("name", s.name);
+  v.Value("seed", w.seed);
+  v.Value("duration_s", s.duration_s);
+  v.Value("long", s.long_run);
+  v.Value("timeout_s", s.timeout_s);
+  v.Value("tracker_timeout_s", s.tracker_timeout_s);
+  v.Value("tracker_max_output_mb", s.tracker_max_output_mb);
+  v.Value("frame_rate_hz", w.frame_rate_hz);
+  v.Value("crowd_substeps", w.crowd_substeps);
+  v.Section("group", [&] {
+    v.Value("seed", w.group_seed);
+    v.Value("size", w.group_size);
+    v.Value("same_cloth", w.same_cloth);
+    v.Choice("outfit", w.shared_outfit, OutfitNames());
+  });
+  v.Section("camera", [&] {
+    camera_model::CameraIntrinsics& c = s.camera;
+    v.Choice("model", c.model);
+    v.Value("width_px", c.width_px);
+    v.Value("height_px", c.height_px);
+    v.Value("fov_deg", c.fov_deg);
+    // focal length and centre of the default fisheye for that size, unless given below
+    v.OnRead([&] { camera_model::UseDefaultFocalAndCentre(c); });
+    v.Value("fx_px", c.fx_px);
+    v.Value("fy_px", c.fy_px);
+    v.Value("cx_px", c.cx_px);
+    v.Value("cy_px", c.cy_px);
+    v.Value("kb", c.kb);
+    v.Value("xi", c.xi);
+    v.Value("alpha", c.alpha);
+  });
+  v.Section("renderer", [&] {
+    v.Value("face_size_px", s.renderer.face_size_px);
+    v.Value("shadows", s.renderer.shadows);
+    v.Value("headlight_ambient", s.renderer.headlight_ambient);
+    v.Value("znear_m", s.renderer.znear_m);
+  });
+  v.Section("ground_truth", [&] {
+    v.Value("visibility_stride_px", s.ground_truth.visibility_stride_px);
+    v.Value("samples_per_circle", s.ground_truth.samples_per_circle);
+  });
+  v.Section("output", [&] {
+    v.Choice("image_format", s.output.image_format);
+    v.Value("jpeg_quality", s.output.jpeg_quality);
+    v.Value("min_visibility", s.output.min_visibility);
+    v.Value("video", s.output.video);
+    v.Value("overlay", s.output.overlay);
+  });
+  v.Section("hall", [&] {
+    sim::HallConfig& h = w.hall;
+    v.Value("length_m", h.length_m);
+    v.Value("width_m", h.width_m);
+    v.Value("wall_height_m", h.wall_height_m);
+    v.Value("wall_thickness_m", h.wall_thickness_m);
+    v.Value("start", h.start_W, "hall.start_W");
+    v.List("exhibits", h.exhibits, [&](sim::Exhibit& e, size_t k) {
+      if (e.name.empty()) e.name = "E" + std::to_string(k + 1);
+      v.Value("name", e.name);
+      v.Value("position", e.p_W, "exhibit " + e.name);
+      v.Value("stand_size_m", e.stand_size_m);
+      v.Value("rgb", e.rgb);
+      return "exhibit " + e.name;
+    });
+    v.List("pillars", h.pillars, [&](sim::Pillar& p, size_t k) {
+      v.Value("position", p.p_W);
+      v.Value("radius_m", p.radius_m);
+      return "pillar " + std::to_string(k + 1);
+    });
+    v.List("cases", h.cases, [&](sim::DisplayCase& c, size_t k) {
+      v.Value("position", c.p_W);
+      v.Value("size_m", c.size_m);
+      return "display case " + std::to_string(k + 1);
+    });
+  });
+  v.Section("robot", [&] {
+    sim::RobotConfig& r = w.robot;
+    v.Value("base_radius_m", r.base_radius_m);
+    v.Value("base_height_m", r.base_height_m);
+    v.Value("column_radius_m", r.column_radius_m);
+    v.Value("pan_height_m", r.pan_height_m);
+    v.Value("tilt_offset_m", r.tilt_offset_m);
+    v.Value("camera_forward_m", r.camera_forward_m);
+    v.Value("camera_up_m", r.camera_up_m);
+    v.Value("pan_limit_deg", r.pan_limit_deg);
+    v.Value("tilt_limit_deg", r.tilt_limit_deg);
+  });
+  v.Section("tour", [&] {
+    sim::TourConfig& t = w.tour;
+    v.Value("greeting_s", t.greeting_s);
+    v.Value("dwell_s", t.dwell_s);
+    v.Value("dwell_jitter_s", t.dwell_jitter_s);
+    v.Value("speed_mps", t.speed_mps);
+    v.Value("turn_rate_dps", t.turn_rate_dps);
+    v.Value("stop_distance_m", t.stop_distance_m);
+    v.Value("robot_radius_m", t.robot_radius_m);
+    v.Value("head_rate_dps", t.head_rate_dps);
+    v.Value("head_hold_min_s", t.head_hold_min_s);
+    v.Value("head_hold_max_s", t.head_hold_max_s);
+    v.Value("head_random_share", t.head_random_share);
+    v.Value("pan_limit_deg", t.pan_limit_deg);
+    v.Value("max_tilt_deg", t.max_tilt_deg);
+    v.Value("leave_timeout_s", t.leave_timeout_s);
+  });
+  v.Section("crowd", [&] {
+    sim::VisitorConfig& c = w.visitors;
+    v.Value("walk_speed_mps", c.walk_speed_mps);
+    v.Value("follow_distance_m", c.follow_distance_m);
+    v.Value("follow_spacing_m", c.follow_spacing_m);
+    v.Value("greet_distance_m", c.greet_distance_m);
+    v.Value("wander_min_m", c.wander_min_m);
+    v.Value("wander_max_m", c.wander_max_m);
+    v.Value("pause_min_s", c.pause_min_s);
+    v.Value("pause_max_s", c.pause_max_s);
+    v.Value("stray_share", c.stray_share);
+    v.Value("stray_distance_m", c.stray_distance_m);
+    sim::SocialForceConfig& f = w.crowd;
+    v.Value("mass_kg", f.mass_kg);
+    v.Value("relaxation_time_s", f.relaxation_time_s);
+    v.Value("repulsion_n", f.repulsion_n);
+    v.Value("repulsion_range_m", f.repulsion_range_m);
+    v.Value("body_stiffness", f.body_stiffness);
+    v.Value("friction", f.friction);
+    v.Value("wall_repulsion_n", f.wall_repulsion_n);
+    v.Value("group_attraction", f.group_attraction);
+    v.Value("group_repulsion", f.group_repulsion);
+    v.Value("group_threshold_m", f.group_threshold_m);
+    v.Value("max_speed_mps", f.max_speed_mps);
+    v.Value("contact_margin_m", f.contact_margin_m);
+  });
+  v.Section("gait", [&] {
+    sim::GaitConfig& g = w.gait;
+    v.Value("step_length_ratio", g.step_length_ratio);
+    v.Value("normal_speed_mps", g.normal_speed_mps);
+    v.Value("hip_amplitude_rad", g.hip_amplitude_rad);
+    v.Value("knee_amplitude_rad", g.knee_amplitude_rad);
+    v.Value("arm_ratio", g.arm_ratio);
+    v.Value("standing_speed_mps", g.standing_speed_mps);
+  });
+  VisitTracking(v, s.tracking);
+  v.TextList(
+      "pass", s.pass, [](const std::string& text) { return ParseCriterion(text); }, [](const Criterion& c) { return c.Text(); },
+      "a criterion such as 'TGR_HOTA >= 0.6'");
+  v.Section("events", [&] {
+    v.Value("iou_threshold", s.events.iou_threshold);
+    v.Value("min_absence_s", s.events.min_absence_s);
+    v.Value("grace_s", s.events.grace_s);
+    v.Value("settle_s", s.events.settle_s);
+    v.Value("entry_exit_s", s.events.entry_exit_s);
+  });
+}
+
+}  // namespace
+
+void OutputConfig::ValidateOrThrow() const {
+  if (jpeg_quality < 1 || jpeg_quality > 100) {
+    throw FieldError(jpeg_quality, "output.jpeg_quality must lie in 1..100, got " + std::to_string(jpeg_quality));
+  }
+  if (!(min_visibility >= 0.0 && min_visibility <= 1.0)) {
+    throw FieldError(min_visibility, "output.min_visibility must lie in [0, 1], got " + ShortestText(min_visibility));
+  }
+}
+
+void Scenario::ValidateOrThrow() const {
+  if (name.empty() || name.find_first_of("/\\\n") != std::string::npos) {
+    throw FieldError(name, "name must be a non-empty word without slashes, got '" + name + "'");
+  }
+  if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) {
+    throw FieldError(duration_s, "duration_s must be >= 0 (0: the whole tour), got " + ShortestText(duration_s));
+  }
+  world.ValidateOrThrow();
+  camera.ValidateOrThrow();
+  if (camera.fov_deg > camera_model::kMaxCubeMapFovDeg) {
+    throw FieldError(camera.fov_deg, "camera.fov_deg must be at most " + ShortestText(camera_model::kMaxCubeMapFovDeg) +
+                                         " for the renderer, got " + ShortestText(camera.fov_deg));
+  }
+  renderer.ValidateOrThrow();
+  ground_truth.ValidateOrThrow();
+  output.ValidateOrThrow();
+  tracking.ValidateOrThrow();
+  events.ValidateOrThrow();
+  if (timeout_s < 1) throw FieldError(timeout_s, "timeout_s must be at least 1, got " + std::to_string(timeout_s));
+  if (!(tracker_timeout_s > 0.0 && tracker_timeout_s <= 7 * 86400.0)) {
+    throw FieldError(tracker_timeout_s,
+                     "tracker_timeout_s must lie in (0, 604800] (a week), got " + ShortestText(tracker_timeout_s));
+  }
+  if (tracker_max_output_mb < 1 || tracker_max_output_mb > 65536) {
+    throw FieldError(tracker_max_output_mb,
+                     "tracker_max_output_mb must lie in [1, 65536], got " + std::to_string(tracker_max_output_mb));
+  }
+}
+
+Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {
+  const std::string label(file_label);
+  const YAML::Node root = LoadOneYamlDocument(text, label);
+  Scenario scenario;
+  YamlReader reader(root, label);
+  VisitScenario(reader, scenario);
+  reader.Finish();
+  ValidateAtKeyLine(reader, [&] { scenario.ValidateOrThrow(); });
+  return scenario;
+}
+
+Scenario ReadScenarioFile(const std::filesystem::path& path) {
+  Scenario scenario = ParseScenarioYaml(ReadTextFile(path), path.string());
+  // a model named relative to the scenario file
+  tracker::OnnxEmbedderConfig& onnx = scenario.tracking.onnx;
+  if (!onnx.model.empty() && onnx.model.is_relative()) onnx.model = path.parent_path() / onnx.model;
+  return scenario;
+}
+
+std::string FormatScenarioYaml(const Scenario& scenario) {
+  Scenario copy = scenario;
+  YamlWriter writer;
+  VisitScenario(writer, copy);
+  return writer.Finish();
+}
+
+std::string_view ImageExtension(ImageFormat format) { return NamesOf(format).Name(format); }
+
+}  // namespace tgrsim::harness
