@@ -8,6 +8,11 @@ add_library(tgrsim_cli STATIC command_main.cc)
 target_include_directories(tgrsim_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_cli PUBLIC CLI11::CLI11 tgrsim::common PRIVATE tgrsim::options)
 
+# The tracking flags both tgrsim-track and tgrsim-sim take, compiled once for both.
+add_library(tgrsim_tracking_flags STATIC tracking_flags.cc)
+target_include_directories(tgrsim_tracking_flags PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tgrsim_tracking_flags PUBLIC tgrsim_cli tgrsim::tracker PRIVATE tgrsim::harness tgrsim::options)
+
 add_executable(tgrsim tgrsim_main.cc)
 target_include_directories(tgrsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tgrsim PRIVATE TGRSIM_VERSION="${PROJECT_VERSION}")
@@ -16,12 +21,12 @@ target_link_libraries(tgrsim PRIVATE tgrsim::options)
 add_executable(tgrsim-eval eval_main.cc eval_command.cc)
 target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset tgrsim::options)
 
-add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc tracking_flags.cc)
-target_link_libraries(tgrsim-track PRIVATE tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
+add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc)
+target_link_libraries(tgrsim-track PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
   opencv_imgproc opencv_imgcodecs tgrsim::options)
 
-add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc tracking_flags.cc)
-target_link_libraries(tgrsim-sim PRIVATE tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
+add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc)
+target_link_libraries(tgrsim-sim PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
   tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 foreach(program tgrsim-eval tgrsim-track tgrsim-sim)
@@ -34,4 +39,11 @@ endforeach()
 # resolving its symbols at every start.
 foreach(program tgrsim tgrsim-eval)
   target_link_options(${program} PRIVATE -static-libstdc++ -static-libgcc)
+endforeach()
+
+# CLI11 is the heaviest header here (about 5 s per source); the commands of track and sim also see
+# the harness's Eigen, MuJoCo and OpenCV types through its headers.
+tgrsim_precompile(tgrsim-eval <CLI/CLI.hpp> <nlohmann/json.hpp>)
+foreach(program tgrsim-track tgrsim-sim)
+  tgrsim_precompile(${program} <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp>)
 endforeach()

@@ -23,3 +23,24 @@ if(TGRSIM_FUZZ)
     -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(tgrsim_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+# ccache when present (scripts/setup.sh installs Debian's), its cache in the user's home (outside
+# the clone, so that a later build on the same machine reuses it). The sloppiness lets it cache
+# compiles that use a precompiled header (tgrsim_precompile below); CI's time target is for a cold
+# cache, so nothing may depend on it.
+find_program(TGRSIM_CCACHE ccache)
+if(TGRSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      ${TGRSIM_CCACHE})
+endif()
+
+# tgrsim_precompile(TARGET HEADER...) precompiles the heavy third-party headers a target's sources
+# include (docs/building.md has what each saved). With TGRSIM_PCH=OFF every source includes them
+# itself, as written; the sources never rely on the precompiled header.
+option(TGRSIM_PCH "Precompile the heavy third-party headers" ON)
+function(tgrsim_precompile target)
+  if(TGRSIM_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()

@@ -30,6 +30,7 @@ packages=(
   munge
   clang                  # the fuzz preset (scripts/fuzz.sh): clang with libFuzzer
   libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes for clang
+  ccache                 # compiler cache (cmake/TgrsimOptions.cmake), kept in the home folder across builds
 )
 
 missing=()

@@ -6,14 +6,16 @@ target_compile_definitions(tgrsim_test_support INTERFACE
   TGRSIM_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures")  # sequences generated once per build (tests/apps/cli_test_support.h)
 target_link_libraries(tgrsim_test_support INTERFACE GTest::gtest GTest::gmock GTest::gtest_main tgrsim::options)
 
-# tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label]) adds one gtest executable.
+# tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label] [PCH header...]) adds one gtest executable;
+# GoogleTest, GoogleMock and the PCH headers (the heavy ones its sources see) are precompiled.
 function(tgrsim_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS;PCH" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE tgrsim_test_support ${ARG_LIBS})
+  tgrsim_precompile(${name} <gtest/gtest.h> <gmock/gmock.h> ${ARG_PCH})
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -28,7 +30,8 @@ tgrsim_add_test(camera_model_test
     camera_model/camera_intrinsics_test.cc
     camera_model/camera_model_test.cc
     camera_model/cube_map_test.cc
-  LIBS tgrsim::camera_model opencv_core opencv_calib3d opencv_ccalib)
+  LIBS tgrsim::camera_model opencv_core opencv_calib3d opencv_ccalib
+  PCH <Eigen/Core> <Eigen/Geometry>)
 
 tgrsim_add_test(dataset_test
   SOURCES
@@ -57,7 +60,8 @@ tgrsim_add_test(metrics_test
     metrics/report_test.cc
     metrics/tgr_hota_test.cc
     metrics/test_sequences.cc
-  LIBS tgrsim::metrics)
+  LIBS tgrsim::metrics
+  PCH <nlohmann/json.hpp>)
 
 tgrsim_add_test(apps_test
   SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc
@@ -76,7 +80,8 @@ tgrsim_add_test(sim_test
     sim/robot_test.cc
     sim/social_force_test.cc
     sim/tour_test.cc
-  LIBS tgrsim::sim)
+  LIBS tgrsim::sim
+  PCH <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h>)
 
 # Whole tours: minutes under the sanitizers, so the asan preset leaves out the label `slow` (the
 # code they run is covered there by the shorter tests).
@@ -97,7 +102,8 @@ tgrsim_add_test(tracker_test
     tracker/onnx_embedder_test.cc
     tracker/pairing_test.cc
     tracker/simulated_detector_test.cc
-  LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs)
+  LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs
+  PCH <Eigen/Core> <opencv2/core.hpp>)
 
 # The harness and the two libraries built on it (datasets, the paper's experiment), in one executable.
 tgrsim_add_test(harness_test
@@ -110,7 +116,8 @@ tgrsim_add_test(harness_test
     dataset_builder/dataset_check_test.cc
     dataset_builder/dataset_plan_test.cc
     experiment/experiment_test.cc
-  LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness)
+  LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness
+  PCH <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp>)
 target_compile_definitions(harness_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 tgrsim_add_test(harness_render_test
@@ -129,7 +136,8 @@ tgrsim_add_test(apps_render_test
   SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/reid_command_test.cc apps/run_command_test.cc
     apps/track_command_test.cc
   LIBS tgrsim::common tgrsim::dataset nlohmann_json::nlohmann_json opencv_imgcodecs
-  LABEL render)
+  LABEL render
+  PCH <nlohmann/json.hpp> <opencv2/core.hpp>)
 target_compile_definitions(apps_render_test PRIVATE
   TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   TGRSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
