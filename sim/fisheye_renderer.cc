@@ -43,6 +43,38 @@ void SetGlCamera(mjvScene& scene, const Eigen::Vector3d& p_WC, const Eigen::Matr
   }
 }
 
+// The frustum of one cube-face viewport as the GL camera of SetGlCamera sees it, in face
+// coordinates (a, b) = (x / z, y / z) of the face frame F (+z forward, +y down).
+struct FaceFrustum {
+  double a_min, a_max, b_min, b_max;  // side planes
+  double near_m, far_m;
+};
+
+FaceFrustum FrustumOf(const FaceViewport& vp, double near_m, double far_m) {
+  // MuJoCo widens the frustum horizontally to the viewport's aspect ratio about frustum_center
+  const double half_b = 0.5 * (vp.b_max - vp.b_min);
+  const double half_a = half_b * static_cast<double>(vp.width_px) / static_cast<double>(vp.height_px);
+  const double centre_a = 0.5 * (vp.a_min + vp.a_max);
+  return {centre_a - half_a, centre_a + half_a, vp.b_min, vp.b_max, near_m, far_m};
+}
+
+// True when a sphere (centre p_F in the face frame, radius r) lies wholly outside the frustum: then
+// no fragment of what it bounds falls into the viewport. Conservative: corners count as inside.
+bool SphereOutside(const FaceFrustum& f, const Eigen::Vector3d& p_F, double r) {
+  if (p_F.z() + r < f.near_m || p_F.z() - r > f.far_m) return true;
+  // side plane x = a z, outward normal (1, 0, -a) / |.| for the a_max side, its negation for a_min
+  const auto beyond = [r](double along, double z, double slope, double sign) {
+    return sign * (along - slope * z) > r * std::sqrt(1.0 + slope * slope);
+  };
+  return beyond(p_F.x(), p_F.z(), f.a_max, 1.0) || beyond(p_F.x(), p_F.z(), f.a_min, -1.0) ||
+         beyond(p_F.y(), p_F.z(), f.b_max, 1.0) || beyond(p_F.y(), p_F.z(), f.b_min, -1.0);
+}
+
+// Bounding spheres grow by this much before the test, so that float rounding in MuJoCo's geom
+// poses can never cull a geom that touches a face.
+constexpr double kCullMarginM = 1e-3;
+constexpr double kCullMarginRelative = 1e-3;
+
 }  // namespace
 
 void RendererConfig::ValidateOrThrow() const {
@@ -98,6 +130,7 @@ struct FisheyeRenderer::Impl {
         mjr_setBuffer(mjFB_OFFSCREEN, &context);
       });
       if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
+      face_geoms.resize(static_cast<size_t>(scene.maxgeom));
     } catch (...) {
       // the destructor does not run for a constructor that throws
       mjr_freeContext(&context);
@@ -134,13 +167,46 @@ struct FisheyeRenderer::Impl {
   // Renders every viewport of the atlas with the current scene flags.
   void RenderFaces(const Eigen::Isometry3d& X_WC) {
     const Eigen::Matrix3d R_WC = X_WC.rotation();
+    const bool cull = config.cull_per_face && !scene.flags[mjRND_SHADOW];
     for (const FaceViewport& vp : lut.layout.viewports) {
       const Eigen::Matrix3d R_WF = R_WC * camera_model::FaceRotation(vp.face);
       // face coordinates (a, b) at the near plane; GL's +y is -b
       SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m, -vp.b_max * near_m,
                   -vp.b_min * near_m);
       const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
-      GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
+      draw_counts.all += scene.ngeom;
+      if (!cull) {
+        draw_counts.drawn += scene.ngeom;
+        GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
+        continue;
+      }
+      // the face's geoms, in the scene's order: each keeps its segid, so ids decode as before
+      const FaceFrustum frustum = FrustumOf(vp, near_m, far_m);
+      const Eigen::Matrix3d R_FW = R_WF.transpose();
+      int kept = 0;
+      for (int k = 0; k < scene.ngeom; ++k) {
+        const mjvGeom& geom = scene.geoms[k];
+        if (geom.modelrbound > 0.0f) {  // 0: a plane or a decor geom, drawn everywhere
+          const Eigen::Vector3d p_WG(geom.pos[0], geom.pos[1], geom.pos[2]);
+          const double r = geom.modelrbound * (1.0 + kCullMarginRelative) + kCullMarginM;
+          if (SphereOutside(frustum, R_FW * (p_WG - X_WC.translation()), r)) continue;
+        }
+        face_geoms[kept++] = geom;
+      }
+      draw_counts.drawn += kept;
+      mjvGeom* const all_geoms = scene.geoms;
+      const int all_count = scene.ngeom;
+      scene.geoms = face_geoms.data();
+      scene.ngeom = kept;
+      try {
+        GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
+      } catch (...) {
+        scene.geoms = all_geoms;
+        scene.ngeom = all_count;
+        throw;
+      }
+      scene.geoms = all_geoms;
+      scene.ngeom = all_count;
     }
   }
 
@@ -177,6 +243,8 @@ struct FisheyeRenderer::Impl {
   std::vector<unsigned char> atlas_rgb;
   std::vector<float> atlas_depth;
   std::vector<unsigned char> atlas_ids;
+  std::vector<mjvGeom> face_geoms;  // one face's share of scene.geoms (capacity maxgeom)
+  DrawCounts draw_counts;
 };
 
 FisheyeRenderer::FisheyeRenderer(mjModel& model, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& config)
@@ -184,6 +252,8 @@ FisheyeRenderer::FisheyeRenderer(mjModel& model, const camera_model::CameraIntri
 
 FisheyeRenderer::~FisheyeRenderer() = default;
 
+FisheyeRenderer::DrawCounts FisheyeRenderer::last_draw_counts() const { return impl_->draw_counts; }
+void FisheyeRenderer::SetCullPerFace(bool on) { impl_->config.cull_per_face = on; }
 const camera_model::CameraModel& FisheyeRenderer::camera() const { return impl_->camera; }
 const camera_model::CubeMapLut& FisheyeRenderer::lut() const { return impl_->lut; }
 
@@ -198,6 +268,7 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
   Impl& s = *impl_;
   const mjrRect atlas{0, 0, s.atlas_width, s.atlas_height};
   s.UpdateScene(data);
+  s.draw_counts = {};
   // the segmentation pass draws the same depth as the colour pass: range comes from whichever runs
   const bool range_from_segmentation = outputs.instance;
   if (outputs.color || (outputs.range && !range_from_segmentation)) {

@@ -17,6 +17,10 @@ struct RendererConfig {
   bool shadows{false};             // shadow-casting lights cost about 2x render time
   float headlight_ambient{0.45f};  // the headlight is ambient only: a lit one follows the faces, seams
   double znear_m{0.05};            // near clip plane (m); the far plane is the model's (zfar * extent)
+  // Draw each model geom only into the cube faces whose frustum its bounding sphere reaches (the
+  // images are byte-identical: a geom outside a face's frustum cannot change its pixels). Off only
+  // to check that, and always off with shadows (a geom outside a face can cast a shadow into it).
+  bool cull_per_face{true};
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
@@ -61,6 +65,17 @@ class FisheyeRenderer {
   // Renders one pinhole RGB image (CV_8UC3, R, G, B) of width x height pixels with the given
   // vertical field of view, for comparison and debugging; sizes must fit the off-screen buffer.
   cv::Mat RenderPinhole(mjData& data, const Eigen::Isometry3d& X_WC, double fovy_deg, int width_px, int height_px);
+
+  // Geoms drawn in all faces and passes of the last render, and what drawing every geom into every
+  // face would have been (equal when culling is off).
+  struct DrawCounts {
+    long long drawn{0};
+    long long all{0};
+  };
+  DrawCounts last_draw_counts() const;
+  // Turns RendererConfig::cull_per_face on or off for the next renders (tests and benchmarks
+  // compare both in one process: one OSMesa context per thread).
+  void SetCullPerFace(bool on);
 
   // Returns the camera model.
   const camera_model::CameraModel& camera() const;

@@ -4,11 +4,18 @@
 //   FisheyeAll:          colour, range and instance
 //   PinholeRgb:          one pinhole colour render with as many pixels (1024 x 1024)
 //   FisheyeRgb/face256:  colour from W = 256 faces (cheaper, blurrier)
+//   Tour*:               the tour world (hall, robot, six people), 1024 x 1024 from W = 512 faces,
+//                        colour + range + instance as `tgrsim generate` renders them, with the group in
+//                        view (greeting, 6 s in) and out of view (following the robot, transit to E1),
+//                        each with per-face culling (the default) and with every geom drawn in every face
+#include <memory>
+
 #include <benchmark/benchmark.h>
 
 #include "sim/fisheye_renderer.h"
 #include "sim/frames.h"
 #include "sim/mujoco_model.h"
+#include "sim/world.h"
 
 namespace {
 
@@ -34,17 +41,45 @@ struct Fixture {
   FisheyeRenderer renderer;
 };
 
-Fixture& Shared(int face_size_px) {
-  static Fixture* f512 = nullptr;
-  static Fixture* f256 = nullptr;
-  Fixture*& slot = face_size_px == 512 ? f512 : f256;
-  // contexts are switched by recreating: keep one alive at a time
-  if (slot == nullptr) {
-    delete (face_size_px == 512 ? f256 : f512);
-    (face_size_px == 512 ? f256 : f512) = nullptr;
-    slot = new Fixture(face_size_px);
+// The tour world stepped to a moment of the default tour, with its renderer; one alive at a time.
+struct TourFixture {
+  explicit TourFixture(bool group_in_view) : world(Config()) {
+    while (true) {
+      world.StepFrame();
+      const tgrsim::sim::TourState& s = world.tour();
+      if (group_in_view && s.time_s >= 6.0) break;
+      if (!group_in_view && s.phase == tgrsim::sim::TourPhase::kTransit && s.stop == 1 && !s.leaving) {
+        if (++transit_frames >= 100) break;  // 4 s into the transit: the group walks behind the robot
+      }
+    }
+    renderer = std::make_unique<FisheyeRenderer>(world.model(), tgrsim::camera_model::DefaultFisheye(1024, 1024, 180.0),
+                                                 tgrsim::sim::RendererConfig{512});
   }
-  return *slot;
+  static tgrsim::sim::WorldConfig Config() {
+    tgrsim::sim::WorldConfig config;
+    config.group_size = 6;
+    return config;
+  }
+  tgrsim::sim::World world;
+  int transit_frames{0};
+  std::unique_ptr<FisheyeRenderer> renderer;
+};
+
+// OSMesa makes one context current per thread, so one renderer is alive at a time: asking for
+// another fixture releases the one before.
+std::unique_ptr<Fixture> room_fixture;
+std::unique_ptr<TourFixture> tour_fixture;
+int room_face_size_px = 0;
+bool tour_in_view = false;
+
+Fixture& Shared(int face_size_px) {
+  if (!room_fixture || room_face_size_px != face_size_px) {
+    tour_fixture.reset();
+    room_fixture.reset();
+    room_fixture = std::make_unique<Fixture>(face_size_px);
+    room_face_size_px = face_size_px;
+  }
+  return *room_fixture;
 }
 
 void Fisheye(benchmark::State& state, RenderOutputs outputs, int face_size_px) {
@@ -77,6 +112,36 @@ BENCHMARK_CAPTURE(Fisheye, FisheyeInstanceOnly, RenderOutputs{false, false, true
 BENCHMARK_CAPTURE(Fisheye, FisheyeRgb_face256, RenderOutputs{true, false, false}, 256)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+
+TourFixture& SharedTour(bool group_in_view) {
+  if (!tour_fixture || tour_in_view != group_in_view) {
+    room_fixture.reset();
+    tour_fixture.reset();
+    tour_fixture = std::make_unique<TourFixture>(group_in_view);
+    tour_in_view = group_in_view;
+  }
+  return *tour_fixture;
+}
+
+void Tour(benchmark::State& state, bool group_in_view, bool cull) {
+  TourFixture& f = SharedTour(group_in_view);
+  f.renderer->SetCullPerFace(cull);
+  tgrsim::sim::FisheyeImages images;
+  for (auto _ : state) {
+    f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), RenderOutputs{}, images);
+    benchmark::DoNotOptimize(images);
+  }
+  const FisheyeRenderer::DrawCounts counts = f.renderer->last_draw_counts();
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["geom_draws"] = static_cast<double>(counts.drawn);
+  state.counters["geom_draws_all"] = static_cast<double>(counts.all);
+}
+
+BENCHMARK_CAPTURE(Tour, TourGroupInView_culled, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupInView_allGeoms, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_culled, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_allGeoms, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

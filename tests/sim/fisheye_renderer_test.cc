@@ -12,6 +12,7 @@
 
 #include "sim/mujoco_model.h"
 #include "sim/render_images.h"
+#include "sim/world.h"
 #include "test_scene.h"
 
 namespace tgrsim::sim {
@@ -261,6 +262,54 @@ INSTANTIATE_TEST_SUITE_P(
                       OtherCamera{"double sphere 190 deg", DoubleSphereCamera(), "DoubleSphere190"},
                       OtherCamera{"pinhole 150 deg, off-centre", WidePinhole(), "Pinhole150"}),
     [](const ::testing::TestParamInfo<OtherCamera>& case_info) { return std::string(case_info.param.test_name); });
+
+// Per-face culling draws each geom only into the faces its bounding sphere reaches: the images must
+// be the very bytes of drawing every geom everywhere, on the tour world (hall, robot, six people)
+// through every camera kind, while the group greets the robot, fills the view and walks out of it.
+TEST(FaceCullingTest, ImagesAreByteIdenticalToDrawingEveryGeomInEveryFace) {
+  struct Case {
+    const char* name;
+    camera_model::CameraIntrinsics intrinsics;
+    int face_size_px;
+  };
+  const std::vector<Case> cases = {{"default fisheye 1024, faces 512", camera_model::DefaultFisheye(1024, 1024, 180.0), 512},
+                                   {"equidistant 250 deg (six faces)", WideEquidistant(), 256},
+                                   {"kannala-brandt 200 deg, off-centre", OffCentreKannalaBrandt(), 256},
+                                   {"double sphere 190 deg", DoubleSphereCamera(), 256},
+                                   {"pinhole 150 deg, off-centre", WidePinhole(), 256}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    WorldConfig config;
+    config.group_size = 6;
+    config.seed = 5;
+    World world(config);
+    FisheyeRenderer renderer(world.model(), c.intrinsics, RendererConfig{c.face_size_px});
+    FisheyeRenderer::DrawCounts culled_total;
+    int frames = 0;
+    for (int frame = 0; frame < 900; ++frame) {  // 36 s: greeting, the first transit and stop
+      world.StepFrame();
+      if (frame % 60 != 0) continue;
+      renderer.SetCullPerFace(false);
+      const FisheyeImages all = renderer.Render(world.data(), world.CameraPose());
+      const FisheyeRenderer::DrawCounts every = renderer.last_draw_counts();
+      renderer.SetCullPerFace(true);
+      const FisheyeImages culled = renderer.Render(world.data(), world.CameraPose());
+      const FisheyeRenderer::DrawCounts counts = renderer.last_draw_counts();
+      EXPECT_EQ(every.drawn, every.all);
+      EXPECT_EQ(counts.all, every.all);
+      culled_total.drawn += counts.drawn;
+      culled_total.all += counts.all;
+      ++frames;
+      EXPECT_EQ(cv::norm(all.color_rgb, culled.color_rgb, cv::NORM_INF), 0.0) << "frame " << frame;
+      EXPECT_EQ(cv::countNonZero(all.range_m != culled.range_m), 0) << "frame " << frame;
+      EXPECT_EQ(cv::countNonZero(all.geom_id != culled.geom_id), 0) << "frame " << frame;
+      EXPECT_EQ(cv::countNonZero(all.body_id != culled.body_id), 0) << "frame " << frame;
+    }
+    const double share = static_cast<double>(culled_total.drawn) / static_cast<double>(culled_total.all);
+    std::printf("%s: %d frames, %.1f%% of the geom draws left after culling\n", c.name, frames, 100.0 * share);
+    EXPECT_LT(share, 0.7);  // culling does happen: a person stands in one or two faces
+  }
+}
 
 }  // namespace
 }  // namespace tgrsim::sim
