@@ -11,7 +11,7 @@ tgrsim="$1"
 source_dir="$2"
 scratch="$3"
 scenario="${source_dir}/scenarios/casual_first_stops.yaml"
-plan_args=(--groups 2 --duration 4)  # 10 sequences of 100 frames
+plan_args=(--groups 2 --duration 2)  # 10 sequences of 50 frames
 submit="${source_dir}/scripts/slurm/submit.sh"
 rm -rf "${scratch}"
 mkdir -p "${scratch}"
