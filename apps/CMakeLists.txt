@@ -41,9 +41,8 @@ foreach(program tgrsim tgrsim-eval)
   target_link_options(${program} PRIVATE -static-libstdc++ -static-libgcc)
 endforeach()
 
-# CLI11 is the heaviest header here (about 5 s per source); the commands of track and sim also see
-# the harness's Eigen, MuJoCo and OpenCV types through its headers.
-tgrsim_precompile(tgrsim-eval <CLI/CLI.hpp> <nlohmann/json.hpp>)
-foreach(program tgrsim-track tgrsim-sim)
-  tgrsim_precompile(${program} <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp>)
-endforeach()
+# With TGRSIM_PCH=ON: CLI11 is the heaviest header here (about 5 s per source), and every command
+# sees the harness's Eigen, MuJoCo and OpenCV types through its headers: one precompiled header.
+tgrsim_precompile(tgrsim-sim <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp>)
+tgrsim_precompile_reuse(tgrsim-track tgrsim-sim)
+tgrsim_precompile_reuse(tgrsim-eval tgrsim-sim)

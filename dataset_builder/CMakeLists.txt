@@ -11,4 +11,3 @@ target_include_directories(tgrsim_dataset_builder PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_dataset_builder
   PUBLIC tgrsim::harness
   PRIVATE tgrsim::yaml nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs tgrsim::options)
-tgrsim_precompile(tgrsim_dataset_builder <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp> <nlohmann/json.hpp>)

@@ -16,4 +16,3 @@ target_include_directories(tgrsim_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_harness
   PUBLIC tgrsim::sim tgrsim::tracker tgrsim::metrics tgrsim::dataset tgrsim::camera_model tgrsim::common
   PRIVATE tgrsim::yaml nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)
-tgrsim_precompile(tgrsim_harness <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp> <nlohmann/json.hpp>)

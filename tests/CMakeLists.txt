@@ -6,16 +6,28 @@ target_compile_definitions(tgrsim_test_support INTERFACE
   TGRSIM_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures")  # sequences generated once per build (tests/apps/cli_test_support.h)
 target_link_libraries(tgrsim_test_support INTERFACE GTest::gtest GTest::gmock GTest::gtest_main tgrsim::options)
 
-# tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label] [PCH header...]) adds one gtest executable;
-# GoogleTest, GoogleMock and the PCH headers (the heavy ones its sources see) are precompiled.
+# With TGRSIM_PCH=ON one precompiled header serves every test executable (GoogleTest, GoogleMock and
+# the heavy headers the tests see through the libraries' headers); off by default (docs/building.md).
+if(TGRSIM_PCH)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc" "// builds the tests' precompiled header\n")
+  add_library(tgrsim_test_pch OBJECT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc")
+  target_link_libraries(tgrsim_test_pch PRIVATE tgrsim_test_support tgrsim::sim tgrsim::tracker nlohmann_json::nlohmann_json)
+  tgrsim_precompile(tgrsim_test_pch <gtest/gtest.h> <gmock/gmock.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>
+    <mujoco/mujoco.h> <opencv2/core.hpp>)
+endif()
+
+# tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label]) adds one gtest executable.
 function(tgrsim_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS;PCH" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE tgrsim_test_support ${ARG_LIBS})
-  tgrsim_precompile(${name} <gtest/gtest.h> <gmock/gmock.h> ${ARG_PCH})
+  tgrsim_precompile_reuse(${name} tgrsim_test_pch)
+  # one translation unit per batch of sources: the GoogleTest and library headers are parsed and
+  # their templates instantiated once per batch instead of once per file (docs/building.md)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${TGRSIM_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 6)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -30,8 +42,7 @@ tgrsim_add_test(camera_model_test
     camera_model/camera_intrinsics_test.cc
     camera_model/camera_model_test.cc
     camera_model/cube_map_test.cc
-  LIBS tgrsim::camera_model opencv_core opencv_calib3d opencv_ccalib
-  PCH <Eigen/Core> <Eigen/Geometry>)
+  LIBS tgrsim::camera_model opencv_core opencv_calib3d opencv_ccalib)
 
 tgrsim_add_test(dataset_test
   SOURCES
@@ -60,8 +71,7 @@ tgrsim_add_test(metrics_test
     metrics/report_test.cc
     metrics/tgr_hota_test.cc
     metrics/test_sequences.cc
-  LIBS tgrsim::metrics
-  PCH <nlohmann/json.hpp>)
+  LIBS tgrsim::metrics)
 
 tgrsim_add_test(apps_test
   SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc
@@ -80,8 +90,7 @@ tgrsim_add_test(sim_test
     sim/robot_test.cc
     sim/social_force_test.cc
     sim/tour_test.cc
-  LIBS tgrsim::sim
-  PCH <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h>)
+  LIBS tgrsim::sim)
 
 # Whole tours: minutes under the sanitizers, so the asan preset leaves out the label `slow` (the
 # code they run is covered there by the shorter tests).
@@ -102,8 +111,7 @@ tgrsim_add_test(tracker_test
     tracker/onnx_embedder_test.cc
     tracker/pairing_test.cc
     tracker/simulated_detector_test.cc
-  LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs
-  PCH <Eigen/Core> <opencv2/core.hpp>)
+  LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs)
 
 # The harness and the two libraries built on it (datasets, the paper's experiment), in one executable.
 tgrsim_add_test(harness_test
@@ -116,8 +124,7 @@ tgrsim_add_test(harness_test
     dataset_builder/dataset_check_test.cc
     dataset_builder/dataset_plan_test.cc
     experiment/experiment_test.cc
-  LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness
-  PCH <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp>)
+  LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness)
 target_compile_definitions(harness_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 tgrsim_add_test(harness_render_test
@@ -136,8 +143,7 @@ tgrsim_add_test(apps_render_test
   SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/reid_command_test.cc apps/run_command_test.cc
     apps/track_command_test.cc
   LIBS tgrsim::common tgrsim::dataset nlohmann_json::nlohmann_json opencv_imgcodecs
-  LABEL render
-  PCH <nlohmann/json.hpp> <opencv2/core.hpp>)
+  LABEL render)
 target_compile_definitions(apps_render_test PRIVATE
   TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   TGRSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -163,6 +169,11 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
   set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}")
 endforeach()
+
+# GCC 12 at -O2 reports a false -Warray-bounds inside libstdc++'s std::string for these two sources
+# when the headers come from a precompiled header (the system-header mark is lost); they include
+# their headers themselves.
+set_source_files_properties(apps/lean_programs_test.cc tracker/hog_detector_test.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The paper's experiment at its ci scale: every variant of Tables II-V and Fig. 4 on a tiny synthetic
 # TGRDB test split; passes when the orderings checked at that scale hold and the cache keeps its

@@ -10,17 +10,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include "tests/apps/cli_test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::MatchesRegex;
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream stream(path);
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
-}
+using tgrsim::testing::Slurp;
 
 class RenderCommandTest : public ::testing::Test {
  protected:

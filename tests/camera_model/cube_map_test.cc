@@ -11,7 +11,7 @@
 namespace tgrsim::camera_model {
 namespace {
 
-double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double RayAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 TEST(CubeMapTest, FaceRotationsAreProperAndLookOutward) {
   const Eigen::Vector3d looks[] = {{0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
@@ -54,7 +54,7 @@ void CheckLut(const CameraIntrinsics& in, int face_size_px) {
       EXPECT_LE(lut.map_x[pixel], vp.x_px + vp.width_px - 1);
       EXPECT_GE(lut.map_y[pixel], vp.y_px);
       EXPECT_LE(lut.map_y[pixel], vp.y_px + vp.height_px - 1);
-      EXPECT_LT(AngleBetween(AtlasRay(vp, lut.map_x[pixel], lut.map_y[pixel]), *ray), texel_rad) << u << "," << v;
+      EXPECT_LT(RayAngle(AtlasRay(vp, lut.map_x[pixel], lut.map_y[pixel]), *ray), texel_rad) << u << "," << v;
       // the nearest texel lies in the same viewport
       const int nx = lut.nearest[pixel] % lut.layout.width_px;
       const int ny = lut.nearest[pixel] / lut.layout.width_px;

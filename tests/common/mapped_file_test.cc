@@ -15,7 +15,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::filesystem::path TempDir(const std::string& name) {
+std::filesystem::path MappedTempDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("tgrsim_mapped_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -23,7 +23,7 @@ std::filesystem::path TempDir(const std::string& name) {
 }
 
 TEST(MappedFileTest, HoldsTheBytesReadTextFileReads) {
-  const auto dir = TempDir("bytes");
+  const auto dir = MappedTempDir("bytes");
   std::string bytes = "1,2\r\n3";
   bytes += '\0';
   bytes += "\xff tail";
@@ -34,7 +34,7 @@ TEST(MappedFileTest, HoldsTheBytesReadTextFileReads) {
 }
 
 TEST(MappedFileTest, EmptyFileIsEmptyText) {
-  const auto dir = TempDir("empty");
+  const auto dir = MappedTempDir("empty");
   { std::ofstream(dir / "empty.txt"); }
   EXPECT_TRUE(MappedFile(dir / "empty.txt").Text().empty());
 }
@@ -46,7 +46,7 @@ TEST(MappedFileTest, FileWithoutSizeIsReadWhole) {
 }
 
 TEST(MappedFileTest, MovedFileKeepsItsBytes) {
-  const auto dir = TempDir("move");
+  const auto dir = MappedTempDir("move");
   { std::ofstream(dir / "a.txt", std::ios::binary) << "abc"; }
   MappedFile first(dir / "a.txt");
   MappedFile second(std::move(first));
@@ -57,7 +57,7 @@ TEST(MappedFileTest, MovedFileKeepsItsBytes) {
 }
 
 TEST(MappedFileTest, MissingFileAndFolderNameThePath) {
-  const auto dir = TempDir("missing");
+  const auto dir = MappedTempDir("missing");
   try {
     const MappedFile file(dir / "nope.txt");
     FAIL() << "no error";

@@ -10,9 +10,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::filesystem::path Fixture(const char* name) { return std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "npy" / name; }
+std::filesystem::path NpyFixture(const char* name) { return std::filesystem::path(TGRSIM_TEST_DATA_DIR) / "npy" / name; }
 
-std::string MessageOf(const std::function<void()>& f) {
+std::string ReadErrorOf(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -24,7 +24,7 @@ std::string MessageOf(const std::function<void()>& f) {
 // detections_f8.npy (written by NumPy): row r is frame r + 1, box (10 + r, 20, 30, 60), confidence
 // 0.75, feature r * 100 + c + 0.25 for c = 0..5.
 TEST(FeatureDetectionsTest, ReadsDeepSortNpy) {
-  const auto detections = ReadFeatureDetections(Fixture("detections_f8.npy"), 10);
+  const auto detections = ReadFeatureDetections(NpyFixture("detections_f8.npy"), 10);
   ASSERT_EQ(detections.size(), 4u);
   for (int r = 0; r < 4; ++r) {
     const FeatureDetection& d = detections[static_cast<size_t>(r)];
@@ -35,14 +35,14 @@ TEST(FeatureDetectionsTest, ReadsDeepSortNpy) {
     ASSERT_EQ(d.feature.size(), 6u);
     for (int c = 0; c < 6; ++c) EXPECT_EQ(d.feature[static_cast<size_t>(c)], r * 100 + c + 0.25f);
   }
-  EXPECT_TRUE(ReadFeatureDetections(Fixture("empty_1d.npy"), 10).empty());
+  EXPECT_TRUE(ReadFeatureDetections(NpyFixture("empty_1d.npy"), 10).empty());
 }
 
 TEST(FeatureDetectionsTest, NpyRoundTripIsExact) {
-  const auto detections = ReadFeatureDetections(Fixture("detections_f8.npy"), 10);
+  const auto detections = ReadFeatureDetections(NpyFixture("detections_f8.npy"), 10);
   const std::string bytes = FormatFeatureNpy(detections);
   // NumPy wrote float64 as deep_sort does; the same table comes out byte for byte
-  EXPECT_EQ(bytes, ReadTextFile(Fixture("detections_f8.npy")));
+  EXPECT_EQ(bytes, ReadTextFile(NpyFixture("detections_f8.npy")));
 }
 
 TEST(FeatureDetectionsTest, ReadsText) {
@@ -55,20 +55,20 @@ TEST(FeatureDetectionsTest, ReadsText) {
 }
 
 TEST(FeatureDetectionsTest, MalformedRowsNameFileLineAndValue) {
-  EXPECT_EQ(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,abc\n", "det_wb.txt", 5); }),
+  EXPECT_EQ(ReadErrorOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,abc\n", "det_wb.txt", 5); }),
             "det_wb.txt:1: column 12 is 'abc', not a finite number");
-  EXPECT_EQ(MessageOf([] {
+  EXPECT_EQ(ReadErrorOf([] {
               ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,0.5,0.1\n2,-1,10,20,30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5);
             }),
             "f.txt:2: 11 columns, the first row has 12 (every feature must have one dimension)");
-  EXPECT_THAT(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9\n", "f.txt", 5); }), HasSubstr("f.txt:1: 7 columns"));
-  EXPECT_THAT(MessageOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,nan\n", "f.txt", 5); }),
+  EXPECT_THAT(ReadErrorOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9\n", "f.txt", 5); }), HasSubstr("f.txt:1: 7 columns"));
+  EXPECT_THAT(ReadErrorOf([] { ParseFeatureText("1,-1,10,20,30,60,0.9,-1,-1,-1,nan\n", "f.txt", 5); }),
               HasSubstr("column 11 is 'nan'"));
   // the detection columns are checked as MOTChallenge detections: frame outside 1..seqLength
-  EXPECT_THAT(MessageOf([] { ParseFeatureText("\n\n9,-1,10,20,30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5); }), HasSubstr("f.txt:3:"));
-  EXPECT_THAT(MessageOf([] { ParseFeatureText("1,-1,10,20,-30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5); }), HasSubstr("f.txt:1:"));
-  EXPECT_THAT(MessageOf([] { ReadFeatureDetections(Fixture("grid_f8_c.npy"), 5); }), HasSubstr("rows have 5 columns"));
-  EXPECT_THAT(MessageOf([] { ReadFeatureDetections(Fixture("detections_f8.npy"), 3); }), HasSubstr("detections_f8.npy:4:"));
+  EXPECT_THAT(ReadErrorOf([] { ParseFeatureText("\n\n9,-1,10,20,30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5); }), HasSubstr("f.txt:3:"));
+  EXPECT_THAT(ReadErrorOf([] { ParseFeatureText("1,-1,10,20,-30,60,0.9,-1,-1,-1,0.5\n", "f.txt", 5); }), HasSubstr("f.txt:1:"));
+  EXPECT_THAT(ReadErrorOf([] { ReadFeatureDetections(NpyFixture("grid_f8_c.npy"), 5); }), HasSubstr("rows have 5 columns"));
+  EXPECT_THAT(ReadErrorOf([] { ReadFeatureDetections(NpyFixture("detections_f8.npy"), 3); }), HasSubstr("detections_f8.npy:4:"));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string ErrorOf(const std::string& text) {
+std::string CriterionErrorOf(const std::string& text) {
   try {
     ParseCriterion(text);
   } catch (const InputError& error) {
@@ -36,11 +36,11 @@ TEST(CriteriaTest, ParsesEveryOperatorAndWritesItBack) {
 }
 
 TEST(CriteriaTest, BadCriteriaNameWhatIsWrong) {
-  EXPECT_THAT(ErrorOf("HOTTA >= 0.5"), HasSubstr("HOTTA"));
-  EXPECT_THAT(ErrorOf("HOTA == 0.5"), HasSubstr("HOTA == 0.5"));
-  EXPECT_THAT(ErrorOf("HOTA >= abc"), HasSubstr("abc"));
-  EXPECT_THAT(ErrorOf("HOTA >= nan"), HasSubstr("nan"));
-  EXPECT_NE(ErrorOf(""), "(no error)");
+  EXPECT_THAT(CriterionErrorOf("HOTTA >= 0.5"), HasSubstr("HOTTA"));
+  EXPECT_THAT(CriterionErrorOf("HOTA == 0.5"), HasSubstr("HOTA == 0.5"));
+  EXPECT_THAT(CriterionErrorOf("HOTA >= abc"), HasSubstr("abc"));
+  EXPECT_THAT(CriterionErrorOf("HOTA >= nan"), HasSubstr("nan"));
+  EXPECT_NE(CriterionErrorOf(""), "(no error)");
 }
 
 TEST(CriteriaTest, JudgeComparesAsWrittenAndFailsMissingOrNanFigures) {

@@ -10,7 +10,7 @@ namespace tgrsim::harness {
 namespace {
 
 // Returns the message ParseScenarioYaml throws for text, or "" when it parses.
-std::string ErrorOf(const std::string& text) {
+std::string ScenarioErrorOf(const std::string& text) {
   try {
     ParseScenarioYaml(text, "bad.yaml");
   } catch (const InputError& error) {
@@ -92,25 +92,25 @@ TEST(ScenarioTest, FormattedScenarioReadsBackToTheSameScenario) {
 }
 
 TEST(ScenarioTest, BadFilesNameFileLineAndKey) {
-  EXPECT_EQ(ErrorOf("name: x\ntour:\n  dwel_s: 3\n"), "bad.yaml:3: unknown key 'tour.dwel_s'");
-  EXPECT_EQ(ErrorOf("seed: 1\ntour:\n  dwell_s: long\n"), "bad.yaml:3: tour.dwell_s must be a number, got 'long'");
-  EXPECT_EQ(ErrorOf("group:\n  size: 9\n"), "bad.yaml:2: group.size must be 5 or 6, got 9");
-  EXPECT_EQ(ErrorOf("group:\n  size: 5.5\n"), "bad.yaml:2: group.size must be a whole number, got '5.5'");
-  EXPECT_EQ(ErrorOf("duration_s: -4\n"), "bad.yaml:1: duration_s must be >= 0 (0: the whole tour), got -4");
-  EXPECT_EQ(ErrorOf("group:\n  outfit: pink\n"),
+  EXPECT_EQ(ScenarioErrorOf("name: x\ntour:\n  dwel_s: 3\n"), "bad.yaml:3: unknown key 'tour.dwel_s'");
+  EXPECT_EQ(ScenarioErrorOf("seed: 1\ntour:\n  dwell_s: long\n"), "bad.yaml:3: tour.dwell_s must be a number, got 'long'");
+  EXPECT_EQ(ScenarioErrorOf("group:\n  size: 9\n"), "bad.yaml:2: group.size must be 5 or 6, got 9");
+  EXPECT_EQ(ScenarioErrorOf("group:\n  size: 5.5\n"), "bad.yaml:2: group.size must be a whole number, got '5.5'");
+  EXPECT_EQ(ScenarioErrorOf("duration_s: -4\n"), "bad.yaml:1: duration_s must be >= 0 (0: the whole tour), got -4");
+  EXPECT_EQ(ScenarioErrorOf("group:\n  outfit: pink\n"),
             "bad.yaml:2: group.outfit must be one of black_black, blue_black, color_black, color_gray, suit_black, "
             "red_gray, white_black, gray_gray, got 'pink'");
-  EXPECT_EQ(ErrorOf("seed: 1\nseed: 2\n"), "bad.yaml:2: key 'seed' is given twice");
-  EXPECT_EQ(ErrorOf("seed: -1\n"), "bad.yaml:1: seed must be a whole number >= 0, got '-1'");
-  EXPECT_EQ(ErrorOf("group: 5\n"), "bad.yaml:1: group must be a map of keys");
-  EXPECT_EQ(ErrorOf("- 1\n- 2\n"), "bad.yaml:1: expected a YAML map (a scenario)");
-  EXPECT_EQ(ErrorOf("tour: {dwell_s: [1, 2]}\n"), "bad.yaml:1: tour.dwell_s must be a number");
-  EXPECT_EQ(ErrorOf("output:\n  min_visibility: 1.5\n"), "bad.yaml:2: output.min_visibility must lie in [0, 1], got 1.5");
-  EXPECT_EQ(ErrorOf("tour:\n  dwell_s: .nan\n"), "bad.yaml:2: tour.dwell_s must be finite, got '.nan'");
-  EXPECT_EQ(ErrorOf("camera:\n  fov_deg: 300\n"), "bad.yaml:2: camera.fov_deg must be at most 270 for the renderer, got 300");
-  EXPECT_EQ(ErrorOf("robot:\n  base_radius_m: 0\n"), "bad.yaml:2: robot.base_radius_m must be positive, got 0");
-  EXPECT_EQ(ErrorOf("crowd:\n  friction: -1\n"), "bad.yaml:2: crowd.friction must be positive, got -1");
-  EXPECT_EQ(ErrorOf("a: [1,\n"), "bad.yaml:2: YAML syntax: end of sequence flow not found");
+  EXPECT_EQ(ScenarioErrorOf("seed: 1\nseed: 2\n"), "bad.yaml:2: key 'seed' is given twice");
+  EXPECT_EQ(ScenarioErrorOf("seed: -1\n"), "bad.yaml:1: seed must be a whole number >= 0, got '-1'");
+  EXPECT_EQ(ScenarioErrorOf("group: 5\n"), "bad.yaml:1: group must be a map of keys");
+  EXPECT_EQ(ScenarioErrorOf("- 1\n- 2\n"), "bad.yaml:1: expected a YAML map (a scenario)");
+  EXPECT_EQ(ScenarioErrorOf("tour: {dwell_s: [1, 2]}\n"), "bad.yaml:1: tour.dwell_s must be a number");
+  EXPECT_EQ(ScenarioErrorOf("output:\n  min_visibility: 1.5\n"), "bad.yaml:2: output.min_visibility must lie in [0, 1], got 1.5");
+  EXPECT_EQ(ScenarioErrorOf("tour:\n  dwell_s: .nan\n"), "bad.yaml:2: tour.dwell_s must be finite, got '.nan'");
+  EXPECT_EQ(ScenarioErrorOf("camera:\n  fov_deg: 300\n"), "bad.yaml:2: camera.fov_deg must be at most 270 for the renderer, got 300");
+  EXPECT_EQ(ScenarioErrorOf("robot:\n  base_radius_m: 0\n"), "bad.yaml:2: robot.base_radius_m must be positive, got 0");
+  EXPECT_EQ(ScenarioErrorOf("crowd:\n  friction: -1\n"), "bad.yaml:2: crowd.friction must be positive, got -1");
+  EXPECT_EQ(ScenarioErrorOf("a: [1,\n"), "bad.yaml:2: YAML syntax: end of sequence flow not found");
 }
 
 TEST(ScenarioTest, AnExhibitInsideAWallIsNamedAtItsLine) {
@@ -121,8 +121,8 @@ TEST(ScenarioTest, AnExhibitInsideAWallIsNamedAtItsLine) {
     - {name: E3, position: [19.9, 3]}
     - {name: E4, position: [7, 2.5]}
 )";
-  EXPECT_EQ(ErrorOf(text), "bad.yaml:5: exhibit E3 at (19.9, 3) is inside a wall or outside the 20 x 15 m hall");
-  EXPECT_EQ(ErrorOf("hall:\n  exhibits: [{position: [6, 12]}]\n"), "bad.yaml:2: hall.exhibits must list 4 exhibits, got 1");
+  EXPECT_EQ(ScenarioErrorOf(text), "bad.yaml:5: exhibit E3 at (19.9, 3) is inside a wall or outside the 20 x 15 m hall");
+  EXPECT_EQ(ScenarioErrorOf("hall:\n  exhibits: [{position: [6, 12]}]\n"), "bad.yaml:2: hall.exhibits must list 4 exhibits, got 1");
 }
 
 TEST(ScenarioTest, MissingFileIsNamed) {

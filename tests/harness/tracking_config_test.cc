@@ -15,7 +15,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string ErrorOf(const std::string& text) {
+std::string TrackingConfigErrorOf(const std::string& text) {
   try {
     ParseTrackingConfigYaml(text, "cfg.yaml");
   } catch (const InputError& error) {
@@ -108,26 +108,26 @@ TEST(TrackingConfigTest, EachRegisteredKindWritesAndReadsItsOwnKeys) {
 }
 
 TEST(TrackingConfigTest, KeysOfAnotherKindAreUnknown) {
-  EXPECT_EQ(ErrorOf("tracker:\n  type: bytetrack\n  gallery_budget: 5\n"), "cfg.yaml:3: unknown key 'tracker.gallery_budget'");
-  EXPECT_EQ(ErrorOf("detector:\n  source: hog\n  recall: 0.5\n"), "cfg.yaml:3: unknown key 'detector.recall'");
+  EXPECT_EQ(TrackingConfigErrorOf("tracker:\n  type: bytetrack\n  gallery_budget: 5\n"), "cfg.yaml:3: unknown key 'tracker.gallery_budget'");
+  EXPECT_EQ(TrackingConfigErrorOf("detector:\n  source: hog\n  recall: 0.5\n"), "cfg.yaml:3: unknown key 'detector.recall'");
 }
 
 TEST(TrackingConfigTest, BadValuesNameLineAndKey) {
   EXPECT_EQ(
-      ErrorOf("tracker:\n  type: magic\n"), "cfg.yaml:2: tracker.type must be one of " + [] {
+      TrackingConfigErrorOf("tracker:\n  type: magic\n"), "cfg.yaml:2: tracker.type must be one of " + [] {
         std::string names;
         for (const std::string& n : tracker::TrackerNames()) names += (names.empty() ? "" : ", ") + n;
         return names;
       }() + ", got 'magic'");
-  EXPECT_EQ(ErrorOf("tracker:\n  n_init: 0\n"), "cfg.yaml:2: tracker.n_init must be at least 1, got 0");
-  EXPECT_EQ(ErrorOf("detector:\n  source: sim\n  recall: 1.5\n"), "cfg.yaml:3: detector.recall must lie in [0, 1], got 1.5");
-  EXPECT_THAT(ErrorOf("detector:\n  source: hog\n  hog:\n    scale_step: 1\n"),
+  EXPECT_EQ(TrackingConfigErrorOf("tracker:\n  n_init: 0\n"), "cfg.yaml:2: tracker.n_init must be at least 1, got 0");
+  EXPECT_EQ(TrackingConfigErrorOf("detector:\n  source: sim\n  recall: 1.5\n"), "cfg.yaml:3: detector.recall must lie in [0, 1], got 1.5");
+  EXPECT_THAT(TrackingConfigErrorOf("detector:\n  source: hog\n  hog:\n    scale_step: 1\n"),
               HasSubstr("cfg.yaml:4: detector.hog.scale_step must lie in (1, 2]"));
-  EXPECT_EQ(ErrorOf("embedder:\n  type: onnx\n  output_dim: 0\n  model: m.onnx\n"),
+  EXPECT_EQ(TrackingConfigErrorOf("embedder:\n  type: onnx\n  output_dim: 0\n  model: m.onnx\n"),
             "cfg.yaml:3: embedder.output_dim must lie in 1..65536, got 0");
-  EXPECT_EQ(ErrorOf("embedder:\n  type: onnx\n"), "cfg.yaml:2: embedder.model must name an .onnx file");
-  EXPECT_EQ(ErrorOf("tracker:\n  gallery: 5\n"), "cfg.yaml:2: unknown key 'tracker.gallery'");
-  EXPECT_EQ(ErrorOf("embedder:\n  std_rgb: [1, 2]\n"), "cfg.yaml:2: embedder.std_rgb must be a list of 3 numbers");
+  EXPECT_EQ(TrackingConfigErrorOf("embedder:\n  type: onnx\n"), "cfg.yaml:2: embedder.model must name an .onnx file");
+  EXPECT_EQ(TrackingConfigErrorOf("tracker:\n  gallery: 5\n"), "cfg.yaml:2: unknown key 'tracker.gallery'");
+  EXPECT_EQ(TrackingConfigErrorOf("embedder:\n  std_rgb: [1, 2]\n"), "cfg.yaml:2: embedder.std_rgb must be a list of 3 numbers");
 }
 
 }  // namespace

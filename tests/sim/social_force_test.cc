@@ -11,7 +11,7 @@
 namespace tgrsim::sim {
 namespace {
 
-constexpr double kDt = 0.01;  // 4 substeps of a 25 fps frame
+constexpr double kSubstepS = 0.01;  // 4 substeps of a 25 fps frame
 
 // Smallest gap between walkers and between walkers and obstacles, minus the radii.
 double MinimumClearance(const std::vector<Walker>& walkers, const std::vector<Obstacle>& obstacles) {
@@ -35,7 +35,7 @@ TEST(SocialForceTest, WalkerReachesItsGoalAtItsSpeed) {
   walkers[0].desired_speed_mps = 1.2;
   double max_speed = 0.0;
   for (int step = 0; step < 1500; ++step) {
-    StepSocialForce(SocialForceConfig{}, {}, kDt, walkers);
+    StepSocialForce(SocialForceConfig{}, {}, kSubstepS, walkers);
     max_speed = std::max(max_speed, walkers[0].v_W.norm());
   }
   EXPECT_NEAR(walkers[0].p_W.x(), 10.0, 0.05);
@@ -50,7 +50,7 @@ TEST(SocialForceTest, HeadOnWalkersPassWithoutTouching) {
   walkers[1].goal_W = {0.0, -0.01};
   double clearance = std::numeric_limits<double>::infinity();
   for (int step = 0; step < 2000; ++step) {
-    StepSocialForce(SocialForceConfig{}, {}, kDt, walkers);
+    StepSocialForce(SocialForceConfig{}, {}, kSubstepS, walkers);
     clearance = std::min(clearance, MinimumClearance(walkers, {}));
   }
   EXPECT_GE(clearance, 0.0);
@@ -74,7 +74,7 @@ TEST(SocialForceTest, CrowdThroughAPillarAndWallsNeverInterpenetrates) {
   }
   double clearance = std::numeric_limits<double>::infinity();
   for (int step = 0; step < 3000; ++step) {
-    StepSocialForce(SocialForceConfig{}, obstacles, kDt, walkers);
+    StepSocialForce(SocialForceConfig{}, obstacles, kSubstepS, walkers);
     clearance = std::min(clearance, MinimumClearance(walkers, obstacles));
   }
   EXPECT_GE(clearance, 0.0);
@@ -95,7 +95,7 @@ TEST(SocialForceTest, GroupStaysTogetherBehindALeader) {
   for (int step = 0; step < 2000; ++step) {
     const Eigen::Vector2d goal(0.01 * step, 0.0);
     for (Walker& w : walkers) w.goal_W = goal;
-    StepSocialForce(SocialForceConfig{}, {}, kDt, walkers);
+    StepSocialForce(SocialForceConfig{}, {}, kSubstepS, walkers);
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const Walker& w : walkers) centre += w.p_W / 5.0;
     for (const Walker& w : walkers) max_spread = std::max(max_spread, (w.p_W - centre).norm());
@@ -112,8 +112,8 @@ TEST(SocialForceTest, SameInputsGiveTheSameSteps) {
   }
   std::vector<Walker> b = a;
   for (int step = 0; step < 300; ++step) {
-    StepSocialForce(SocialForceConfig{}, {}, kDt, a);
-    StepSocialForce(SocialForceConfig{}, {}, kDt, b);
+    StepSocialForce(SocialForceConfig{}, {}, kSubstepS, a);
+    StepSocialForce(SocialForceConfig{}, {}, kSubstepS, b);
   }
   for (size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].p_W, b[k].p_W);
 }

@@ -10,7 +10,7 @@
 namespace tgrsim::sim {
 namespace {
 
-constexpr double kDt = 1.0 / 25.0;  // one video frame
+constexpr double kFrameS = 1.0 / 25.0;  // one video frame
 
 // Runs a whole tour with visitors 2 m behind the robot; returns the states of every frame.
 std::vector<TourState> RunTour(const HallConfig& hall, const TourConfig& config, uint64_t seed) {
@@ -19,7 +19,7 @@ std::vector<TourState> RunTour(const HallConfig& hall, const TourConfig& config,
   for (int frame = 0; frame < 25 * 600 && tour.state().phase != TourPhase::kFinished; ++frame) {
     const TourState& s = tour.state();
     const Eigen::Vector2d behind = s.p_W - 2.0 * Eigen::Vector2d(std::cos(s.heading_rad), std::sin(s.heading_rad));
-    tour.Step(kDt, behind, true);
+    tour.Step(kFrameS, behind, true);
     states.push_back(tour.state());
   }
   return states;
@@ -39,14 +39,14 @@ TEST(TourTest, VisitsTheFourExhibitsInOrderAndStopsAbout22Seconds) {
       dwell_order.push_back(states[k].stop);
       dwell_s.push_back(0.0);
     }
-    if (dwell) dwell_s.back() += kDt;
+    if (dwell) dwell_s.back() += kFrameS;
   }
   EXPECT_EQ(dwell_order, (std::vector<int>{1, 2, 3, 4}));
   // a stop ends with the turn toward the next leg (the visitors in this test are already behind)
   const double max_turn_s = 180.0 / config.turn_rate_dps;
   for (const double seconds : dwell_s) {
-    EXPECT_GE(seconds, config.dwell_s - config.dwell_jitter_s - 2 * kDt);
-    EXPECT_LE(seconds, config.dwell_s + config.dwell_jitter_s + max_turn_s + 2 * kDt);
+    EXPECT_GE(seconds, config.dwell_s - config.dwell_jitter_s - 2 * kFrameS);
+    EXPECT_LE(seconds, config.dwell_s + config.dwell_jitter_s + max_turn_s + 2 * kFrameS);
   }
   // greeting, four legs and stops, the way back: a few minutes of video
   EXPECT_GT(states.back().time_s, 100.0);

@@ -6,7 +6,7 @@
 namespace tgrsim::tracker {
 namespace {
 
-Detection Box(double left, double top, double width = 40.0, double height = 100.0, double score = 0.9) {
+Detection OcBox(double left, double top, double width = 40.0, double height = 100.0, double score = 0.9) {
   return {{left, top, width, height}, score, {}};
 }
 
@@ -21,11 +21,11 @@ int IdAt(const std::vector<TrackBox>& tracks, double left) {
 TEST(OcSortTrackerTest, ReportsTheObservedBoxAfterMinHits) {
   OcSortTracker tracker(OcSortConfig{});
   // the first min_hits frames report every updated track; later a new track needs min_hits hits
-  for (int t = 0; t < 4; ++t) EXPECT_EQ(tracker.Update({Box(100.0 + 3 * t, 50)}).size(), 1u);
-  EXPECT_EQ(tracker.Update({Box(112, 50), Box(600, 50)}).size(), 1u);  // the new one: hit streak 0
-  EXPECT_EQ(tracker.Update({Box(115, 50), Box(601, 50)}).size(), 1u);  // 1
-  EXPECT_EQ(tracker.Update({Box(118, 50), Box(602, 50)}).size(), 1u);  // 2
-  const std::vector<TrackBox> out = tracker.Update({Box(121, 50), Box(603.25, 50)});
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(tracker.Update({OcBox(100.0 + 3 * t, 50)}).size(), 1u);
+  EXPECT_EQ(tracker.Update({OcBox(112, 50), OcBox(600, 50)}).size(), 1u);  // the new one: hit streak 0
+  EXPECT_EQ(tracker.Update({OcBox(115, 50), OcBox(601, 50)}).size(), 1u);  // 1
+  EXPECT_EQ(tracker.Update({OcBox(118, 50), OcBox(602, 50)}).size(), 1u);  // 2
+  const std::vector<TrackBox> out = tracker.Update({OcBox(121, 50), OcBox(603.25, 50)});
   ASSERT_EQ(out.size(), 2u);
   // the box is the detection itself, not the filter's estimate
   EXPECT_EQ(IdAt(out, 603.25), 2);
@@ -33,7 +33,7 @@ TEST(OcSortTrackerTest, ReportsTheObservedBoxAfterMinHits) {
   EXPECT_DOUBLE_EQ(out[0].box.width, 40.0);
   // detections at or below det_thresh (0.6) start nothing
   OcSortTracker weak(OcSortConfig{});
-  EXPECT_TRUE(weak.Update({Box(100, 50, 40, 100, 0.6)}).empty());
+  EXPECT_TRUE(weak.Update({OcBox(100, 50, 40, 100, 0.6)}).empty());
 }
 
 TEST(OcSortTrackerTest, MomentumPicksTheDetectionAlongTheTracksDirection) {
@@ -44,10 +44,10 @@ TEST(OcSortTrackerTest, MomentumPicksTheDetectionAlongTheTracksDirection) {
     OcSortConfig config;
     config.delta_t = 1;
     OcSortTracker tracker(config);
-    for (int t = 0; t < 6; ++t) tracker.Update({Box(100.0 + 10 * t, 50, 100, 200)});
+    for (int t = 0; t < 6; ++t) tracker.Update({OcBox(100.0 + 10 * t, 50, 100, 200)});
     const double predicted = 160.0;
-    const Detection ahead = Box(predicted + 12, 50, 100, 200);
-    const Detection behind = Box(predicted - 12, 50, 100, 200);
+    const Detection ahead = OcBox(predicted + 12, 50, 100, 200);
+    const Detection behind = OcBox(predicted - 12, 50, 100, 200);
     const std::vector<TrackBox> out = tracker.Update(ahead_first ? std::vector{ahead, behind} : std::vector{behind, ahead});
     EXPECT_EQ(IdAt(out, predicted + 12), 1) << "ahead first: " << ahead_first;
   }
@@ -58,12 +58,12 @@ TEST(OcSortTrackerTest, RecoveryMatchesALostTrackAtItsLastObservation) {
   // filter's prediction has run 80 px on (no overlap with a 40 px box), the last observation
   // overlaps fully, so the recovery round gives the old id back
   OcSortTracker tracker(OcSortConfig{});
-  for (int t = 0; t < 6; ++t) tracker.Update({Box(100.0 + 20 * t, 50)});
+  for (int t = 0; t < 6; ++t) tracker.Update({OcBox(100.0 + 20 * t, 50)});
   for (int t = 0; t < 3; ++t) EXPECT_TRUE(tracker.Update({}).empty());
-  const std::vector<TrackBox> found = tracker.Update({Box(200, 50)});
+  const std::vector<TrackBox> found = tracker.Update({OcBox(200, 50)});
   ASSERT_EQ(found.size(), 0u);  // matched, but its hit streak restarted: not reported yet
-  tracker.Update({Box(200, 50)});
-  const std::vector<TrackBox> later = tracker.Update({Box(200, 50)});
+  tracker.Update({OcBox(200, 50)});
+  const std::vector<TrackBox> later = tracker.Update({OcBox(200, 50)});
   ASSERT_EQ(later.size(), 1u);
   EXPECT_EQ(later[0].id, 1);
 }
