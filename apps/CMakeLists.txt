@@ -31,6 +31,9 @@ target_link_libraries(tgrsim-sim PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim
 
 foreach(program tgrsim-eval tgrsim-track tgrsim-sim)
   target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR})
+  # one unity batch per program: CLI11 (about 5 s of parsing) and the libraries' headers once, not
+  # once per command (docs/building.md)
+  set_target_properties(${program} PROPERTIES UNITY_BUILD ${TGRSIM_UNITY} UNITY_BUILD_BATCH_SIZE 6)
   target_link_options(${program} PRIVATE LINKER:--as-needed)
   add_dependencies(tgrsim ${program})
 endforeach()

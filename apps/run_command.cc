@@ -34,7 +34,7 @@ struct RunArguments {
 
 // A progress line on stderr (rewritten on a terminal, every 500 frames otherwise): frames done,
 // frames per second, tour time and phase, and the time left when the length is known.
-std::function<void(int, double, const std::string&)> Progress(const harness::Scenario& scenario) {
+std::function<void(int, double, const std::string&)> RunProgress(const harness::Scenario& scenario) {
   const bool terminal = isatty(fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
   const int expected = scenario.duration_s > 0.0 ? static_cast<int>(scenario.duration_s * scenario.world.frame_rate_hz) : 0;
@@ -72,7 +72,7 @@ void RunRun(const RunArguments& args) {
   options.video = !args.no_video;
   options.tracker_output = args.tracker_output;
   options.tracker_command = args.tracker_command;
-  options.progress = Progress(scenario);
+  options.progress = RunProgress(scenario);
   const harness::RunResult result = harness::RunScenario(scenario, options);
   if (isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\n");
   std::cout << harness::FormatRunSummary(scenario, result);

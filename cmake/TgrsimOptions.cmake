@@ -42,8 +42,8 @@ endif()
 # sources down (loading it costs more than parsing GoogleTest), so a clean build was no faster
 # (docs/building.md). The sources never rely on it: each includes what it uses.
 option(TGRSIM_PCH "Precompile the heavy third-party headers (measured: no gain, docs/building.md)" OFF)
-# Unity batches for the test executables (the measured gain: docs/building.md).
-option(TGRSIM_UNITY_TESTS "Build each test executable as unity batches" ON)
+# Unity batches for the test executables and the three programs (the measured gain: docs/building.md).
+option(TGRSIM_UNITY "Build the test executables and the programs as unity batches" ON)
 function(tgrsim_precompile target)
   if(TGRSIM_PCH)
     target_precompile_headers(${target} PRIVATE ${ARGN})

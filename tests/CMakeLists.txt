@@ -27,7 +27,7 @@ function(tgrsim_add_test name)
   tgrsim_precompile_reuse(${name} tgrsim_test_pch)
   # one translation unit per batch of sources: the GoogleTest and library headers are parsed and
   # their templates instantiated once per batch instead of once per file (docs/building.md)
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ${TGRSIM_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 6)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${TGRSIM_UNITY} UNITY_BUILD_BATCH_SIZE 6)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -93,11 +93,14 @@ tgrsim_add_test(sim_test
   LIBS tgrsim::sim)
 
 # Whole tours: minutes under the sanitizers, so the asan preset leaves out the label `slow` (the
-# code they run is covered there by the shorter tests).
-tgrsim_add_test(sim_world_test
-  SOURCES sim/world_test.cc
-  LIBS tgrsim::sim
-  LABEL slow)
+# code they run is covered there by the shorter tests) and does not build the two executables that
+# hold only such tests.
+if(NOT TGRSIM_SANITIZE)
+  tgrsim_add_test(sim_world_test
+    SOURCES sim/world_test.cc
+    LIBS tgrsim::sim
+    LABEL slow)
+endif()
 
 tgrsim_add_test(tracker_test
   SOURCES
@@ -127,10 +130,12 @@ tgrsim_add_test(harness_test
   LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness)
 target_compile_definitions(harness_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-tgrsim_add_test(harness_render_test
-  SOURCES harness/generate_test.cc dataset_builder/reid_data_test.cc
-  LIBS tgrsim::dataset_builder tgrsim::harness
-  LABEL slow)
+if(NOT TGRSIM_SANITIZE)
+  tgrsim_add_test(harness_render_test
+    SOURCES harness/generate_test.cc dataset_builder/reid_data_test.cc
+    LIBS tgrsim::dataset_builder tgrsim::harness
+    LABEL slow)
+endif()
 
 tgrsim_add_test(sim_render_test
   SOURCES sim/fisheye_renderer_test.cc sim/ground_truth_test.cc
@@ -149,6 +154,8 @@ target_compile_definitions(apps_render_test PRIVATE
   TGRSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(apps_render_test tgrsim)
 
+# COST (seconds, as measured) lets ctest start the long tests first on a fresh clone, which has no
+# timing history: the paper's experiment, started last, used to run alone for its last minute.
 # The scenario suite: every scenarios/*.yaml is a ctest test that runs `tgrsim run` (exit 0 when
 # every pass criterion holds), labelled `scenario`; files with `long: true` are labelled `full`
 # too (left out of the default run). `timeout_s:` in the file sets the test's timeout.
@@ -167,7 +174,7 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
   endif()
   add_test(NAME "scenario.${scenario_name}"
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
-  set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}")
+  set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}" COST 50)
 endforeach()
 
 # GCC 12 at -O2 reports a false -Warray-bounds inside libstdc++'s std::string for these two sources
@@ -181,19 +188,25 @@ set_source_files_properties(apps/lean_programs_test.cc tracker/hog_detector_test
 add_test(NAME experiment.paper_ci
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiment/paper_ci_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/experiment-reports/paper_ci")
-set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500)
+set_tests_properties(experiment.paper_ci PROPERTIES LABELS experiment TIMEOUT 1500 COST 250)
 
 # Faults on purpose (label faults, release and sanitizer builds): each writing command killed with
 # SIGKILL at 20 seeded moments (nothing incomplete under a final name; the next run completes,
 # equal to an uninterrupted run, and cleans what the killed ones left), writes that fail (ulimit -f,
 # a read-only folder, a path through a file) and external trackers that hang, write gigabytes or
 # print garbage (tests/faults/).
+# Under the sanitizers each run is 5-10x slower: 10 kills per command there (every run still starts
+# by cleaning the killed one's leftovers, and one run after them completes), 20 in release.
+set(kill_count 20)
+if(TGRSIM_SANITIZE)
+  set(kill_count 10)
+endif()
 foreach(kill_command generate run dataset reid-data)
   string(REPLACE "-" "_" kill_test_name "${kill_command}")
   add_test(NAME "faults.kill_${kill_test_name}"
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/faults/kill_test.sh" "${kill_command}" "$<TARGET_FILE:tgrsim>"
-            "${CMAKE_BINARY_DIR}/fault-tests/kill_${kill_test_name}" "${CMAKE_CURRENT_SOURCE_DIR}/faults/tiny.yaml")
-  set_tests_properties("faults.kill_${kill_test_name}" PROPERTIES LABELS faults TIMEOUT 900)
+            "${CMAKE_BINARY_DIR}/fault-tests/kill_${kill_test_name}" "${CMAKE_CURRENT_SOURCE_DIR}/faults/tiny.yaml" 16 ${kill_count})
+  set_tests_properties("faults.kill_${kill_test_name}" PROPERTIES LABELS faults TIMEOUT 900 COST 40)
 endforeach()
 add_test(NAME faults.write_failures
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/faults/write_failure_test.sh" "$<TARGET_FILE:tgrsim>"
@@ -211,7 +224,7 @@ set_tests_properties(slurm.submit_bad_input PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME slurm.dataset_on_cluster
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/dataset_on_cluster_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/slurm-test")
-set_tests_properties(slurm.dataset_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200)
+set_tests_properties(slurm.dataset_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200 COST 70)
 
 # reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
 add_test(NAME reid.train_smoke

@@ -9,7 +9,7 @@
 # BASELINE=OTHER_BUILD adds a row for the tgrsim of another build (an older commit), in the same run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build="${BUILD:-build/release}"
+build="${BUILD:-build/bench}"
 trackeval="$(cd "$1" && pwd)"
 case_name="${2:-TrackEval4x5000}"
 runs="${3:-5}"

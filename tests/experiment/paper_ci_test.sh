@@ -3,8 +3,8 @@
 #   1. a fresh run passes (every ordering checked at ci holds);
 #   2. a rerun computes nothing and writes the same tables.md and results.json;
 #   3. changing one variant's tracker setting reruns only that variant's tracking;
-#   4. a run killed (SIGKILL) after its first sequence resumes without rendering it again, and
-#      ends with the same results as the fresh run.
+#   4. a run killed (SIGKILL) while rendering its second sequence resumes without rendering the
+#      first again, and ends with the same results as the fresh run.
 #   paper_ci_test.sh TGRSIM SOURCE_DIR OUT_DIR
 set -euo pipefail
 tgrsim="$1"
@@ -35,17 +35,22 @@ cat "${out}/run3.txt"
 # alpha_30 uses appearance: 2 embedders x 2 sequences
 grep -q "(0 rendered, 0 feature sets and 4 tracker runs computed" "${out}/run3.txt"
 
-echo "== 4. killed after its first sequence, then resumed"
+echo "== 4. killed while rendering its second sequence, then resumed"
+# the first sequence comes from the fresh run's cache (rendering it again would test nothing new):
+# the run reuses it, embeds it, starts rendering the second and is killed with frames staged
+mkdir -p "${out}/killed/data/TGRSIM-ci"
+cp -r "${out}/fresh/data/TGRSIM-ci/G02_original" "${out}/killed/data/TGRSIM-ci/"
 "${tgrsim}" experiment "${paper}" --scale ci --out "${out}/killed" > "${out}/run4.txt" 2>&1 &
 pid=$!
-first="${out}/killed/data/TGRSIM-ci/G02_original/experiment.stamp"
-for _ in $(seq 600); do
-  [[ -f "${first}" ]] && break
-  sleep 0.5
+second="${out}/killed/data/TGRSIM-ci/G02_white_black"
+for _ in $(seq 1200); do
+  compgen -G "${second}*tmp-tgrsim-*/img1/*" > /dev/null && break
+  sleep 0.25
 done
 kill -9 "${pid}" 2>/dev/null || true
 wait "${pid}" 2>/dev/null || true
-[[ -f "${first}" ]]
+compgen -G "${second}*tmp-tgrsim-*/img1/*" > /dev/null
+[[ ! -f "${second}/experiment.stamp" ]]
 [[ ! -f "${out}/killed/tables.md" ]]
 "${tgrsim}" experiment "${paper}" --scale ci --out "${out}/killed" | tee "${out}/run5.txt"
 grep -q "2 sequences (1 rendered," "${out}/run5.txt"

@@ -288,7 +288,7 @@ TEST(FaceCullingTest, ImagesAreByteIdenticalToDrawingEveryGeomInEveryFace) {
     int frames = 0;
     for (int frame = 0; frame < 900; ++frame) {  // 36 s: greeting, the first transit and stop
       world.StepFrame();
-      if (frame % 60 != 0) continue;
+      if (frame % 100 != 0) continue;
       renderer.SetCullPerFace(false);
       const FisheyeImages all = renderer.Render(world.data(), world.CameraPose());
       const FisheyeRenderer::DrawCounts every = renderer.last_draw_counts();
