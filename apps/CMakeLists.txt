@@ -19,15 +19,15 @@ target_compile_definitions(tgrsim PRIVATE TGRSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tgrsim PRIVATE tgrsim::options)
 
 add_executable(tgrsim-eval eval_main.cc eval_command.cc)
-target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset tgrsim::options)
+target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::harness tgrsim::metrics tgrsim::dataset tgrsim::options)
 
 add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc)
-target_link_libraries(tgrsim-track PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
-  opencv_imgproc opencv_imgcodecs tgrsim::options)
+target_link_libraries(tgrsim-track PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder
+  tgrsim::metrics tgrsim::dataset opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc)
-target_link_libraries(tgrsim-sim PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder tgrsim::experiment tgrsim::metrics tgrsim::dataset
-  tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
+target_link_libraries(tgrsim-sim PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::experiment tgrsim::dataset_builder tgrsim::harness
+  tgrsim::tracker tgrsim::metrics tgrsim::dataset tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 foreach(program tgrsim-eval tgrsim-track tgrsim-sim)
   target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -44,8 +44,3 @@ foreach(program tgrsim tgrsim-eval)
   target_link_options(${program} PRIVATE -static-libstdc++ -static-libgcc)
 endforeach()
 
-# With TGRSIM_PCH=ON: CLI11 is the heaviest header here (about 5 s per source), and every command
-# sees the harness's Eigen, MuJoCo and OpenCV types through its headers: one precompiled header.
-tgrsim_precompile(tgrsim-sim <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h> <opencv2/core.hpp>)
-tgrsim_precompile_reuse(tgrsim-track tgrsim-sim)
-tgrsim_precompile_reuse(tgrsim-eval tgrsim-sim)

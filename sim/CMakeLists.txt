@@ -25,4 +25,3 @@ target_include_directories(tgrsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_sim
   PUBLIC tgrsim::camera_model tgrsim::common mujoco::mujoco opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA tgrsim::options)
-tgrsim_precompile(tgrsim_sim <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h>)

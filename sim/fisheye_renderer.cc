@@ -130,7 +130,8 @@ struct FisheyeRenderer::Impl {
         mjr_setBuffer(mjFB_OFFSCREEN, &context);
       });
       if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
-      face_geoms.resize(static_cast<size_t>(scene.maxgeom));
+      face_geoms.resize(lut.layout.viewports.size());
+      for (std::vector<mjvGeom>& kept : face_geoms) kept.reserve(static_cast<size_t>(scene.maxgeom));
     } catch (...) {
       // the destructor does not run for a constructor that throws
       mjr_freeContext(&context);
@@ -164,26 +165,20 @@ struct FisheyeRenderer::Impl {
     mjv_freeScene(&scene);
   }
 
-  // Renders every viewport of the atlas with the current scene flags.
-  void RenderFaces(const Eigen::Isometry3d& X_WC) {
+  // After a scene update: each viewport's share of scene.geoms (in the scene's order, each keeping
+  // its segid, so ids decode through the full list), for both passes of the frame. Without culling
+  // (or with shadows: a geom outside a face can cast a shadow into it) every face draws every geom.
+  void CullFaces(const Eigen::Isometry3d& X_WC) {
+    draw_counts = {};
+    cull_active = config.cull_per_face && !config.shadows;
+    if (!cull_active) return;
     const Eigen::Matrix3d R_WC = X_WC.rotation();
-    const bool cull = config.cull_per_face && !scene.flags[mjRND_SHADOW];
-    for (const FaceViewport& vp : lut.layout.viewports) {
-      const Eigen::Matrix3d R_WF = R_WC * camera_model::FaceRotation(vp.face);
-      // face coordinates (a, b) at the near plane; GL's +y is -b
-      SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m, -vp.b_max * near_m,
-                  -vp.b_min * near_m);
-      const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
-      draw_counts.all += scene.ngeom;
-      if (!cull) {
-        draw_counts.drawn += scene.ngeom;
-        GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
-        continue;
-      }
-      // the face's geoms, in the scene's order: each keeps its segid, so ids decode as before
+    for (size_t f = 0; f < lut.layout.viewports.size(); ++f) {
+      const FaceViewport& vp = lut.layout.viewports[f];
       const FaceFrustum frustum = FrustumOf(vp, near_m, far_m);
-      const Eigen::Matrix3d R_FW = R_WF.transpose();
-      int kept = 0;
+      const Eigen::Matrix3d R_FW = (R_WC * camera_model::FaceRotation(vp.face)).transpose();
+      std::vector<mjvGeom>& kept = face_geoms[f];
+      kept.clear();
       for (int k = 0; k < scene.ngeom; ++k) {
         const mjvGeom& geom = scene.geoms[k];
         if (geom.modelrbound > 0.0f) {  // 0: a plane or a decor geom, drawn everywhere
@@ -191,13 +186,29 @@ struct FisheyeRenderer::Impl {
           const double r = geom.modelrbound * (1.0 + kCullMarginRelative) + kCullMarginM;
           if (SphereOutside(frustum, R_FW * (p_WG - X_WC.translation()), r)) continue;
         }
-        face_geoms[kept++] = geom;
+        kept.push_back(geom);
       }
-      draw_counts.drawn += kept;
-      mjvGeom* const all_geoms = scene.geoms;
-      const int all_count = scene.ngeom;
-      scene.geoms = face_geoms.data();
-      scene.ngeom = kept;
+    }
+  }
+
+  // Renders every viewport of the atlas with the current scene flags, each with its CullFaces share.
+  void RenderFaces(const Eigen::Isometry3d& X_WC) {
+    const Eigen::Matrix3d R_WC = X_WC.rotation();
+    mjvGeom* const all_geoms = scene.geoms;
+    const int all_count = scene.ngeom;
+    for (size_t f = 0; f < lut.layout.viewports.size(); ++f) {
+      const FaceViewport& vp = lut.layout.viewports[f];
+      const Eigen::Matrix3d R_WF = R_WC * camera_model::FaceRotation(vp.face);
+      // face coordinates (a, b) at the near plane; GL's +y is -b
+      SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m, -vp.b_max * near_m,
+                  -vp.b_min * near_m);
+      const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
+      if (cull_active) {
+        scene.geoms = face_geoms[f].data();
+        scene.ngeom = static_cast<int>(face_geoms[f].size());
+      }
+      draw_counts.all += all_count;
+      draw_counts.drawn += scene.ngeom;
       try {
         GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
       } catch (...) {
@@ -243,7 +254,8 @@ struct FisheyeRenderer::Impl {
   std::vector<unsigned char> atlas_rgb;
   std::vector<float> atlas_depth;
   std::vector<unsigned char> atlas_ids;
-  std::vector<mjvGeom> face_geoms;  // one face's share of scene.geoms (capacity maxgeom)
+  std::vector<std::vector<mjvGeom>> face_geoms;  // per viewport: its share of scene.geoms (CullFaces)
+  bool cull_active{false};                        // whether this frame's faces draw their shares
   DrawCounts draw_counts;
 };
 
@@ -268,7 +280,7 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
   Impl& s = *impl_;
   const mjrRect atlas{0, 0, s.atlas_width, s.atlas_height};
   s.UpdateScene(data);
-  s.draw_counts = {};
+  s.CullFaces(X_WC);
   // the segmentation pass draws the same depth as the colour pass: range comes from whichever runs
   const bool range_from_segmentation = outputs.instance;
   if (outputs.color || (outputs.range && !range_from_segmentation)) {

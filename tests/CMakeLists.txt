@@ -6,16 +6,6 @@ target_compile_definitions(tgrsim_test_support INTERFACE
   TGRSIM_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures")  # sequences generated once per build (tests/apps/cli_test_support.h)
 target_link_libraries(tgrsim_test_support INTERFACE GTest::gtest GTest::gmock GTest::gtest_main tgrsim::options)
 
-# With TGRSIM_PCH=ON one precompiled header serves every test executable (GoogleTest, GoogleMock and
-# the heavy headers the tests see through the libraries' headers); off by default (docs/building.md).
-if(TGRSIM_PCH)
-  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc" "// builds the tests' precompiled header\n")
-  add_library(tgrsim_test_pch OBJECT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc")
-  target_link_libraries(tgrsim_test_pch PRIVATE tgrsim_test_support tgrsim::sim tgrsim::tracker nlohmann_json::nlohmann_json)
-  tgrsim_precompile(tgrsim_test_pch <gtest/gtest.h> <gmock/gmock.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>
-    <mujoco/mujoco.h> <opencv2/core.hpp>)
-endif()
-
 # tgrsim_add_test(NAME SOURCES... LIBS... [LABEL label]) adds one gtest executable.
 function(tgrsim_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
@@ -24,7 +14,6 @@ function(tgrsim_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE tgrsim_test_support ${ARG_LIBS})
-  tgrsim_precompile_reuse(${name} tgrsim_test_pch)
   # one translation unit per batch of sources: the GoogleTest and library headers are parsed and
   # their templates instantiated once per batch instead of once per file (docs/building.md)
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${TGRSIM_UNITY} UNITY_BUILD_BATCH_SIZE 6)
@@ -176,11 +165,6 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
   set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}" COST 50)
 endforeach()
-
-# GCC 12 at -O2 reports a false -Warray-bounds inside libstdc++'s std::string for these two sources
-# when the headers come from a precompiled header (the system-header mark is lost); they include
-# their headers themselves.
-set_source_files_properties(apps/lean_programs_test.cc tracker/hog_detector_test.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The paper's experiment at its ci scale: every variant of Tables II-V and Fig. 4 on a tiny synthetic
 # TGRDB test split; passes when the orderings checked at that scale hold and the cache keeps its

@@ -26,4 +26,3 @@ target_compile_definitions(tgrsim_tracker PRIVATE TGRSIM_MODELS_DIR="${PROJECT_S
 target_link_libraries(tgrsim_tracker
   PUBLIC tgrsim::assignment tgrsim::dataset tgrsim::common Eigen3::Eigen opencv_core opencv_objdetect
   PRIVATE opencv_imgproc opencv_imgcodecs opencv_dnn opencv_video opencv_calib3d tgrsim::options)
-tgrsim_precompile(tgrsim_tracker <Eigen/Core> <opencv2/core.hpp>)

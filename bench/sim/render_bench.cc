@@ -113,7 +113,6 @@ BENCHMARK_CAPTURE(Fisheye, FisheyeRgb_face256, RenderOutputs{true, false, false}
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-
 TourFixture& SharedTour(bool group_in_view) {
   if (!tour_fixture || tour_in_view != group_in_view) {
     room_fixture.reset();
