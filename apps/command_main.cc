@@ -12,6 +12,7 @@ namespace {
 constexpr int kExitFailed = 1;    // a scenario ran and a pass criterion failed
 constexpr int kExitBadInput = 2;  // bad input: a file, a flag
 constexpr int kExitInternal = 3;  // a bug: an invariant broke
+constexpr int kExitNotRealised = 4;  // a scenario's scripted event did not happen: it tested nothing
 }  // namespace
 
 int RunCommandLine(int argc, char** argv, const std::function<void(CLI::App&)>& add) {
@@ -33,6 +34,9 @@ int RunCommandLine(int argc, char** argv, const std::function<void(CLI::App&)>& 
   } catch (const ScenarioFailed& failed) {
     std::cerr << "tgrsim: " << failed.what() << "\n";
     return kExitFailed;
+  } catch (const PremiseFailed& unrealised) {
+    std::cerr << "tgrsim: " << unrealised.what() << "\n";
+    return kExitNotRealised;
   } catch (const InputError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;

@@ -85,7 +85,10 @@ void RunRun(const RunArguments& args) {
                 t.embed_s, t.track_s, t.external_s, t.score_s, t.report_s);
   std::cout << line << "Report: " << options.report_dir.string() << " (metrics.json, summary.txt, events.csv, id_timeline.png"
             << (options.video ? ", overlay.mp4" : "") << ")\n";
-  if (!result.passed) throw ScenarioFailed(scenario.name + ": a pass criterion failed");
+  if (result.outcome == harness::RunOutcome::kFailed) throw ScenarioFailed(scenario.name + ": a pass criterion failed");
+  if (result.outcome == harness::RunOutcome::kNotRealised) {
+    throw PremiseFailed(scenario.name + ": a scripted event did not happen or a criterion judged nothing: the run tested nothing");
+  }
 }
 
 }  // namespace

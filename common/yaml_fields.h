@@ -194,6 +194,7 @@ class YamlReader {
     for (size_t k = 0; k < node.size(); ++k) {
       const YAML::Node element = node[k];
       const std::string path = Path(key) + "[" + std::to_string(k) + "]";
+      Record(path, element.Mark().line + 1);
       if (!element.IsScalar()) throw Error(element, path + " must be " + what);
       try {
         items.push_back(parse(element.Scalar()));

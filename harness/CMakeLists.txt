@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(tgrsim_harness
   criteria.cc
+  scripted_events.cc
   event_config.cc
   generate.cc
   report_images.cc

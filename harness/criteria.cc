@@ -24,7 +24,28 @@ const char* OpText(Criterion::Op op) {
 
 }  // namespace
 
-std::string Criterion::Text() const { return metric + " " + OpText(op) + " " + ShortestText(threshold); }
+std::string Criterion::Text() const {
+  if (OnEvent()) {
+    return "event " + event + ": " + NamesOf(check).Name(check) +
+           (check == EventCheck::kSameIdWithin ? " " + ShortestText(threshold) : std::string());
+  }
+  return metric + " " + OpText(op) + " " + ShortestText(threshold);
+}
+
+const NameTable<Criterion::EventCheck>& NamesOf(Criterion::EventCheck) {
+  static const NameTable<Criterion::EventCheck> kNames = {{Criterion::EventCheck::kIdsKept, "ids_kept"},
+                                                          {Criterion::EventCheck::kSameIdWithin, "same_id_within"},
+                                                          {Criterion::EventCheck::kNoGroupId, "no_group_id"}};
+  return kNames;
+}
+
+const NameTable<Verdict::Status>& NamesOf(Verdict::Status) {
+  static const NameTable<Verdict::Status> kNames = {{Verdict::Status::kPass, "PASS"},
+                                                    {Verdict::Status::kFail, "FAIL"},
+                                                    {Verdict::Status::kInconclusive, "INCONCLUSIVE"},
+                                                    {Verdict::Status::kNotJudged, "NOT JUDGED"}};
+  return kNames;
+}
 
 const std::map<std::string, std::string>& HarnessFigureNames() {
   static const std::map<std::string, std::string> names = {
@@ -53,9 +74,41 @@ const std::vector<std::string>& CriterionMetricNames() {
   return names;
 }
 
+namespace {
+
+// "event NAME: CHECK [SECONDS]".
+Criterion ParseEventCriterion(const std::string& shown, std::string_view rest) {
+  Criterion c;
+  const size_t colon = rest.find(':');
+  const std::string form = "criterion '" + shown + "' must read 'event NAME: CHECK' (CHECK one of ids_kept, same_id_within SECONDS, no_group_id)";
+  if (colon == std::string_view::npos) throw InputError(form);
+  c.event = std::string(TrimSpaces(rest.substr(0, colon)));
+  if (c.event.empty() || c.event.find(' ') != std::string::npos) throw InputError(form);
+  std::string_view check = TrimSpaces(rest.substr(colon + 1));
+  const size_t space = check.find(' ');
+  const std::string name(check.substr(0, space));
+  const auto found = NamesOf(Criterion::EventCheck{}).Find(name);
+  if (!found) throw InputError("criterion '" + shown + "': unknown event check '" + name + "' (known: ids_kept, same_id_within, no_group_id)");
+  c.check = *found;
+  const std::string_view number = space == std::string_view::npos ? std::string_view() : TrimSpaces(check.substr(space));
+  if (c.check == Criterion::EventCheck::kSameIdWithin) {
+    const auto [ptr, error] = std::from_chars(number.data(), number.data() + number.size(), c.threshold);
+    if (number.empty() || error != std::errc() || ptr != number.data() + number.size() || !(c.threshold > 0.0) ||
+        !std::isfinite(c.threshold)) {
+      throw InputError("criterion '" + shown + "': same_id_within needs a positive number of seconds, got '" + std::string(number) + "'");
+    }
+  } else if (!number.empty()) {
+    throw InputError("criterion '" + shown + "': " + name + " takes no value, got '" + std::string(number) + "'");
+  }
+  return c;
+}
+
+}  // namespace
+
 Criterion ParseCriterion(std::string_view text) {
   const std::string shown(text);
   const std::string_view trimmed = TrimSpaces(text);
+  if (trimmed.substr(0, 6) == "event ") return ParseEventCriterion(shown, trimmed.substr(6));
   Criterion c;
   size_t at = trimmed.find_first_of("<>=!");
   if (at == std::string_view::npos) {
@@ -93,7 +146,11 @@ Criterion ParseCriterion(std::string_view text) {
 std::vector<Verdict> Judge(const std::vector<Criterion>& criteria, const std::map<std::string, double>& figures) {
   std::vector<Verdict> out;
   for (const Criterion& c : criteria) {
-    Verdict v{c, std::numeric_limits<double>::quiet_NaN(), false};
+    if (c.OnEvent()) continue;
+    Verdict v;
+    v.criterion = c;
+    v.value = std::numeric_limits<double>::quiet_NaN();
+    v.margin_s = std::numeric_limits<double>::quiet_NaN();
     const auto it = figures.find(c.metric);
     if (it != figures.end()) v.value = it->second;
     if (!std::isnan(v.value)) {
@@ -104,6 +161,7 @@ std::vector<Verdict> Judge(const std::vector<Criterion>& criteria, const std::ma
         case Criterion::Op::kBelow: v.passed = v.value < c.threshold; break;
       }
     }
+    v.status = v.passed ? Verdict::Status::kPass : Verdict::Status::kFail;
     out.push_back(v);
   }
   return out;

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <numbers>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -20,9 +21,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Scenario& Validated(const Scenario& scenario) {
+// The scenario, validated, with the camera's field of view handed to the script (its view
+// triggers and places).
+Scenario Prepared(const Scenario& scenario) {
   scenario.ValidateOrThrow();
-  return scenario;
+  Scenario out = scenario;
+  out.world.script.view_half_angle_rad = 0.5 * std::min(scenario.camera.fov_deg, 180.0) * std::numbers::pi / 180.0;
+  return out;
 }
 
 // Encodes and writes frames (and videos) on a thread of its own, in order, so that JPEG encoding
@@ -92,7 +97,7 @@ class FrameWriter {
 }  // namespace
 
 SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
-    : scenario_(Validated(scenario)),
+    : scenario_(Prepared(scenario)),
       colour_(colour),
       world_(scenario_.world),
       camera_(scenario_.camera),

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -112,20 +113,42 @@ std::string RunTrackerCommand(const std::string& command, const Scenario& scenar
 
 nlohmann::json NumberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
-std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vector<FrameRecord>& frames) {
+// The id events, and with a script the scripted events' starts and ends (rows scripted_start /
+// scripted_end naming the event in a last column, scripted_event, that only runs with a script have).
+std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vector<FrameRecord>& frames,
+                            const std::vector<EventOutcome>& scripted, bool with_script) {
   std::string out =
       "frame,time_s,phase,event,gt_id,previous_tracker_id,tracker_id,recovered,absent_frames,settled_tracker_id,"
-      "settled_recovered,near_entry_exit\n";
+      "settled_recovered,near_entry_exit" +
+      std::string(with_script ? ",scripted_event" : "") + "\n";
+  struct Row {
+    int frame;
+    int order;
+    std::string text;
+  };
+  std::vector<Row> rows;
   for (const metrics::IdEvent& e : timeline.events) {
     const FrameRecord& f = frames[static_cast<size_t>(e.frame - 1)];
     const bool reappearance = e.kind == metrics::IdEventKind::kReappearance;
     char line[256];
-    std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d\n", e.frame, f.time_s, f.phase.c_str(),
+    std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d%s\n", e.frame, f.time_s, f.phase.c_str(),
                   metrics::IdEventName(e.kind).c_str(), e.gt_id, e.previous_tracker_id, e.tracker_id,
                   reappearance && e.recovered ? 1 : 0, e.absent_frames, reappearance ? e.settled_tracker_id : -1,
-                  reappearance && e.settled_recovered ? 1 : 0, e.near_entry_exit ? 1 : 0);
-    out += line;
+                  reappearance && e.settled_recovered ? 1 : 0, e.near_entry_exit ? 1 : 0, with_script ? "," : "");
+    rows.push_back({e.frame, 1, line});
   }
+  for (const EventOutcome& e : scripted) {
+    for (const auto& [frame, what] : {std::pair{e.start_frame, "scripted_start"}, std::pair{e.end_frame, "scripted_end"}}) {
+      if (frame <= 0) continue;
+      const FrameRecord& f = frames[static_cast<size_t>(frame - 1)];
+      char line[256];
+      std::snprintf(line, sizeof(line), "%d,%.2f,%s,%s,%d,-1,-1,0,0,-1,0,0,%s\n", frame, f.time_s, f.phase.c_str(), what,
+                    e.people.empty() ? 0 : e.people.front(), e.name.c_str());
+      rows.push_back({frame, std::string(what) == "scripted_start" ? 0 : 2, line});
+    }
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return std::tie(a.frame, a.order) < std::tie(b.frame, b.order); });
+  for (const Row& row : rows) out += row.text;
   return out;
 }
 
@@ -220,6 +243,7 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
     run.timings.embed_s = r.embed_s;
     run.timings.track_s = r.track_s;
   }
+  run.script_records = generator.world().script_records();
   run.timings.frames = static_cast<int>(run.frames.size());
   run.timings.simulate_s = generator.simulate_s();
   run.timings.render_s = generator.render_s();
@@ -315,12 +339,39 @@ std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result)
   json["scenario"] = scenario.name;
   json["tracker"] = result.tracker_name;
   json["passed"] = result.passed;
+  json["outcome"] = NamesOf(result.outcome).Name(result.outcome);
   json["frames"] = result.timings.frames;
   nlohmann::json criteria = nlohmann::json::array();
   for (const Verdict& v : result.verdicts) {
-    criteria.push_back({{"criterion", v.criterion.Text()}, {"value", NumberOrNull(v.value)}, {"passed", v.passed}});
+    nlohmann::json c = {{"criterion", v.criterion.Text()},
+                        {"value", NumberOrNull(v.value)},
+                        {"passed", v.passed},
+                        {"status", NamesOf(v.status).Name(v.status)},
+                        {"first_frame", v.first_frame},
+                        {"last_frame", v.last_frame},
+                        {"frames_judged", v.frames_judged}};
+    if (v.criterion.OnEvent()) {
+      c["margin_s"] = NumberOrNull(v.margin_s);
+      c["detail"] = v.detail;
+    }
+    criteria.push_back(c);
   }
   json["criteria"] = criteria;
+  nlohmann::json events = nlohmann::json::array();
+  for (const EventOutcome& e : result.events) {
+    events.push_back({{"event", e.name},
+                      {"action", sim::NamesOf(e.kind).Name(e.kind)},
+                      {"line", e.line},
+                      {"people", e.people},
+                      {"start_frame", e.start_frame},
+                      {"end_frame", e.end_frame},
+                      {"window_first_frame", e.hold_first},
+                      {"window_last_frame", e.hold_last},
+                      {"realised", e.realised},
+                      {"finding", e.finding},
+                      {"premise_slack", NumberOrNull(e.premise_slack)}});
+  }
+  json["events"] = events;
   nlohmann::json figures;
   for (const auto& [name, value] : result.figures) figures[name] = NumberOrNull(value);
   json["metrics"] = figures;
@@ -342,8 +393,46 @@ void WriteReportImages(const Scenario& scenario, const RunResult& result, const 
   if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
     throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
   }
-  WriteFileAtomically(paths.dir / "events.csv", FormatEventsCsv(result.timeline, frames));
+  WriteFileAtomically(paths.dir / "events.csv",
+                      FormatEventsCsv(result.timeline, frames, result.events, !scenario.world.script.Empty()));
   WriteFileAtomically(paths.dir / "scenario.yaml", FormatScenarioYaml(scenario));
+}
+
+const NameTable<RunOutcome>& NamesOf(RunOutcome) {
+  static const NameTable<RunOutcome> kNames = {
+      {RunOutcome::kPassed, "passed"}, {RunOutcome::kFailed, "failed"}, {RunOutcome::kNotRealised, "not_realised"}};
+  return kNames;
+}
+
+void JudgeRun(const Scenario& scenario, const GeneratedRun& run, RunResult* result) {
+  const double fps = scenario.world.frame_rate_hz;
+  result->events = CheckEvents(scenario.world.script, run.script_records, run.frames, scenario.world.group_size,
+                               scenario.output.min_visibility);
+  const std::vector<Verdict> figures = Judge(scenario.pass, result->figures);
+  const std::vector<Verdict> events = JudgeEvents(scenario.pass, result->events, result->timeline, fps,
+                                                  scenario.events.grace_s + scenario.events.settle_s, scenario.world.group_size);
+  // in the scenario's order
+  result->verdicts.clear();
+  size_t next_figure = 0;
+  size_t next_event = 0;
+  for (const Criterion& c : scenario.pass) {
+    Verdict v = c.OnEvent() ? events[next_event++] : figures[next_figure++];
+    if (!c.OnEvent()) {
+      v.first_frame = 1;
+      v.last_frame = static_cast<int>(run.frames.size());
+      v.frames_judged = v.last_frame;
+    }
+    result->verdicts.push_back(v);
+  }
+  bool failed = false;
+  bool unrealised = false;
+  for (const Verdict& v : result->verdicts) {
+    failed = failed || v.status == Verdict::Status::kFail;
+    unrealised = unrealised || v.status == Verdict::Status::kInconclusive || v.status == Verdict::Status::kNotJudged;
+  }
+  for (const EventOutcome& e : result->events) unrealised = unrealised || !e.realised;
+  result->outcome = failed ? RunOutcome::kFailed : unrealised ? RunOutcome::kNotRealised : RunOutcome::kPassed;
+  result->passed = result->outcome == RunOutcome::kPassed;
 }
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
@@ -376,8 +465,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       ScoreRun(layout.gt, tracks, layout.info.seq_length, scenario.events.InFrames(scenario.world.frame_rate_hz), tracker_label);
   result.figures = std::move(scores.figures);
   result.timeline = std::move(scores.timeline);
-  result.verdicts = Judge(scenario.pass, result.figures);
-  result.passed = std::all_of(result.verdicts.begin(), result.verdicts.end(), [](const Verdict& v) { return v.passed; });
+  JudgeRun(scenario, run, &result);
   result.timings.score_s = score.Seconds();
   // 5. the report
   const Stopwatch files;
@@ -410,15 +498,34 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
                 static_cast<double>(result.timeline.reappearances_settled_recovered), figure("REAPPEARANCES"),
                 figure("ENTRY_EXIT_IDSW"), figure("LOST_TRACKS"));
   out += line;
+  if (!result.events.empty()) out += "  Scripted events (premises checked on the ground truth):\n";
+  const int window = static_cast<int>(std::lround((scenario.events.grace_s + scenario.events.settle_s) * scenario.world.frame_rate_hz));
+  for (const EventOutcome& e : result.events) {
+    std::string people;
+    for (int id : e.people) people += (people.empty() ? "P" : ",P") + std::to_string(id);
+    std::snprintf(line, sizeof(line), "    EVENT %s (%s%s%s, frames %d-%d) %s: %s", e.name.c_str(), sim::NamesOf(e.kind).Name(e.kind),
+                  people.empty() ? "" : " ", people.c_str(), e.start_frame, e.end_frame, e.realised ? "REALISED" : "NOT REALISED",
+                  e.finding.c_str());
+    out += line;
+    if (e.realised) out += "; ids " + IdsAround(e, result.timeline, window);
+    out += "\n";
+  }
   for (const Verdict& v : result.verdicts) {
-    std::snprintf(line, sizeof(line), "  %s  %-28s measured %s\n", v.passed ? "PASS" : "FAIL", v.criterion.Text().c_str(),
-                  std::isnan(v.value) ? "n/a" : ShortestText(std::round(v.value * 1e4) / 1e4).c_str());
+    const char* status = NamesOf(v.status).Name(v.status);
+    if (v.criterion.OnEvent()) {
+      std::snprintf(line, sizeof(line), "  %s  %-28s frames %d-%d, %d judged, margin %s s; %s\n", status,
+                    v.criterion.Text().c_str(), v.first_frame, v.last_frame, v.frames_judged,
+                    std::isnan(v.margin_s) ? "n/a" : ShortestText(std::round(v.margin_s * 100) / 100).c_str(), v.detail.c_str());
+    } else {
+      std::snprintf(line, sizeof(line), "  %s  %-28s measured %s\n", status, v.criterion.Text().c_str(),
+                    std::isnan(v.value) ? "n/a" : ShortestText(std::round(v.value * 1e4) / 1e4).c_str());
+    }
     out += line;
   }
-  std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(),
-                result.verdicts.empty() ? "no criteria (passes)"
-                : result.passed         ? "PASSED"
-                                        : "FAILED");
+  const char* verdict = result.outcome == RunOutcome::kPassed     ? "PASSED"
+                        : result.outcome == RunOutcome::kFailed   ? "FAILED"
+                                                                  : "NOT REALISED (a scripted event did not happen, or a criterion judged nothing)";
+  std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(), result.verdicts.empty() && result.events.empty() ? "no criteria (passes)" : verdict);
   out += line;
   return out;
 }

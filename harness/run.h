@@ -8,6 +8,7 @@
 
 #include "harness/criteria.h"
 #include "harness/scenario.h"
+#include "harness/scripted_events.h"
 #include "metrics/id_events.h"
 
 namespace tgrsim::harness {
@@ -41,12 +42,22 @@ struct RunTimings {
   double total_s{0.0};
 };
 
+// How a run ends: `tgrsim run` exits 0, 1 or 4.
+enum class RunOutcome {
+  kPassed,       // every criterion passed and every scripted event was realised
+  kFailed,       // a criterion failed
+  kNotRealised,  // none failed, but a scripted event did not happen or a criterion judged nothing
+};
+const NameTable<RunOutcome>& NamesOf(RunOutcome);  // "passed", "failed", "not_realised"
+
 // What a run found.
 struct RunResult {
   std::string tracker_name;               // "tgrmpt", "bytetrack", "external", ...
   std::map<std::string, double> figures;  // every evaluator field and harness figure by name
   std::vector<Verdict> verdicts;          // the scenario's criteria, in order
-  bool passed{false};                     // every criterion holds
+  std::vector<EventOutcome> events;       // every named scripted event, realised or not
+  RunOutcome outcome{RunOutcome::kFailed};
+  bool passed{false};                     // outcome == kPassed
   metrics::IdTimeline timeline;
   RunTimings timings;
 };

@@ -36,6 +36,7 @@ struct GeneratedRun {
   std::vector<dataset::MotRow> det_wb;  // an external tracker's input detections
   std::vector<dataset::MotRow> det_hs;
   RunTimings timings;  // frames, simulate, render, ground truth, detect, embed, track, report so far
+  std::vector<sim::ActionRecord> script_records;  // what each scripted action did
 };
 
 // Generates the sequence in memory and tracks it frame by frame with the scenario's tracker (with
@@ -64,6 +65,11 @@ struct RunScores {
 };
 RunScores ScoreRun(const std::vector<dataset::MotRow>& gt, const std::vector<dataset::MotRow>& tracks, int seq_length,
                    const metrics::IdEventConfig& events, const std::string& tracker_label);
+
+// Checks the scripted events on the ground truth, judges every criterion (figures on the whole
+// run, event criteria on their windows) and sets the verdicts, events and outcome of `result`
+// (whose figures and timeline are already set).
+void JudgeRun(const Scenario& scenario, const GeneratedRun& run, RunResult* result);
 
 // metrics.json of a run (criteria, figures, timings).
 std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result);

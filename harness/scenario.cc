@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -178,6 +179,37 @@ void VisitScenario(V& v, Scenario& s) {
   v.TextList(
       "pass", s.pass, [](const std::string& text) { return ParseCriterion(text); }, [](const Criterion& c) { return c.Text(); },
       "a criterion such as 'TGR_HOTA >= 0.6'");
+  v.Section("script", [&] {
+    sim::ScriptConfig& script = w.script;
+    v.List("strangers", script.strangers, [&](sim::Stranger& stranger, size_t k) {
+      v.Value("start", stranger.start_W);
+      v.Value("outfit", stranger.outfit);
+      return "stranger " + std::to_string(sim::kStrangerIdBase + static_cast<int>(k) + 1);
+    });
+    v.List("actions", script.actions, [&](sim::ScriptedAction& a, size_t k) {
+      if constexpr (std::is_same_v<V, YamlReader>) a.line = v.Line();
+      v.Choice("do", a.kind);
+      v.Value("person", a.person);
+      v.Value("start_s", a.start_s);
+      v.Value("after_phase", a.after_phase);
+      v.Value("after_person", a.after_person);
+      v.Choice("view", a.view);
+      v.Value("offset_s", a.offset_s);
+      v.Value("place", a.place);
+      if (std::is_same_v<V, YamlReader> || a.HasPoint()) v.Value("point", a.point_W);
+      v.Value("for_s", a.for_s);
+      v.Choice("facing", a.facing);
+      v.Value("with", a.with);
+      v.Value("distance_m", a.distance_m);
+      v.Value("speed_mps", a.speed_mps);
+      v.Choice("side", a.side);
+      v.Choice("reenter_side", a.reenter_side);
+      v.Value("amplitude_deg", a.amplitude_deg);
+      v.Value("rate_dps", a.rate_dps);
+      v.Value("event", a.event);
+      return "script.actions[" + std::to_string(k) + "]";
+    });
+  });
   v.Section("events", [&] {
     v.Value("iou_threshold", s.events.iou_threshold);
     v.Value("min_absence_s", s.events.min_absence_s);
@@ -216,6 +248,29 @@ void Scenario::ValidateOrThrow() const {
   output.ValidateOrThrow();
   tracking.ValidateOrThrow();
   events.ValidateOrThrow();
+  for (size_t k = 0; k < pass.size(); ++k) {
+    const Criterion& c = pass[k];
+    if (!c.OnEvent()) continue;
+    std::vector<std::string> names;
+    const sim::ScriptedAction* action = nullptr;
+    for (const sim::ScriptedAction& a : world.script.actions) {
+      if (a.event.empty()) continue;
+      names.push_back(a.event);
+      if (a.event == c.event) action = &a;
+    }
+    const std::string where = "pass[" + std::to_string(k) + "]: criterion '" + c.Text() + "'";
+    if (action == nullptr) {
+      throw InputError(where + " names an unknown event '" + c.event + "' (" +
+                       (names.empty() ? std::string("the script names no events") : "events: " + JoinChoices(names)) + ")");
+    }
+    if (c.check == Criterion::EventCheck::kNoGroupId && action->person <= sim::kStrangerIdBase) {
+      throw InputError(where + ": no_group_id judges a stranger, but event '" + c.event + "' moves person " +
+                       std::to_string(action->person));
+    }
+    if (sim::IsRobotAction(action->kind) && c.check != Criterion::EventCheck::kIdsKept) {
+      throw InputError(where + ": a robot event ('" + c.event + "') is judged by ids_kept only");
+    }
+  }
   if (timeout_s < 1) throw FieldError(timeout_s, "timeout_s must be at least 1, got " + std::to_string(timeout_s));
   if (!(tracker_timeout_s > 0.0 && tracker_timeout_s <= 7 * 86400.0)) {
     throw FieldError(tracker_timeout_s,

@@ -16,6 +16,7 @@ add_library(tgrsim_sim
   person.cc
   render_images.cc
   robot.cc
+  script.cc
   social_force.cc
   tour.cc
   visitors.cc

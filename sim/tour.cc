@@ -214,6 +214,13 @@ void TourScript::StartDwell(const Eigen::Vector2d& group_centre_W) {
 }
 
 void TourScript::StepHead(double dt_s) {
+  if (!move_.pan_targets_rad.empty()) {
+    // a scripted sweep: through its targets at its own rate
+    const double step = move_.pan_rate_rps * dt_s;
+    state_.pan_rad = Approach(state_.pan_rad, move_.pan_targets_rad.front(), step);
+    if (state_.pan_rad == move_.pan_targets_rad.front()) move_.pan_targets_rad.erase(move_.pan_targets_rad.begin());
+    return;
+  }
   if (state_.phase == TourPhase::kDwell && !departing_ && state_.time_s >= head_hold_until_s_) {
     std::bernoulli_distribution random_pose(config_.head_random_share);
     std::uniform_real_distribution<double> pan(-config_.pan_limit_deg * kDeg, config_.pan_limit_deg * kDeg);
@@ -253,6 +260,19 @@ void TourScript::Step(double dt_s, const Eigen::Vector2d& group_centre_W, bool g
       StartDriving();
     }
     return;
+  }
+  if (!move_.heading_targets_rad.empty()) {
+    if (state_.phase == TourPhase::kGreeting || state_.phase == TourPhase::kDwell) {
+      // a scripted base turn: through its headings at its own rate (the greeting or stop ends after it)
+      const double target = move_.heading_targets_rad.front();
+      const double error = WrapAngle(target - state_.heading_rad);
+      const double step = move_.turn_rate_rps * dt_s;
+      state_.heading_rad = WrapAngle(state_.heading_rad + std::clamp(error, -step, step));
+      if (std::fabs(error) <= step) move_.heading_targets_rad.erase(move_.heading_targets_rad.begin());
+      StepHead(dt_s);
+      return;
+    }
+    move_.heading_targets_rad.clear();  // in transit: dropped
   }
   switch (state_.phase) {
     case TourPhase::kGreeting:

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "sim/hall.h"
+#include "sim/script.h"
 
 namespace tgrsim::sim {
 
@@ -78,6 +79,13 @@ class TourScript {
   // Returns the current state.
   const TourState& state() const { return state_; }
 
+  // Follows a scripted head or base move (sim/script.h) from the next step on: the head pans
+  // through its targets, the base turns through its headings (in the greeting or at a stop only;
+  // in transit the base keeps driving and the headings are dropped). MoveRunning() tells when it
+  // is done.
+  void StartMove(const RobotMove& move) { move_ = move; }
+  bool MoveRunning() const { return move_.Active(); }
+
   // Returns the floor point where the robot stops for stop k (0 = start, 1..4 = exhibits).
   const Eigen::Vector2d& StopPoint(int stop) const { return stops_[static_cast<size_t>(stop)]; }
 
@@ -102,6 +110,7 @@ class TourScript {
   double head_target_tilt_{0.0};
   double head_hold_until_s_{0.0};
   TourState state_;
+  RobotMove move_;
 };
 
 }  // namespace tgrsim::sim

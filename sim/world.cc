@@ -53,6 +53,7 @@ void WorldConfig::ValidateOrThrow() const {
     throw FieldError(crowd_substeps, "crowd_substeps must lie in 1..50, got " + std::to_string(crowd_substeps));
   }
   hall.ValidateOrThrow();
+  script.ValidateOrThrow(hall, group_size);
   robot.ValidateOrThrow();
   tour.ValidateOrThrow();
   visitors.ValidateOrThrow();
@@ -87,6 +88,33 @@ World::World(const WorldConfig& config)
     person.gait_phase_rad = 2.0 * std::numbers::pi * unit(rng_);
     people_.push_back(person);
   }
+  // strangers: looks and clothes of their own streams, so that the group stays the same people
+  std::mt19937_64 stranger_looks(SubSeed(config_.group_seed, 5));
+  std::mt19937_64 stranger_clothes(SubSeed(config_.group_seed, 6));
+  for (size_t k = 0; k < config_.script.strangers.size(); ++k) {
+    const Stranger& stranger = config_.script.strangers[k];
+    Person person;
+    person.id = kStrangerIdBase + static_cast<int>(k) + 1;
+    person.look = SampleLook(stranger_looks);
+    const Outfit own = SampleCasualOutfit(stranger_clothes);
+    person.outfit = own;
+    if (stranger.outfit == "group") {
+      person.outfit = people_.front().outfit;  // the shared outfit, or (a casual group) person 1's clothes
+    } else {
+      for (const Outfit& shared : SharedOutfits()) {
+        if (shared.name == stranger.outfit) person.outfit = shared;
+      }
+    }
+    person.walker.radius_m = kShoulderRadiusPerHeight * person.look.height_m * person.look.build;
+    person.walker.group = -1;
+    person.walker.p_W = SpawnPoint(config_.hall, stranger.start_W, person.walker.radius_m);
+    person.walker.goal_W = person.walker.p_W;
+    person.walker.desired_speed_mps = 0.0;
+    person.heading_rad = 0.0;
+    person.gait_phase_rad = 0.0;
+    people_.push_back(person);
+  }
+  if (!config_.script.Empty()) script_ = std::make_unique<ScriptRunner>(config_.script, config_.hall);
 
   // compose and compile
   mjcf_ =
@@ -128,15 +156,42 @@ void World::StepFrame() {
   const TourState& before_step = tour_.state();
   const Eigen::Vector2d forward(std::cos(before_step.heading_rad), std::sin(before_step.heading_rad));
   bool all_behind = true;
-  for (const Person& p : people_) {
-    centre += p.walker.p_W / static_cast<double>(people_.size());
+  const size_t group = static_cast<size_t>(config_.group_size);  // people_[0, group): the group; then strangers
+  for (size_t k = 0; k < group; ++k) {
+    const Person& p = people_[k];
+    centre += p.walker.p_W / static_cast<double>(group);
     all_behind = all_behind && (p.walker.p_W - before_step.p_W).dot(forward) < -kBehindMargin_m;
   }
   tour_.Step(dt, centre, all_behind);
+  if (script_ && script_->robot_move().Active() && !tour_.MoveRunning()) script_->RobotMoveDone(tour_.state().time_s);
 
   std::vector<Walker> walkers;
-  for (const Person& p : people_) walkers.push_back(p.walker);
+  for (size_t k = 0; k < group; ++k) walkers.push_back(people_[k].walker);
   UpdateVisitorGoals(config_.visitors, config_.hall, footprints_, tour_.state(), config_.tour, rng_, intents_, walkers);
+  for (size_t k = group; k < people_.size(); ++k) {
+    Walker w = people_[k].walker;  // a stranger stands where it is unless an action moves it
+    w.goal_W = w.p_W;
+    w.desired_speed_mps = 0.0;
+    walkers.push_back(w);
+  }
+  if (script_) {
+    ScriptView view;
+    const TourState& s = tour_.state();
+    view.time_s = s.time_s;
+    view.phase = PhaseLabel(s, config_.hall);
+    view.X_WC = CameraPose();
+    view.robot_p_W = s.p_W;
+    view.robot_heading_rad = s.heading_rad;
+    view.pan_rad = s.pan_rad;
+    for (const Person& p : people_) {
+      view.ids.push_back(p.id);
+      view.head_W.emplace_back(p.walker.p_W.x(), p.walker.p_W.y(), HeadCentreHeight(p.look));
+      view.radius_m.push_back(p.walker.radius_m);
+    }
+    const bool moving_before = script_->robot_move().Active();
+    script_->Step(view, dt, walkers);
+    if (!moving_before && script_->robot_move().Active()) tour_.StartMove(script_->robot_move());
+  }
   obstacles_.back().a_W = tour_.state().p_W;  // the robot is an obstacle too
   const double sub_dt = dt / config_.crowd_substeps;
   std::vector<Eigen::Vector2d> before;
@@ -149,9 +204,10 @@ void World::StepFrame() {
     const double distance = (walkers[k].p_W - before[k]).norm();
     const double speed = distance / dt;
     person.gait_phase_rad += PhaseAdvance(config_.gait, person.look.height_m, speed, distance);
-    // face where one walks; standing, face the robot
-    const Eigen::Vector2d facing =
+    // face where one walks; standing, face the robot (or, scripted, away from it)
+    Eigen::Vector2d facing =
         speed > kMovingSpeed_mps ? Eigen::Vector2d(walkers[k].v_W) : Eigen::Vector2d(tour_.state().p_W - walkers[k].p_W);
+    if (script_ && speed <= kMovingSpeed_mps && script_->FacingOf(k) == Facing::kAway) facing = -facing;
     if (facing.norm() > 1e-6) {
       const double target = std::atan2(facing.y(), facing.x());
       const double error = std::remainder(target - person.heading_rad, 2.0 * std::numbers::pi);
@@ -174,6 +230,11 @@ void World::StepFrame() {
     person.neck_yaw_rad += std::clamp(neck_target - person.neck_yaw_rad, -kNeckRate_rps * dt, kNeckRate_rps * dt);
   }
   WriteState();
+}
+
+const std::vector<ActionRecord>& World::script_records() const {
+  static const std::vector<ActionRecord> kNone;
+  return script_ ? script_->records() : kNone;
 }
 
 void World::WriteState() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "sim/mujoco_model.h"
 #include "sim/person.h"
 #include "sim/robot.h"
+#include "sim/script.h"
 #include "sim/social_force.h"
 #include "sim/tour.h"
 #include "sim/visitors.h"
@@ -33,6 +35,7 @@ struct WorldConfig {
   int crowd_substeps{4};   // social force steps per frame (stiff contact forces)
   uint64_t seed{1};        // the round's draws (tour, visitors) come from here
   uint64_t group_seed{1};  // the people's looks and casual clothes: one group, many rounds
+  ScriptConfig script;     // scripted actions and strangers (empty: the crowd model alone)
 
   // Throws InputError naming a bad value (group size outside 5-6, ...), and validates the parts.
   void ValidateOrThrow() const;
@@ -64,8 +67,10 @@ class World {
   bool Finished() const { return tour_.state().phase == TourPhase::kFinished; }
   // Returns the tour state (time, phase, robot pose, head).
   const TourState& tour() const { return tour_.state(); }
-  // Returns the visitors.
+  // Returns the visitors: the group (ids 1..group_size), then the strangers (kStrangerIdBase + k).
   const std::vector<Person>& people() const { return people_; }
+  // Returns what each scripted action did so far (one record per action of config().script).
+  const std::vector<ActionRecord>& script_records() const;
   // Returns the optical camera pose X_WC of the fisheye.
   Eigen::Isometry3d CameraPose() const;
   // Returns the compiled model and its state.
@@ -83,6 +88,7 @@ class World {
   std::mt19937_64 rng_;
   TourScript tour_;
   std::vector<Person> people_;
+  std::unique_ptr<ScriptRunner> script_;  // only with a script
   std::vector<VisitorIntent> intents_;
   std::vector<Obstacle> obstacles_;    // the hall's, then the robot's footprint (moved every frame)
   std::vector<Footprint> footprints_;  // stands, pillars, cases: where visitors' goals may not be
