@@ -147,7 +147,7 @@ void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<da
 }
 
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
-                       const std::string& title) {
+                       const std::string& title, const std::vector<TimelineMark>& marks) {
   const int frames =
       timeline.assigned.empty() ? static_cast<int>(phases.size()) : static_cast<int>(timeline.assigned.front().size());
   const int people = static_cast<int>(timeline.gt_ids.size());
@@ -226,6 +226,19 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
       cv::polylines(image, std::vector<std::vector<cv::Point>>{triangle}, true, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     }
   }
+  // scripted events: a frame over each of their people's rows, named
+  for (const TimelineMark& mark : marks) {
+    const cv::Scalar colour = mark.realised ? cv::Scalar(200, 80, 0) : cv::Scalar(200, 0, 200);
+    for (int id : mark.people) {
+      const auto it = std::find(timeline.gt_ids.begin(), timeline.gt_ids.end(), id);
+      if (it == timeline.gt_ids.end() || mark.first_frame <= 0) continue;
+      const int y0 = top + static_cast<int>(it - timeline.gt_ids.begin()) * row_h;
+      const int x0 = x_of(mark.first_frame - 1);
+      const int x1 = std::max(x0 + 2, x_of(std::max(mark.last_frame, mark.first_frame)));
+      cv::rectangle(image, cv::Rect(cv::Point(x0, y0 + 1), cv::Point(x1, y0 + row_h - 2)), colour, 2);
+      OutlinedText(image, mark.name + (mark.realised ? "" : " (not realised)"), cv::Point(x0 + 3, y0 + row_h - 7), 0.38, colour, 1);
+    }
+  }
   // time axis
   const int axis_y = top + people * row_h + 4;
   const double seconds = frames / frame_rate_hz;
@@ -267,6 +280,84 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
     cv::fillConvexPoly(image, triangle, ReappearanceColour(event), cv::LINE_AA);
     Text(image, label, cv::Point(lx + 16, ly2), 0.42, cv::Scalar(0, 0, 0));
     lx += 28 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
+  }
+  return image;
+}
+
+cv::Mat DrawHallPaths(const sim::HallConfig& hall, const std::vector<FrameRecord>& frames, const std::vector<HallPlace>& places,
+                      const std::string& title) {
+  constexpr double kPxPerM = 40.0;
+  const int margin = 30;
+  const int title_h = 30;
+  const int width = static_cast<int>(std::ceil(hall.length_m * kPxPerM)) + 2 * margin;
+  const int height = static_cast<int>(std::ceil(hall.width_m * kPxPerM)) + 2 * margin + title_h;
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto at = [&](const Eigen::Vector2d& p_W) {
+    return cv::Point(margin + static_cast<int>(std::lround(p_W.x() * kPxPerM)),
+                     title_h + margin + static_cast<int>(std::lround((hall.width_m - p_W.y()) * kPxPerM)));
+  };
+  auto metres = [&](double m) { return std::max(1, static_cast<int>(std::lround(m * kPxPerM))); };
+  Text(image, title, cv::Point(margin, 22), 0.55, cv::Scalar(0, 0, 0), 1);
+  cv::rectangle(image, at({0.0, hall.width_m}), at({hall.length_m, 0.0}), cv::Scalar(60, 60, 60), 2);
+  const cv::Scalar obstacle(150, 150, 150);
+  for (const sim::Exhibit& e : hall.exhibits) {
+    const Eigen::Vector2d half(0.5 * e.stand_size_m.x(), 0.5 * e.stand_size_m.y());
+    cv::rectangle(image, at(e.p_W + Eigen::Vector2d(-half.x(), half.y())), at(e.p_W + Eigen::Vector2d(half.x(), -half.y())),
+                  cv::Scalar(40, 90, 140), cv::FILLED);
+    Text(image, e.name, at(e.p_W) + cv::Point(14, 4), 0.45, cv::Scalar(40, 90, 140), 1);
+  }
+  for (size_t k = 0; k < hall.pillars.size(); ++k) {
+    cv::circle(image, at(hall.pillars[k].p_W), metres(hall.pillars[k].radius_m), obstacle, cv::FILLED, cv::LINE_AA);
+    Text(image, "pillar " + std::to_string(k + 1), at(hall.pillars[k].p_W) + cv::Point(metres(hall.pillars[k].radius_m) + 2, -4), 0.35,
+         cv::Scalar(90, 90, 90));
+  }
+  for (size_t k = 0; k < hall.cases.size(); ++k) {
+    const sim::DisplayCase& c = hall.cases[k];
+    const Eigen::Vector2d half(0.5 * c.size_m.x(), 0.5 * c.size_m.y());
+    cv::rectangle(image, at(c.p_W + Eigen::Vector2d(-half.x(), half.y())), at(c.p_W + Eigen::Vector2d(half.x(), -half.y())), obstacle,
+                  cv::FILLED);
+    Text(image, "case " + std::to_string(k + 1), at(c.p_W + half) + cv::Point(2, -2), 0.35, cv::Scalar(90, 90, 90));
+  }
+  if (frames.empty()) return image;
+  // the robot
+  for (size_t f = 1; f < frames.size(); ++f) cv::line(image, at(frames[f - 1].base_p_W), at(frames[f].base_p_W), cv::Scalar(0, 0, 0), 2);
+  const FrameRecord& first = frames.front();
+  const Eigen::Vector2d axis = first.X_WC.linear().col(2).head<2>();
+  if (axis.norm() > 1e-6) {
+    cv::arrowedLine(image, at(first.base_p_W), at(first.base_p_W + 0.8 * axis.normalized()), cv::Scalar(0, 0, 0), 2, cv::LINE_AA, 0, 0.3);
+  }
+  cv::circle(image, at(first.base_p_W), metres(0.3), cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+  // the people: thick in view, thin out of it
+  std::vector<int> ids;
+  for (const FrameRecord& r : frames) {
+    for (const sim::PersonTruth& p : r.people) {
+      if (std::find(ids.begin(), ids.end(), p.id) == ids.end()) ids.push_back(p.id);
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  for (int id : ids) {
+    const cv::Scalar colour = IdColour(id);
+    const sim::PersonTruth* last = nullptr;
+    for (const FrameRecord& r : frames) {
+      const sim::PersonTruth* now = nullptr;
+      for (const sim::PersonTruth& p : r.people) {
+        if (p.id == id) now = &p;
+      }
+      if (now == nullptr) continue;
+      if (last != nullptr) {
+        cv::line(image, at(last->p_W.head<2>()), at(now->p_W.head<2>()), colour, now->in_view ? 3 : 1, cv::LINE_AA);
+      }
+      last = now;
+    }
+    if (last != nullptr) {
+      cv::circle(image, at(last->p_W.head<2>()), 4, colour, cv::FILLED, cv::LINE_AA);
+      OutlinedText(image, "P" + std::to_string(id), at(last->p_W.head<2>()) + cv::Point(5, -5), 0.45, colour, 1);
+    }
+  }
+  for (const HallPlace& place : places) {
+    const cv::Scalar colour = place.realised ? cv::Scalar(200, 80, 0) : cv::Scalar(200, 0, 200);
+    cv::drawMarker(image, at(place.p_W), colour, cv::MARKER_TILTED_CROSS, 14, 2, cv::LINE_AA);
+    OutlinedText(image, place.label, at(place.p_W) + cv::Point(8, 14), 0.4, colour, 1);
   }
   return image;
 }

@@ -8,6 +8,7 @@
 #include "dataset/mot_file.h"
 #include "harness/sequence_files.h"
 #include "metrics/id_events.h"
+#include "sim/hall.h"
 
 namespace tgrsim::harness {
 
@@ -23,12 +24,36 @@ void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibili
 // their id's colour with "T<id>" inside the bottom edge, and the frame, time and phase.
 void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility);
 
+// A scripted event marked on the id timeline: a frame on the rows of its people over its window,
+// with its name (blue when it was realised, magenta when not).
+struct TimelineMark {
+  std::string name;
+  std::vector<int> people;  // ground-truth ids
+  int first_frame{0};       // 1-based, inclusive
+  int last_frame{0};
+  bool realised{true};
+};
+
 // Draws the id timeline of a run (BGR): one row per ground-truth person over the frames, coloured by
 // the tracker id assigned (white: not in the ground truth, grey: in it without a track), tour
 // phases marked above, id switches as black ticks, re-appearances as triangles (green: the old id
 // came back, red: it did not), a time axis and a legend. phases[k] is frame k + 1's phase label.
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
-                       const std::string& title);
+                       const std::string& title, const std::vector<TimelineMark>& marks = {});
+
+// A named place on the top-down picture of the hall (a scripted event's target).
+struct HallPlace {
+  std::string label;
+  Eigen::Vector2d p_W{0.0, 0.0};
+  bool realised{true};
+};
+
+// Draws the hall from above (BGR, 40 px per metre, +y up): walls, stands, pillars and cases, the
+// robot's path (black, its camera's heading at the start as an arrow), every person's path from
+// the ground truth in its id's colour (thick where in the field of view, thin where not, "P<id>"
+// at its end), and the places (crosses with their labels).
+cv::Mat DrawHallPaths(const sim::HallConfig& hall, const std::vector<FrameRecord>& frames, const std::vector<HallPlace>& places,
+                      const std::string& title);
 
 // One panel of a distance histogram: the distances of same-person and different-person pairs.
 struct DistancePanel {

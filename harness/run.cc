@@ -388,10 +388,23 @@ void WriteReportImages(const Scenario& scenario, const RunResult& result, const 
                        const RunPaths& paths) {
   std::vector<std::string> phases;
   for (const FrameRecord& f : frames) phases.push_back(f.phase);
+  std::vector<TimelineMark> marks;
+  std::vector<HallPlace> places;
+  for (const EventOutcome& e : result.events) {
+    marks.push_back({e.name, e.people, e.start_frame, e.end_frame > 0 ? e.end_frame : static_cast<int>(frames.size()), e.realised});
+    for (const Eigen::Vector2d& p : e.places_W) places.push_back({e.name, p, e.realised});
+  }
   const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
-                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person");
+                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person", marks);
   if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
     throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
+  }
+  if (!scenario.world.script.Empty()) {
+    const cv::Mat hall = DrawHallPaths(scenario.world.hall, frames, places,
+                                       scenario.name + ": paths from the ground truth (thick: in the camera's view), scripted places");
+    if (!cv::imwrite((paths.dir / "paths.png").string(), hall)) {
+      throw InputError((paths.dir / "paths.png").string() + ": cannot be written");
+    }
   }
   WriteFileAtomically(paths.dir / "events.csv",
                       FormatEventsCsv(result.timeline, frames, result.events, !scenario.world.script.Empty()));

@@ -98,6 +98,7 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
     e.kind = action.kind;
     e.line = action.line;
     e.people = action.Actors();
+    e.places_W = record.target_W;
     e.start_frame = FrameAt(frames, record.started_s);
     e.end_frame = std::isnan(record.ended_s) ? 0 : FrameAt(frames, record.ended_s);
     e.hold_first = FrameAt(frames, record.hold_start_s);

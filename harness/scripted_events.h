@@ -45,6 +45,7 @@ struct EventOutcome {
   bool realised{false};
   std::string finding;  // what the ground truth showed ("person 3 was visible for 46% of the hide")
   double premise_slack{std::numeric_limits<double>::quiet_NaN()};  // how much room the premise had (>= 0 when realised)
+  std::vector<Eigen::Vector2d> places_W;  // where its actors went (hide spots, far places, the other's place)
 };
 
 // Checks every named event of the script against the frames' ground truth (records: what each

@@ -19,12 +19,15 @@ constexpr double kStandOff_m = 0.45;     // and from a stand, pillar or case
 constexpr double kHideGap_m = 0.15;      // a hide spot: this far behind the obstacle's far edge
 constexpr double kWaypointReached_m = 0.4;
 constexpr double kGoalReached_m = 0.25;
+constexpr double kNearGoal_m = 0.8;          // a walker stopped this close to its goal has arrived
+constexpr double kStoppedSpeed_mps = 0.15;
 constexpr double kCrossHalfWidth_m = 3.0;   // a crossing starts and ends this far to the side of the axis
 constexpr double kOutOfViewDistance_m = 2.5;
 constexpr double kOutOfViewBeyond_rad = 35.0 * kDeg;  // out of view: this far past the field of view's edge
 constexpr double kReenterInside_rad = 40.0 * kDeg;    // re-entry point: this far inside the edge
 constexpr double kBorderDistance_m = 2.2;
 constexpr double kFarDistance_m = 6.0;  // leave_group goes this far
+constexpr double kRobotClearance_m = 0.45;  // paths keep round the robot's base as round a pillar of this radius
 
 std::string Where(const ScriptedAction& a) {
   return "script action " + std::string(NamesOf(a.kind).Name(a.kind)) + (a.line > 0 ? " (line " + std::to_string(a.line) + ")" : "");
@@ -293,11 +296,17 @@ bool ScriptRunner::Triggered(const ScriptedAction& a, const ScriptView& view) co
 void ScriptRunner::StartLeg(Actor& actor, const ScriptView& view, const Walker& walker) {
   const Leg& leg = actor.legs[actor.leg];
   actor.path_W.clear();
-  if (leg.plan) actor.path_W = PlanPath(hall_, walker.p_W, leg.goal_W, walker.radius_m + 0.1);
+  if (leg.plan) {
+    // round the hall's obstacles and the robot (a pillar where it stands, as its crowd obstacle)
+    HallConfig with_robot = hall_;
+    with_robot.pillars.push_back({view.robot_p_W, kRobotClearance_m});
+    actor.path_W = PlanPath(with_robot, walker.p_W, leg.goal_W, walker.radius_m + 0.1);
+  }
   if (actor.path_W.empty()) actor.path_W = {walker.p_W, leg.goal_W};
   actor.waypoint = 1;
   actor.hold_until_s = -1.0;
   // a walk that cannot end (someone stands on the goal) gives up after this long
+  actor.leg_start_s = view.time_s;
   actor.leg_deadline_s = view.time_s + 2.0 * PathLength(actor.path_W) / actor.speed_mps + 8.0;
 }
 
@@ -497,7 +506,10 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
       const bool last = actor.waypoint + 1 >= actor.path_W.size();
       const Eigen::Vector2d& target = actor.path_W[actor.waypoint];
       const double reach = last ? kGoalReached_m : kWaypointReached_m;
-      if ((w.p_W - target).norm() < reach || view.time_s > actor.leg_deadline_s) {
+      // arrived, or as near as the crowd lets it (someone stands on the goal: it stopped close by)
+      const double distance = (w.p_W - target).norm();
+      const bool blocked = last && distance < kNearGoal_m && w.v_W.norm() < kStoppedSpeed_mps && view.time_s > actor.leg_start_s + 1.0;
+      if (distance < reach || blocked || view.time_s > actor.leg_deadline_s) {
         if (!last && view.time_s <= actor.leg_deadline_s) {
           ++actor.waypoint;
           continue;

@@ -173,6 +173,7 @@ class ScriptRunner {
     std::vector<Eigen::Vector2d> path_W;
     size_t waypoint{0};
     double hold_until_s{-1.0};  // holding when >= 0
+    double leg_start_s{0.0};
     double leg_deadline_s{0.0};
     double speed_mps{1.0};
     int group{0};  // the walker's crowd group to restore
