@@ -41,6 +41,7 @@ void VisitScenario(V& v, Scenario& s) {
   v.Value("seed", w.seed);
   v.Value("duration_s", s.duration_s);
   v.Value("long", s.long_run);
+  v.Value("weakened", s.weakened);
   v.Value("timeout_s", s.timeout_s);
   v.Value("tracker_timeout_s", s.tracker_timeout_s);
   v.Value("tracker_max_output_mb", s.tracker_max_output_mb);

@@ -52,6 +52,9 @@ struct Scenario {
   std::vector<Criterion> pass;        // all must hold for the run to pass
   EventConfig events;
   bool long_run{false};  // key `long`: a full-length run, ctest label `full` as well
+  // Tracking flags of a weakened tracker the scenario must catch (`tgrsim run ... FLAGS` exits 1):
+  // ctest's scenario_weakened.<name>, label weakened (docs/scenarios.md). Not used by the run itself.
+  std::string weakened;
   int timeout_s{900};    // ctest's timeout for the scenario's test
   // `tgrsim run --tracker-command`: the command's process group is ended after this long, and a
   // file it writes may not reach this size (a larger write fails; a larger output is refused).

@@ -179,6 +179,15 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
           break;
         }
         e.people.push_back(action.with);
+        // the covered person must be there to be covered: in the considered ground truth as the walk across begins
+        const sim::PersonTruth* covered = Find(frames[static_cast<size_t>(walk_first - 1)], action.with);
+        if (covered == nullptr || !covered->in_view || covered->visibility < min_visibility) {
+          e.premise_slack = -1.0;
+          e.finding = "person " + std::to_string(action.with) + " was not in the considered ground truth (visibility " +
+                      (covered == nullptr ? std::string("-") : Fixed(covered->visibility)) + " < " + Fixed(min_visibility) +
+                      ") when the walk across began";
+          break;
+        }
         int overlapping = 0;
         for (int f = walk_first; f <= walk_last; ++f) {
           const sim::PersonTruth* p = Find(frames[static_cast<size_t>(f - 1)], id);
@@ -234,7 +243,9 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
         break;
       }
       case sim::ActionKind::kWalkTo: {
-        const sim::PersonTruth* p = Find(frames[static_cast<size_t>(first - 1)], id);
+        // arrival: the hold's start, or (no hold) the walk's end
+        const int arrival = action.for_s > 0.0 ? first : last;
+        const sim::PersonTruth* p = Find(frames[static_cast<size_t>(arrival - 1)], id);
         const double error_m = p == nullptr || record.target_W.empty() ? 1e9 : (p->p_W.head<2>() - record.target_W[0]).norm();
         e.premise_slack = (rules.place_error_m - error_m) / rules.place_error_m;
         e.realised = error_m <= rules.place_error_m;

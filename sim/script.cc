@@ -18,10 +18,14 @@ constexpr double kWallMargin_m = 0.6;    // places keep this far from the walls
 constexpr double kStandOff_m = 0.45;     // and from a stand, pillar or case
 constexpr double kHideGap_m = 0.15;      // a hide spot: this far behind the obstacle's far edge
 constexpr double kWaypointReached_m = 0.4;
-constexpr double kGoalReached_m = 0.25;
+constexpr double kGoalReached_m = 0.15;
+constexpr double kApproachSpeed_mps = 1.0;   // a crossing walks to its start at this pace
+constexpr double kSettled_m = 0.03;          // standing: nearer its spot than this, it stands still
+constexpr double kSettleSpeed_mps = 0.4;     // else it steps toward it at most this fast,
+constexpr double kSettleGain_per_s = 3.0;    // and slower the nearer it is
 constexpr double kNearGoal_m = 0.8;          // a walker stopped this close to its goal has arrived
 constexpr double kStoppedSpeed_mps = 0.15;
-constexpr double kCrossHalfWidth_m = 3.0;   // a crossing starts and ends this far to the side of the axis
+constexpr double kCrossHalfWidth_m = 2.5;   // a crossing starts and ends this far to the side of the axis
 constexpr double kOutOfViewDistance_m = 2.5;
 constexpr double kOutOfViewBeyond_rad = 35.0 * kDeg;  // out of view: this far past the field of view's edge
 constexpr double kReenterInside_rad = 40.0 * kDeg;    // re-entry point: this far inside the edge
@@ -305,6 +309,7 @@ void ScriptRunner::StartLeg(Actor& actor, const ScriptView& view, const Walker& 
   if (actor.path_W.empty()) actor.path_W = {walker.p_W, leg.goal_W};
   actor.waypoint = 1;
   actor.hold_until_s = -1.0;
+  actor.speed_mps = leg.speed_mps > 0.0 ? leg.speed_mps : config_.actions[static_cast<size_t>(actor.action)].speed_mps;
   // a walk that cannot end (someone stands on the goal) gives up after this long
   actor.leg_start_s = view.time_s;
   actor.leg_deadline_s = view.time_s + 2.0 * PathLength(actor.path_W) / actor.speed_mps + 8.0;
@@ -415,7 +420,7 @@ void ScriptRunner::Start(size_t a, const ScriptView& view, std::vector<Walker>& 
       case ActionKind::kCross: {
         const double s = side_sign(action.side);
         const Eigen::Vector2d line = c_W + action.distance_m * axis;
-        actor.legs = {{clear(line + s * kCrossHalfWidth_m * left), 0.0, false, Facing::kFree, true},
+        actor.legs = {{clear(line + s * kCrossHalfWidth_m * left), 0.0, false, Facing::kFree, true, kApproachSpeed_mps},
                       {clear(line - s * kCrossHalfWidth_m * left), 0.0, true, Facing::kFree, false}};
         break;
       }
@@ -539,13 +544,15 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
     const Leg& leg = actor.legs[actor.leg];
     w.group = -1;  // out of the group's cohesion while scripted
     if (actor.hold_until_s >= 0.0) {
-      w.goal_W = w.p_W;
-      w.desired_speed_mps = 0.0;
+      // standing: settle onto the spot (slower the nearer), so that a place on the view's border or
+      // behind a pillar is held to a few centimetres, not to the arrival tolerance
+      const double off_m = (leg.goal_W - w.p_W).norm();
+      w.goal_W = leg.goal_W;
+      w.desired_speed_mps = off_m > kSettled_m ? std::min(kSettleSpeed_mps, kSettleGain_per_s * off_m) : 0.0;
     } else {
       w.goal_W = actor.path_W[actor.waypoint];
       w.desired_speed_mps = actor.speed_mps;
     }
-    (void)leg;
   }
   // an action ends when none of its actors is still in it
   for (size_t a = 0; a < config_.actions.size(); ++a) {

@@ -60,7 +60,7 @@ struct ScriptedAction {
   Facing facing{Facing::kFree};
   int with{0};         // swap: the other person; cross: the person passed in front of (0: none)
   double distance_m{1.6};  // cross: from the camera, along its axis
-  double speed_mps{1.0};   // walking speed of the actor(s)
+  double speed_mps{1.0};   // walking speed of the actor(s) (cross: across the view; it walks to its start at 1 m/s)
   Side side{Side::kLeft};          // leave_view, leave_group, at_view_border: which side; cross: where it starts
   Side reenter_side{Side::kLeft};  // leave_view: where it comes back
   double amplitude_deg{90.0};  // head_sweep; base_turn: the angle
@@ -165,6 +165,7 @@ class ScriptRunner {
     bool main{false};  // its hold is the action's main hold
     Facing facing{Facing::kFree};
     bool plan{true};  // plan a path around obstacles (false: straight, e.g. across the view)
+    double speed_mps{0.0};  // 0: the action's speed_mps
   };
   struct Actor {
     int action{-1};  // index of the running action, -1: none

@@ -77,6 +77,7 @@ tgrsim_add_test(sim_test
     sim/mujoco_model_test.cc
     sim/person_test.cc
     sim/robot_test.cc
+    sim/script_test.cc
     sim/social_force_test.cc
     sim/tour_test.cc
   LIBS tgrsim::sim)
@@ -111,6 +112,7 @@ tgrsim_add_test(harness_test
     harness/criteria_test.cc
     harness/run_stages_test.cc
     harness/scenario_test.cc
+    harness/scripted_events_test.cc
     harness/sequence_files_test.cc
     harness/tracking_config_test.cc
     dataset_builder/dataset_check_test.cc
@@ -164,6 +166,26 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
   add_test(NAME "scenario.${scenario_name}"
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
   set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}" COST 50)
+  # `weakened: "FLAGS"`: the scenario must catch that weakened tracker (tgrsim run exits 1 with those
+  # flags); label `weakened` (and `full`: out of the default run, docs/scenarios.md's table is its record)
+  if(scenario_text MATCHES "(^|\n)weakened: *\"([^\"]*)\"")
+    separate_arguments(weakened_flags UNIX_COMMAND "${CMAKE_MATCH_2}")
+    add_test(NAME "scenario_weakened.${scenario_name}"
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/harness/expect_exit.sh" 1 "$<TARGET_FILE:tgrsim>" run "${scenario_file}"
+              --out "${CMAKE_BINARY_DIR}/scenario-reports/weakened-${scenario_name}" --no-video ${weakened_flags})
+    set_tests_properties("scenario_weakened.${scenario_name}" PROPERTIES LABELS "weakened;full" TIMEOUT "${scenario_timeout}")
+  endif()
+endforeach()
+
+# Scenarios whose scripted event cannot happen (tests/harness/premises/): `tgrsim run` must end
+# NOT REALISED (exit 4) with no criterion passed, never PASS or FAIL.
+file(GLOB TGRSIM_PREMISE_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/harness/premises/*.yaml")
+foreach(premise_file ${TGRSIM_PREMISE_FILES})
+  get_filename_component(premise_name "${premise_file}" NAME_WE)
+  add_test(NAME "scenario_premise.${premise_name}"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/harness/expect_exit.sh" 4 "$<TARGET_FILE:tgrsim>" run "${premise_file}"
+            --out "${CMAKE_BINARY_DIR}/scenario-reports/premise-${premise_name}" --no-video)
+  set_tests_properties("scenario_premise.${premise_name}" PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
 
 # The paper's experiment at its ci scale: every variant of Tables II-V and Fig. 4 on a tiny synthetic
