@@ -52,6 +52,10 @@ class YamlReader {
     return found->second;
   }
 
+  // Gives `field` the line `line` unless a key was read into it: a validator's message about a
+  // value the file left out then points at the map that should have had it.
+  void DefaultLine(const void* field, int line) { field_lines_.emplace(field, line); }
+
   // Returns the line where a key path (or an alias, or "section: key") appears in a message, for
   // validators that throw a plain InputError naming the key in their text.
   std::optional<int> LineOf(const std::string& message) const {

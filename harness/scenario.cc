@@ -208,6 +208,13 @@ void VisitScenario(V& v, Scenario& s) {
       v.Value("amplitude_deg", a.amplitude_deg);
       v.Value("rate_dps", a.rate_dps);
       v.Value("event", a.event);
+      if constexpr (std::is_same_v<V, YamlReader>) {
+        // a message about a key the action left out points at the action's line
+        for (const void* field : {static_cast<const void*>(&a.start_s), static_cast<const void*>(&a.for_s),
+                                  static_cast<const void*>(&a.place), static_cast<const void*>(&a.with)}) {
+          v.DefaultLine(field, a.line);
+        }
+      }
       return "script.actions[" + std::to_string(k) + "]";
     });
   });

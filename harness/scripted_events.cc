@@ -360,8 +360,9 @@ std::vector<Verdict> JudgeEvents(const std::vector<Criterion>& criteria, const s
             margin = std::min(margin, run_s);
           }
         }
-        finish(judged, passed);
-        v.margin_s = judged && std::isfinite(margin) ? margin : kNaN;
+        // one person who lost its id fails the event even if another gave no evidence
+        finish(judged || !passed, passed);
+        v.margin_s = (judged || !passed) && std::isfinite(margin) ? margin : kNaN;
         v.detail = "ids " + IdsAround(e, timeline, window);
         break;
       }

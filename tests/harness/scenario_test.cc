@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
@@ -107,7 +108,8 @@ TEST(ScenarioTest, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(ScenarioErrorOf("tour: {dwell_s: [1, 2]}\n"), "bad.yaml:1: tour.dwell_s must be a number");
   EXPECT_EQ(ScenarioErrorOf("output:\n  min_visibility: 1.5\n"), "bad.yaml:2: output.min_visibility must lie in [0, 1], got 1.5");
   EXPECT_EQ(ScenarioErrorOf("tour:\n  dwell_s: .nan\n"), "bad.yaml:2: tour.dwell_s must be finite, got '.nan'");
-  EXPECT_EQ(ScenarioErrorOf("camera:\n  fov_deg: 300\n"), "bad.yaml:2: camera.fov_deg must be at most 270 for the renderer, got 300");
+  EXPECT_EQ(ScenarioErrorOf("camera:\n  fov_deg: 300\n"),
+            "bad.yaml:2: camera.fov_deg must be at most 270 for the renderer, got 300");
   EXPECT_EQ(ScenarioErrorOf("robot:\n  base_radius_m: 0\n"), "bad.yaml:2: robot.base_radius_m must be positive, got 0");
   EXPECT_EQ(ScenarioErrorOf("crowd:\n  friction: -1\n"), "bad.yaml:2: crowd.friction must be positive, got -1");
   EXPECT_EQ(ScenarioErrorOf("a: [1,\n"), "bad.yaml:2: YAML syntax: end of sequence flow not found");
@@ -122,7 +124,267 @@ TEST(ScenarioTest, AnExhibitInsideAWallIsNamedAtItsLine) {
     - {name: E4, position: [7, 2.5]}
 )";
   EXPECT_EQ(ScenarioErrorOf(text), "bad.yaml:5: exhibit E3 at (19.9, 3) is inside a wall or outside the 20 x 15 m hall");
-  EXPECT_EQ(ScenarioErrorOf("hall:\n  exhibits: [{position: [6, 12]}]\n"), "bad.yaml:2: hall.exhibits must list 4 exhibits, got 1");
+  EXPECT_EQ(ScenarioErrorOf("hall:\n  exhibits: [{position: [6, 12]}]\n"),
+            "bad.yaml:2: hall.exhibits must list 4 exhibits, got 1");
+}
+
+// A scenario with a script: a stranger and one action of each of the kinds that take most keys.
+constexpr const char* kScenarioScriptText = R"(name: scripted
+pass:
+  - "event hide3: ids_kept"
+  - "event back2: same_id_within 1.5"
+  - "event stranger_walk: no_group_id"
+script:
+  strangers:
+    - {start: [12, 3], outfit: group}
+  actions:
+    - {do: hide_behind, person: 3, start_s: 4, place: pillar 1, for_s: 3, facing: away, event: hide3}
+    - {do: leave_view, person: 2, after_phase: dwell_E1, offset_s: 2, for_s: 5, side: right, reenter_side: left, event: back2}
+    - do: walk_to
+      person: 101
+      after_person: 1
+      view: leaves
+      offset_s: 1
+      point: [12, 6]
+      speed_mps: 0.8
+      event: stranger_walk
+    - {do: swap, person: 4, with: 5, start_s: 10, place: case 2}
+    - {do: cross, person: 1, with: 4, start_s: 20, distance_m: 2, side: right}
+    - {do: head_sweep, start_s: 30, amplitude_deg: 60, rate_dps: 45}
+)";
+
+// Whether two actions are the same (every field but the line they were read from).
+void ExpectSameScenarioAction(const sim::ScriptedAction& a, const sim::ScriptedAction& b, size_t k) {
+  SCOPED_TRACE("action " + std::to_string(k));
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.person, b.person);
+  EXPECT_EQ(a.start_s, b.start_s);
+  EXPECT_EQ(a.after_phase, b.after_phase);
+  EXPECT_EQ(a.after_person, b.after_person);
+  EXPECT_EQ(a.view, b.view);
+  EXPECT_EQ(a.offset_s, b.offset_s);
+  EXPECT_EQ(a.place, b.place);
+  EXPECT_EQ(a.HasPoint(), b.HasPoint());
+  if (a.HasPoint() && b.HasPoint()) {
+    EXPECT_EQ(a.point_W, b.point_W);
+  }
+  EXPECT_EQ(a.for_s, b.for_s);
+  EXPECT_EQ(a.facing, b.facing);
+  EXPECT_EQ(a.with, b.with);
+  EXPECT_EQ(a.distance_m, b.distance_m);
+  EXPECT_EQ(a.speed_mps, b.speed_mps);
+  EXPECT_EQ(a.side, b.side);
+  EXPECT_EQ(a.reenter_side, b.reenter_side);
+  EXPECT_EQ(a.amplitude_deg, b.amplitude_deg);
+  EXPECT_EQ(a.rate_dps, b.rate_dps);
+  EXPECT_EQ(a.event, b.event);
+}
+
+TEST(ScenarioTest, ReadsTheScriptAndWritesItBack) {
+  const Scenario s = ParseScenarioYaml(kScenarioScriptText, "scripted.yaml");
+  const sim::ScriptConfig& script = s.world.script;
+  ASSERT_EQ(script.strangers.size(), 1u);
+  EXPECT_EQ(script.strangers[0].start_W, Eigen::Vector2d(12.0, 3.0));
+  EXPECT_EQ(script.strangers[0].outfit, "group");
+  ASSERT_EQ(script.actions.size(), 6u);
+  const sim::ScriptedAction& hide = script.actions[0];
+  EXPECT_EQ(hide.kind, sim::ActionKind::kHideBehind);
+  EXPECT_EQ(hide.person, 3);
+  EXPECT_EQ(hide.start_s, 4.0);
+  EXPECT_EQ(hide.place, "pillar 1");
+  EXPECT_EQ(hide.for_s, 3.0);
+  EXPECT_EQ(hide.facing, sim::Facing::kAway);
+  EXPECT_EQ(hide.event, "hide3");
+  EXPECT_EQ(hide.line, 10);
+  const sim::ScriptedAction& away = script.actions[1];
+  EXPECT_EQ(away.kind, sim::ActionKind::kLeaveView);
+  EXPECT_LT(away.start_s, 0.0);  // not given: the phase starts it
+  EXPECT_EQ(away.after_phase, "dwell_E1");
+  EXPECT_EQ(away.offset_s, 2.0);
+  EXPECT_EQ(away.side, sim::Side::kRight);
+  EXPECT_EQ(away.reenter_side, sim::Side::kLeft);
+  EXPECT_EQ(away.line, 11);
+  const sim::ScriptedAction& walk = script.actions[2];
+  EXPECT_EQ(walk.kind, sim::ActionKind::kWalkTo);
+  EXPECT_EQ(walk.person, 101);
+  EXPECT_EQ(walk.after_person, 1);
+  EXPECT_EQ(walk.view, sim::ViewChange::kLeaves);
+  ASSERT_TRUE(walk.HasPoint());
+  EXPECT_EQ(walk.point_W, Eigen::Vector2d(12.0, 6.0));
+  EXPECT_EQ(walk.speed_mps, 0.8);
+  EXPECT_EQ(walk.line, 12);
+  EXPECT_EQ(script.actions[3].with, 5);
+  EXPECT_EQ(script.actions[3].place, "case 2");
+  EXPECT_FALSE(script.actions[3].HasPoint());
+  EXPECT_EQ(script.actions[4].distance_m, 2.0);
+  const sim::ScriptedAction& sweep = script.actions[5];
+  EXPECT_EQ(sweep.kind, sim::ActionKind::kHeadSweep);
+  EXPECT_EQ(sweep.person, 0);
+  EXPECT_EQ(sweep.amplitude_deg, 60.0);
+  EXPECT_EQ(sweep.rate_dps, 45.0);
+  EXPECT_EQ(sweep.line, 22);
+  ASSERT_EQ(s.pass.size(), 3u);
+  EXPECT_EQ(s.pass[1].event, "back2");
+  EXPECT_EQ(s.pass[1].threshold, 1.5);
+  EXPECT_EQ(s.pass[2].check, Criterion::EventCheck::kNoGroupId);
+
+  const std::string text = FormatScenarioYaml(s);
+  const Scenario back = ParseScenarioYaml(text, "scripted_back.yaml");
+  EXPECT_EQ(FormatScenarioYaml(back), text);
+  ASSERT_EQ(back.world.script.strangers.size(), 1u);
+  EXPECT_EQ(back.world.script.strangers[0].start_W, script.strangers[0].start_W);
+  EXPECT_EQ(back.world.script.strangers[0].outfit, "group");
+  ASSERT_EQ(back.world.script.actions.size(), script.actions.size());
+  for (size_t k = 0; k < script.actions.size(); ++k) ExpectSameScenarioAction(back.world.script.actions[k], script.actions[k], k);
+  ASSERT_EQ(back.pass.size(), 3u);
+  for (size_t k = 0; k < s.pass.size(); ++k) EXPECT_EQ(back.pass[k].Text(), s.pass[k].Text());
+}
+
+// The message for a scenario whose script is `script` (the lines after "script:\n", which is line 1)
+// and whose pass list is `pass` (after it).
+std::string ScenarioScriptErrorOf(const std::string& script, const std::string& pass = "") {
+  return ScenarioErrorOf("script:\n" + script + pass);
+}
+
+TEST(ScenarioTest, BadScriptsNameFileLineAndValue) {
+  using ::testing::HasSubstr;
+  using ::testing::StartsWith;
+  // an unknown person (the group has 5)
+  const std::string person9 = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - do: hold\n"
+      "      start_s: 1\n"
+      "      person: 9\n"
+      "      for_s: 2\n");
+  EXPECT_THAT(person9, StartsWith("bad.yaml:5: "));
+  EXPECT_THAT(person9, HasSubstr("unknown person 9 (the group is 1..5, no strangers)"));
+  // an unknown stranger (there is one: 101)
+  const std::string stranger = ScenarioScriptErrorOf(
+      "  strangers:\n"
+      "    - {start: [12, 3]}\n"
+      "  actions:\n"
+      "    - do: hold\n"
+      "      start_s: 1\n"
+      "      for_s: 2\n"
+      "      person: 102\n");
+  EXPECT_THAT(stranger, StartsWith("bad.yaml:8: "));
+  EXPECT_THAT(stranger, HasSubstr("unknown person 102 (the group is 1..5, strangers 101..101)"));
+  // a place the hall does not have (3 pillars)
+  const std::string pillar7 = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - do: hide_behind\n"
+      "      person: 2\n"
+      "      start_s: 1\n"
+      "      for_s: 2\n"
+      "      place: pillar 7\n");
+  EXPECT_THAT(pillar7, StartsWith("bad.yaml:7: "));
+  EXPECT_THAT(pillar7, HasSubstr("no place 'pillar 7'"));
+  // a walk target inside pillar 2 (at (11, 5), radius 0.3)
+  const std::string inside = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - do: walk_to\n"
+      "      person: 2\n"
+      "      start_s: 1\n"
+      "      point: [11.2, 5]\n");
+  EXPECT_THAT(inside, StartsWith("bad.yaml:6: "));
+  EXPECT_THAT(inside, HasSubstr("(11.2, 5) lies inside pillar 2"));
+  // a walk target outside the 20 x 15 m hall
+  const std::string outside = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - do: walk_to\n"
+      "      person: 2\n"
+      "      start_s: 1\n"
+      "      point: [25, 5]\n");
+  EXPECT_THAT(outside, StartsWith("bad.yaml:6: "));
+  EXPECT_THAT(outside, HasSubstr("(25, 5) lies outside the hall"));
+  // two actions of person 2 at once: the second starts at 7 s, the first runs from 5 s for 4 s
+  const std::string overlap = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - do: hold\n"
+      "      person: 2\n"
+      "      start_s: 5\n"
+      "      for_s: 4\n"
+      "    - do: walk_to\n"
+      "      person: 2\n"
+      "      place: exhibit E2\n"
+      "      start_s: 7\n");
+  EXPECT_THAT(overlap, StartsWith("bad.yaml:10: "));
+  EXPECT_THAT(overlap, HasSubstr("starts at 7 s while script action hold (line 3) of person 2 (from 5 s, for 4 s) still runs"));
+  // an event name used twice
+  const std::string twice = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - {do: hold, person: 1, start_s: 1, for_s: 2, event: e1}\n"
+      "    - do: hold\n"
+      "      person: 2\n"
+      "      start_s: 1\n"
+      "      for_s: 2\n"
+      "      event: e1\n");
+  EXPECT_THAT(twice, StartsWith("bad.yaml:8: "));
+  EXPECT_THAT(twice, HasSubstr("event name 'e1' is used twice"));
+  // an unknown `do:`
+  const std::string dance = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - person: 1\n"
+      "      do: dance\n");
+  EXPECT_THAT(dance, StartsWith("bad.yaml:4: "));
+  EXPECT_THAT(dance, HasSubstr("script.actions[0].do must be one of walk_to, hold, hide_behind"));
+  EXPECT_THAT(dance, HasSubstr("got 'dance'"));
+  // two starts given at once
+  const std::string starts = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - do: hold\n"
+      "      person: 1\n"
+      "      for_s: 2\n"
+      "      start_s: 3\n"
+      "      after_phase: greeting\n");
+  EXPECT_THAT(starts, StartsWith("bad.yaml:6: "));
+  EXPECT_THAT(starts, HasSubstr("give exactly one start: start_s, after_phase or after_person (got 2)"));
+}
+
+TEST(ScenarioTest, BadEventCriteriaNameTheirLineInThePassList) {
+  using ::testing::HasSubstr;
+  using ::testing::StartsWith;
+  const std::string script =
+      "  actions:\n"
+      "    - {do: hold, person: 3, start_s: 1, for_s: 2, event: stand3}\n";
+  // a criterion naming an unknown event
+  const std::string nope = ScenarioScriptErrorOf(script,
+                                                 "pass:\n"
+                                                 "  - \"TGR_HOTA >= 0.5\"\n"
+                                                 "  - \"event nope: ids_kept\"\n");
+  EXPECT_THAT(nope, StartsWith("bad.yaml:6: "));
+  EXPECT_THAT(nope, HasSubstr("names an unknown event 'nope' (events: stand3)"));
+  // no_group_id on an event of a group member
+  const std::string member = ScenarioScriptErrorOf(script,
+                                                   "pass:\n"
+                                                   "  - \"event stand3: no_group_id\"\n");
+  EXPECT_THAT(member, StartsWith("bad.yaml:5: "));
+  EXPECT_THAT(member, HasSubstr("no_group_id judges a stranger, but event 'stand3' moves person 3"));
+  // a robot event judged by anything but ids_kept
+  const std::string robot = ScenarioScriptErrorOf(
+      "  actions:\n"
+      "    - {do: head_sweep, start_s: 1, event: sweep}\n",
+      "pass:\n"
+      "  - \"event sweep: same_id_within 1\"\n");
+  EXPECT_THAT(robot, StartsWith("bad.yaml:5: "));
+  EXPECT_THAT(robot, HasSubstr("a robot event ('sweep') is judged by ids_kept only"));
+}
+
+// A value the file does not give (no start at all; a hide without for_s) has no line of its own:
+// the message should still point at the action, not at the `script:` key.
+TEST(ScenarioTest, AScriptActionMissingAValueIsNamedAtTheActionsLine) {
+  using ::testing::StartsWith;
+  EXPECT_THAT(ScenarioScriptErrorOf("  actions:\n"
+                                    "    - do: hold\n"
+                                    "      person: 1\n"
+                                    "      for_s: 2\n"),
+              StartsWith("bad.yaml:3: "));
+  EXPECT_THAT(ScenarioScriptErrorOf("  actions:\n"
+                                    "    - do: hide_behind\n"
+                                    "      person: 1\n"
+                                    "      start_s: 1\n"
+                                    "      place: pillar 1\n"),
+              StartsWith("bad.yaml:3: "));
 }
 
 TEST(ScenarioTest, MissingFileIsNamed) {
