@@ -80,7 +80,8 @@ namespace {
 Criterion ParseEventCriterion(const std::string& shown, std::string_view rest) {
   Criterion c;
   const size_t colon = rest.find(':');
-  const std::string form = "criterion '" + shown + "' must read 'event NAME: CHECK' (CHECK one of ids_kept, same_id_within SECONDS, no_group_id)";
+  const std::string form =
+      "criterion '" + shown + "' must read 'event NAME: CHECK' (CHECK one of ids_kept, same_id_within SECONDS, no_group_id)";
   if (colon == std::string_view::npos) throw InputError(form);
   c.event = std::string(TrimSpaces(rest.substr(0, colon)));
   if (c.event.empty() || c.event.find(' ') != std::string::npos) throw InputError(form);
@@ -88,14 +89,17 @@ Criterion ParseEventCriterion(const std::string& shown, std::string_view rest) {
   const size_t space = check.find(' ');
   const std::string name(check.substr(0, space));
   const auto found = NamesOf(Criterion::EventCheck{}).Find(name);
-  if (!found) throw InputError("criterion '" + shown + "': unknown event check '" + name + "' (known: ids_kept, same_id_within, no_group_id)");
+  if (!found)
+    throw InputError("criterion '" + shown + "': unknown event check '" + name +
+                     "' (known: ids_kept, same_id_within, no_group_id)");
   c.check = *found;
   const std::string_view number = space == std::string_view::npos ? std::string_view() : TrimSpaces(check.substr(space));
   if (c.check == Criterion::EventCheck::kSameIdWithin) {
     const auto [ptr, error] = std::from_chars(number.data(), number.data() + number.size(), c.threshold);
     if (number.empty() || error != std::errc() || ptr != number.data() + number.size() || !(c.threshold > 0.0) ||
         !std::isfinite(c.threshold)) {
-      throw InputError("criterion '" + shown + "': same_id_within needs a positive number of seconds, got '" + std::string(number) + "'");
+      throw InputError("criterion '" + shown + "': same_id_within needs a positive number of seconds, got '" +
+                       std::string(number) + "'");
     }
   } else if (!number.empty()) {
     throw InputError("criterion '" + shown + "': " + name + " takes no value, got '" + std::string(number) + "'");

@@ -50,11 +50,11 @@ struct Verdict {
   double value{0.0};  // NaN when the figure could not be computed (e.g. no re-appearance happened)
   bool passed{false};
   Status status{Status::kFail};
-  int first_frame{0};     // the window judged (1-based, inclusive; the whole run for a figure)
+  int first_frame{0};  // the window judged (1-based, inclusive; the whole run for a figure)
   int last_frame{0};
-  int frames_judged{0};   // frames that gave evidence (an event criterion: frames the person was matched)
-  double margin_s{0.0};   // an event criterion: how far from failing (s; negative: by how much it failed; NaN: n/a)
-  std::string detail;     // an event criterion: the ids before and after, what was judged
+  int frames_judged{0};  // frames that gave evidence (an event criterion: frames the person was matched)
+  double margin_s{0.0};  // an event criterion: how far from failing (s; negative: by how much it failed; NaN: n/a)
+  std::string detail;    // an event criterion: the ids before and after, what was judged
 };
 const NameTable<Verdict::Status>& NamesOf(Verdict::Status);  // "PASS", "FAIL", "INCONCLUSIVE", "NOT JUDGED"
 

@@ -236,7 +236,8 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
       const int x0 = x_of(mark.first_frame - 1);
       const int x1 = std::max(x0 + 2, x_of(std::max(mark.last_frame, mark.first_frame)));
       cv::rectangle(image, cv::Rect(cv::Point(x0, y0 + 1), cv::Point(x1, y0 + row_h - 2)), colour, 2);
-      OutlinedText(image, mark.name + (mark.realised ? "" : " (not realised)"), cv::Point(x0 + 3, y0 + row_h - 7), 0.38, colour, 1);
+      OutlinedText(image, mark.name + (mark.realised ? "" : " (not realised)"), cv::Point(x0 + 3, y0 + row_h - 7), 0.38, colour,
+                   1);
     }
   }
   // time axis
@@ -308,23 +309,25 @@ cv::Mat DrawHallPaths(const sim::HallConfig& hall, const std::vector<FrameRecord
   }
   for (size_t k = 0; k < hall.pillars.size(); ++k) {
     cv::circle(image, at(hall.pillars[k].p_W), metres(hall.pillars[k].radius_m), obstacle, cv::FILLED, cv::LINE_AA);
-    Text(image, "pillar " + std::to_string(k + 1), at(hall.pillars[k].p_W) + cv::Point(metres(hall.pillars[k].radius_m) + 2, -4), 0.35,
-         cv::Scalar(90, 90, 90));
+    Text(image, "pillar " + std::to_string(k + 1), at(hall.pillars[k].p_W) + cv::Point(metres(hall.pillars[k].radius_m) + 2, -4),
+         0.35, cv::Scalar(90, 90, 90));
   }
   for (size_t k = 0; k < hall.cases.size(); ++k) {
     const sim::DisplayCase& c = hall.cases[k];
     const Eigen::Vector2d half(0.5 * c.size_m.x(), 0.5 * c.size_m.y());
-    cv::rectangle(image, at(c.p_W + Eigen::Vector2d(-half.x(), half.y())), at(c.p_W + Eigen::Vector2d(half.x(), -half.y())), obstacle,
-                  cv::FILLED);
+    cv::rectangle(image, at(c.p_W + Eigen::Vector2d(-half.x(), half.y())), at(c.p_W + Eigen::Vector2d(half.x(), -half.y())),
+                  obstacle, cv::FILLED);
     Text(image, "case " + std::to_string(k + 1), at(c.p_W + half) + cv::Point(2, -2), 0.35, cv::Scalar(90, 90, 90));
   }
   if (frames.empty()) return image;
   // the robot
-  for (size_t f = 1; f < frames.size(); ++f) cv::line(image, at(frames[f - 1].base_p_W), at(frames[f].base_p_W), cv::Scalar(0, 0, 0), 2);
+  for (size_t f = 1; f < frames.size(); ++f)
+    cv::line(image, at(frames[f - 1].base_p_W), at(frames[f].base_p_W), cv::Scalar(0, 0, 0), 2);
   const FrameRecord& first = frames.front();
   const Eigen::Vector2d axis = first.X_WC.linear().col(2).head<2>();
   if (axis.norm() > 1e-6) {
-    cv::arrowedLine(image, at(first.base_p_W), at(first.base_p_W + 0.8 * axis.normalized()), cv::Scalar(0, 0, 0), 2, cv::LINE_AA, 0, 0.3);
+    cv::arrowedLine(image, at(first.base_p_W), at(first.base_p_W + 0.8 * axis.normalized()), cv::Scalar(0, 0, 0), 2, cv::LINE_AA,
+                    0, 0.3);
   }
   cv::circle(image, at(first.base_p_W), metres(0.3), cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
   // the people: thick in view, thin out of it

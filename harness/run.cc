@@ -147,7 +147,8 @@ std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vect
       rows.push_back({frame, std::string(what) == "scripted_start" ? 0 : 2, line});
     }
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return std::tie(a.frame, a.order) < std::tie(b.frame, b.order); });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& a, const Row& b) { return std::tie(a.frame, a.order) < std::tie(b.frame, b.order); });
   for (const Row& row : rows) out += row.text;
   return out;
 }
@@ -391,17 +392,20 @@ void WriteReportImages(const Scenario& scenario, const RunResult& result, const 
   std::vector<TimelineMark> marks;
   std::vector<HallPlace> places;
   for (const EventOutcome& e : result.events) {
-    marks.push_back({e.name, e.people, e.start_frame, e.end_frame > 0 ? e.end_frame : static_cast<int>(frames.size()), e.realised});
+    marks.push_back(
+        {e.name, e.people, e.start_frame, e.end_frame > 0 ? e.end_frame : static_cast<int>(frames.size()), e.realised});
     for (const Eigen::Vector2d& p : e.places_W) places.push_back({e.name, p, e.realised});
   }
-  const cv::Mat timeline = DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
-                                          scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person", marks);
+  const cv::Mat timeline =
+      DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
+                     scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person", marks);
   if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
     throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
   }
   if (!scenario.world.script.Empty()) {
-    const cv::Mat hall = DrawHallPaths(scenario.world.hall, frames, places,
-                                       scenario.name + ": paths from the ground truth (thick: in the camera's view), scripted places");
+    const cv::Mat hall =
+        DrawHallPaths(scenario.world.hall, frames, places,
+                      scenario.name + ": paths from the ground truth (thick: in the camera's view), scripted places");
     if (!cv::imwrite((paths.dir / "paths.png").string(), hall)) {
       throw InputError((paths.dir / "paths.png").string() + ": cannot be written");
     }
@@ -512,13 +516,14 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
                 figure("ENTRY_EXIT_IDSW"), figure("LOST_TRACKS"));
   out += line;
   if (!result.events.empty()) out += "  Scripted events (premises checked on the ground truth):\n";
-  const int window = static_cast<int>(std::lround((scenario.events.grace_s + scenario.events.settle_s) * scenario.world.frame_rate_hz));
+  const int window =
+      static_cast<int>(std::lround((scenario.events.grace_s + scenario.events.settle_s) * scenario.world.frame_rate_hz));
   for (const EventOutcome& e : result.events) {
     std::string people;
     for (int id : e.people) people += (people.empty() ? "P" : ",P") + std::to_string(id);
-    std::snprintf(line, sizeof(line), "    EVENT %s (%s%s%s, frames %d-%d) %s: %s", e.name.c_str(), sim::NamesOf(e.kind).Name(e.kind),
-                  people.empty() ? "" : " ", people.c_str(), e.start_frame, e.end_frame, e.realised ? "REALISED" : "NOT REALISED",
-                  e.finding.c_str());
+    std::snprintf(line, sizeof(line), "    EVENT %s (%s%s%s, frames %d-%d) %s: %s", e.name.c_str(),
+                  sim::NamesOf(e.kind).Name(e.kind), people.empty() ? "" : " ", people.c_str(), e.start_frame, e.end_frame,
+                  e.realised ? "REALISED" : "NOT REALISED", e.finding.c_str());
     out += line;
     if (e.realised) out += "; ids " + IdsAround(e, result.timeline, window);
     out += "\n";
@@ -535,10 +540,12 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
     }
     out += line;
   }
-  const char* verdict = result.outcome == RunOutcome::kPassed     ? "PASSED"
-                        : result.outcome == RunOutcome::kFailed   ? "FAILED"
-                                                                  : "NOT REALISED (a scripted event did not happen, or a criterion judged nothing)";
-  std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(), result.verdicts.empty() && result.events.empty() ? "no criteria (passes)" : verdict);
+  const char* verdict = result.outcome == RunOutcome::kPassed ? "PASSED"
+                        : result.outcome == RunOutcome::kFailed
+                            ? "FAILED"
+                            : "NOT REALISED (a scripted event did not happen, or a criterion judged nothing)";
+  std::snprintf(line, sizeof(line), "%s: %s\n", scenario.name.c_str(),
+                result.verdicts.empty() && result.events.empty() ? "no criteria (passes)" : verdict);
   out += line;
   return out;
 }

@@ -88,7 +88,8 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
                                       const std::vector<FrameRecord>& frames, int group_size, double min_visibility,
                                       const RealisationRules& rules) {
   std::vector<EventOutcome> out;
-  const double fps = frames.size() > 1 ? (frames.size() - 1) / std::max(frames.back().time_s - frames.front().time_s, 1e-9) : 25.0;
+  const double fps =
+      frames.size() > 1 ? (frames.size() - 1) / std::max(frames.back().time_s - frames.front().time_s, 1e-9) : 25.0;
   for (size_t a = 0; a < script.actions.size(); ++a) {
     const sim::ScriptedAction& action = script.actions[a];
     if (action.event.empty()) continue;
@@ -133,7 +134,8 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
       case sim::ActionKind::kHideBehind: {
         const double share = ShareOf(frames, first, last, id, hidden);
         need(share, rules.hide_share,
-             "person " + std::to_string(id) + " was hidden (visibility < " + Fixed(rules.hidden_visibility, 2) + ") during the hide");
+             "person " + std::to_string(id) + " was hidden (visibility < " + Fixed(rules.hidden_visibility, 2) +
+                 ") during the hide");
         if (!e.realised) {
           e.finding = "person " + std::to_string(id) + " was visible for " + Percent(1.0 - share) + " of the hide (allowed " +
                       Percent(1.0 - rules.hide_share) + ")";
@@ -147,14 +149,16 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
         const FrameRecord& end = frames[static_cast<size_t>(e.end_frame - 1)];
         for (int j = 0; j < 2; ++j) {
           const sim::PersonTruth* p = Find(end, j == 0 ? id : other);
-          const Eigen::Vector2d& goal = record.start_W.size() == 2 ? record.start_W[static_cast<size_t>(1 - j)] : Eigen::Vector2d::Zero();
+          const Eigen::Vector2d& goal =
+              record.start_W.size() == 2 ? record.start_W[static_cast<size_t>(1 - j)] : Eigen::Vector2d::Zero();
           error_m = std::max(error_m, p == nullptr ? 1e9 : (p->p_W.head<2>() - goal).norm());
         }
         const double place_slack = (rules.place_error_m - error_m) / rules.place_error_m;
         if (action.place.empty()) {
           e.premise_slack = place_slack;
           e.realised = error_m <= rules.place_error_m;
-          e.finding = "each ended " + Fixed(error_m) + " m from where the other started (allowed " + Fixed(rules.place_error_m) + " m)";
+          e.finding =
+              "each ended " + Fixed(error_m) + " m from where the other started (allowed " + Fixed(rules.place_error_m) + " m)";
           break;
         }
         int both = 0;
@@ -167,7 +171,8 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
         e.premise_slack = std::min(place_slack, both_s / rules.swap_hidden_s - 1.0);
         e.realised = error_m <= rules.place_error_m && both_s >= rules.swap_hidden_s;
         e.finding = "both hidden at once for " + Fixed(both_s, 1) + " s (needed " + Fixed(rules.swap_hidden_s, 1) +
-                    " s); each ended " + Fixed(error_m) + " m from where the other started (allowed " + Fixed(rules.place_error_m) + " m)";
+                    " s); each ended " + Fixed(error_m) + " m from where the other started (allowed " +
+                    Fixed(rules.place_error_m) + " m)";
         break;
       }
       case sim::ActionKind::kCross: {
@@ -193,7 +198,8 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
           const sim::PersonTruth* p = Find(frames[static_cast<size_t>(f - 1)], id);
           const sim::PersonTruth* q = Find(frames[static_cast<size_t>(f - 1)], action.with);
           if (p == nullptr || q == nullptr || !p->in_view || !q->in_view) continue;
-          if (BoxOverlapOfSecond(p->wb_amodal, q->wb_amodal) >= rules.cross_overlap && p->p_C.norm() < q->p_C.norm()) ++overlapping;
+          if (BoxOverlapOfSecond(p->wb_amodal, q->wb_amodal) >= rules.cross_overlap && p->p_C.norm() < q->p_C.norm())
+            ++overlapping;
         }
         const double s = overlapping / fps;
         e.premise_slack = s / rules.cross_overlap_s - 1.0;
@@ -224,8 +230,8 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
           return p.in_view && p.visibility >= rules.border_visibility_min && p.visibility <= rules.border_visibility_max;
         });
         need(share, rules.border_share,
-             "person " + std::to_string(id) + " was cut by the border (visibility " + Fixed(rules.border_visibility_min, 1) + "-" +
-                 Fixed(rules.border_visibility_max, 1) + ")");
+             "person " + std::to_string(id) + " was cut by the border (visibility " + Fixed(rules.border_visibility_min, 1) +
+                 "-" + Fixed(rules.border_visibility_max, 1) + ")");
         break;
       }
       case sim::ActionKind::kHold: {
@@ -267,10 +273,11 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
         const double amplitude = action.amplitude_deg * M_PI / 180.0;
         const double reached = head ? std::min(high, -low) / amplitude : high / amplitude;
         need(reached, rules.robot_share,
-             std::string(head ? "the head swept to +-" : "the base turned by ") + Fixed(reached * action.amplitude_deg, 0) + " deg of " +
-                 Fixed(action.amplitude_deg, 0) + " deg; share reached");
-        e.finding = std::string(head ? "the head swept to +-" : "the base turned by ") + Fixed(reached * action.amplitude_deg, 0) +
-                    " deg (needed " + Fixed(rules.robot_share * action.amplitude_deg, 0) + " deg)";
+             std::string(head ? "the head swept to +-" : "the base turned by ") + Fixed(reached * action.amplitude_deg, 0) +
+                 " deg of " + Fixed(action.amplitude_deg, 0) + " deg; share reached");
+        e.finding = std::string(head ? "the head swept to +-" : "the base turned by ") +
+                    Fixed(reached * action.amplitude_deg, 0) + " deg (needed " +
+                    Fixed(rules.robot_share * action.amplitude_deg, 0) + " deg)";
         if (e.realised && e.people.empty()) {
           e.realised = false;
           e.finding += ", but no group member was in view when it started";

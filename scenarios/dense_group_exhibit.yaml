@@ -3,6 +3,7 @@
 name: dense_group_exhibit
 seed: 23
 duration_s: 45
+long: true   # a seed-luck stress run: the designed suite tests the same events on purpose
 group: {seed: 11, size: 6, same_cloth: false}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}

@@ -3,6 +3,7 @@
 name: head_turning
 seed: 25
 duration_s: 45
+long: true   # a seed-luck stress run: the designed suite tests the same events on purpose
 group: {seed: 15, size: 6, same_cloth: false}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}

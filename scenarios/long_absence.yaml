@@ -1,24 +1,20 @@
-# A long transit: the first exhibit stands at the far end of the hall, so the group walks behind
-# the robot, out of the fisheye's view, for a long time before it gathers again. Judged: do the
-# people get their ids from the greeting back?
+# One visitor leaves the group for a minute: walks off behind the robot, out of the fisheye's
+# view, and comes back while the others stand in front of it. Judged: is the id from before the
+# absence back within a second of the return?
 name: long_absence
 seed: 24
-duration_s: 60
+duration_s: 85
 group: {seed: 13, size: 6, same_cloth: false}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}
-tour: {greeting_s: 10, dwell_s: 22, speed_mps: 0.6}
 hall:
-  exhibits:
-    - {name: E1, position: [17.0, 12.5]}
-    - {name: E2, position: [15.0, 2.5]}
-    - {name: E3, position: [10.0, 12.5]}
-    - {name: E4, position: [7.0, 2.5]}
+  pillars: [{position: [10.5, 10.0]}, {position: [11.0, 5.0]}]   # none between the robot and the group
+tour: {greeting_s: 120}
+crowd: {greet_distance_m: 2.5}
+script:
+  actions:
+    - {do: leave_group, person: 4, side: right, start_s: 5, for_s: 60, event: away_p4}
 tracker: {type: tgrmpt}
-# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
+weakened: "--gallery 1"   # ctest scenario_weakened.long_absence: this tracker must fail the event
 pass:
-  - "HOTA >= 0.68"
-  - "IDF1 >= 0.83"
-  - "REAPPEARANCES >= 8"
-  - "REAPPEAR_SAME_ID >= 0.8"
-  - "REAPPEAR_SAME_ID_1S >= 0.72"
+  - "event away_p4: same_id_within 1.0"

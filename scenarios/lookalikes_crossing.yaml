@@ -1,16 +1,20 @@
-# Five look-alikes (same clothes) who keep crossing in front of the robot during a long greeting:
-# short pauses and wide wander goals make their paths cross and their boxes overlap.
+# Five look-alikes (one outfit) stand in front of the robot; one walks slowly across the view close
+# to the camera, passing in front of another and hiding that person's body for a while. Judged: do
+# the crossing and the covered person keep their ids?
 name: lookalikes_crossing
 seed: 22
-duration_s: 40
+duration_s: 26
 group: {seed: 9, size: 5, same_cloth: true, outfit: white_black}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}
-tour: {greeting_s: 45}
-crowd: {greet_distance_m: 2.5, wander_min_m: 1.5, wander_max_m: 4.0, pause_min_s: 0.5, pause_max_s: 1.5, stray_share: 0.0}
+hall:
+  pillars: [{position: [10.5, 10.0]}, {position: [11.0, 5.0]}]   # none between the robot and the group
+tour: {greeting_s: 60}
+crowd: {greet_distance_m: 2.8}
+script:
+  actions:
+    - {do: cross, person: 5, with: 3, distance_m: 1.2, speed_mps: 0.35, side: left, start_s: 4, event: cross_p5_p3}
 tracker: {type: tgrmpt}
-# thresholds: TGRMPT's measured figures less a margin (docs/scenarios.md, "The suite")
+weakened: "--embedder builtin"   # ctest scenario_weakened.lookalikes_crossing: this tracker must fail the event
 pass:
-  - "HOTA >= 0.8"
-  - "IDF1 >= 0.89"
-  - "IDSW <= 10"
+  - "event cross_p5_p3: ids_kept"

@@ -3,6 +3,7 @@
 name: robot_turning
 seed: 26
 duration_s: 55
+long: true   # a seed-luck stress run: the designed suite tests the same events on purpose
 group: {seed: 17, size: 6, same_cloth: false}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}

@@ -3,6 +3,7 @@
 name: six_same_cloth
 seed: 27
 duration_s: 80
+long: true   # a seed-luck stress run: the designed suite tests the same events on purpose
 group: {seed: 19, size: 6, same_cloth: true, outfit: black_black}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}

@@ -14,27 +14,28 @@ namespace tgrsim::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kWallMargin_m = 0.6;    // places keep this far from the walls
-constexpr double kStandOff_m = 0.45;     // and from a stand, pillar or case
-constexpr double kHideGap_m = 0.15;      // a hide spot: this far behind the obstacle's far edge
+constexpr double kWallMargin_m = 0.6;  // places keep this far from the walls
+constexpr double kStandOff_m = 0.45;   // and from a stand, pillar or case
+constexpr double kHideGap_m = 0.15;    // a hide spot: this far behind the obstacle's far edge
 constexpr double kWaypointReached_m = 0.4;
 constexpr double kGoalReached_m = 0.15;
-constexpr double kApproachSpeed_mps = 1.0;   // a crossing walks to its start at this pace
-constexpr double kSettled_m = 0.03;          // standing: nearer its spot than this, it stands still
-constexpr double kSettleSpeed_mps = 0.4;     // else it steps toward it at most this fast,
-constexpr double kSettleGain_per_s = 3.0;    // and slower the nearer it is
-constexpr double kNearGoal_m = 0.8;          // a walker stopped this close to its goal has arrived
+constexpr double kApproachSpeed_mps = 1.0;  // a crossing walks to its start at this pace
+constexpr double kSettled_m = 0.03;         // standing: nearer its spot than this, it stands still
+constexpr double kSettleSpeed_mps = 0.4;    // else it steps toward it at most this fast,
+constexpr double kSettleGain_per_s = 3.0;   // and slower the nearer it is
+constexpr double kNearGoal_m = 0.8;         // a walker stopped this close to its goal has arrived
 constexpr double kStoppedSpeed_mps = 0.15;
-constexpr double kCrossHalfWidth_m = 2.5;   // a crossing starts and ends this far to the side of the axis
+constexpr double kCrossHalfWidth_m = 2.5;  // a crossing starts and ends this far to the side of the axis
 constexpr double kOutOfViewDistance_m = 2.5;
 constexpr double kOutOfViewBeyond_rad = 35.0 * kDeg;  // out of view: this far past the field of view's edge
 constexpr double kReenterInside_rad = 40.0 * kDeg;    // re-entry point: this far inside the edge
 constexpr double kBorderDistance_m = 2.2;
-constexpr double kFarDistance_m = 6.0;  // leave_group goes this far
+constexpr double kFarDistance_m = 6.0;      // leave_group goes this far
 constexpr double kRobotClearance_m = 0.45;  // paths keep round the robot's base as round a pillar of this radius
 
 std::string Where(const ScriptedAction& a) {
-  return "script action " + std::string(NamesOf(a.kind).Name(a.kind)) + (a.line > 0 ? " (line " + std::to_string(a.line) + ")" : "");
+  return "script action " + std::string(NamesOf(a.kind).Name(a.kind)) +
+         (a.line > 0 ? " (line " + std::to_string(a.line) + ")" : "");
 }
 
 Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double angle) {
@@ -73,12 +74,16 @@ double PathLength(const std::vector<Eigen::Vector2d>& path) {
 }  // namespace
 
 const NameTable<ActionKind>& NamesOf(ActionKind) {
-  static const NameTable<ActionKind> kNames = {
-      {ActionKind::kWalkTo, "walk_to"},         {ActionKind::kHold, "hold"},
-      {ActionKind::kHideBehind, "hide_behind"}, {ActionKind::kSwap, "swap"},
-      {ActionKind::kCross, "cross"},            {ActionKind::kLeaveView, "leave_view"},
-      {ActionKind::kLeaveGroup, "leave_group"}, {ActionKind::kAtViewBorder, "at_view_border"},
-      {ActionKind::kHeadSweep, "head_sweep"},   {ActionKind::kBaseTurn, "base_turn"}};
+  static const NameTable<ActionKind> kNames = {{ActionKind::kWalkTo, "walk_to"},
+                                               {ActionKind::kHold, "hold"},
+                                               {ActionKind::kHideBehind, "hide_behind"},
+                                               {ActionKind::kSwap, "swap"},
+                                               {ActionKind::kCross, "cross"},
+                                               {ActionKind::kLeaveView, "leave_view"},
+                                               {ActionKind::kLeaveGroup, "leave_group"},
+                                               {ActionKind::kAtViewBorder, "at_view_border"},
+                                               {ActionKind::kHeadSweep, "head_sweep"},
+                                               {ActionKind::kBaseTurn, "base_turn"}};
   return kNames;
 }
 
@@ -108,8 +113,8 @@ std::vector<std::string> PlaceNames(const HallConfig& hall) {
   for (const Exhibit& e : hall.exhibits) names.push_back("exhibit " + e.name);
   for (size_t k = 0; k < hall.pillars.size(); ++k) names.push_back("pillar " + std::to_string(k + 1));
   for (size_t k = 0; k < hall.cases.size(); ++k) names.push_back("case " + std::to_string(k + 1));
-  for (const char* n : {"beside_robot", "behind_robot", "out_of_view_left", "out_of_view_right", "view_border_left",
-                        "view_border_right"}) {
+  for (const char* n :
+       {"beside_robot", "behind_robot", "out_of_view_left", "out_of_view_right", "view_border_left", "view_border_right"}) {
     names.emplace_back(n);
   }
   return names;
@@ -119,8 +124,7 @@ void ScriptConfig::ValidateOrThrow(const HallConfig& hall, int group_size) const
   const std::vector<std::string> places = PlaceNames(hall);
   const std::vector<Footprint> footprints = HallFootprints(hall);
   auto known_person = [&](int id) {
-    return (id >= 1 && id <= group_size) ||
-           (id > kStrangerIdBase && id <= kStrangerIdBase + static_cast<int>(strangers.size()));
+    return (id >= 1 && id <= group_size) || (id > kStrangerIdBase && id <= kStrangerIdBase + static_cast<int>(strangers.size()));
   };
   auto person_text = [&](int id) {
     return "person " + std::to_string(id) + " (the group is 1.." + std::to_string(group_size) +
@@ -172,8 +176,10 @@ void ScriptConfig::ValidateOrThrow(const HallConfig& hall, int group_size) const
       }
       known = known || a.after_phase == "transit_start";
       if (!known) {
-        throw FieldError(a.after_phase, where + ": after_phase must be greeting, dwell_<exhibit>, transit_<exhibit> or "
-                                                "transit_start, got '" + a.after_phase + "'");
+        throw FieldError(a.after_phase, where +
+                                            ": after_phase must be greeting, dwell_<exhibit>, transit_<exhibit> or "
+                                            "transit_start, got '" +
+                                            a.after_phase + "'");
       }
     }
     if (a.after_person != 0 && !known_person(a.after_person)) {
@@ -190,7 +196,8 @@ void ScriptConfig::ValidateOrThrow(const HallConfig& hall, int group_size) const
     } else if (!known_person(a.person)) {
       throw FieldError(a.person, where + ": names an unknown " + person_text(a.person));
     }
-    if (!(a.for_s >= 0.0 && a.for_s <= 600.0)) throw FieldError(a.for_s, where + ": for_s must lie in [0, 600], got " + ShortestText(a.for_s));
+    if (!(a.for_s >= 0.0 && a.for_s <= 600.0))
+      throw FieldError(a.for_s, where + ": for_s must lie in [0, 600], got " + ShortestText(a.for_s));
     if (!(a.speed_mps > 0.1 && a.speed_mps <= 2.5)) {
       throw FieldError(a.speed_mps, where + ": speed_mps must lie in (0.1, 2.5], got " + ShortestText(a.speed_mps));
     }
@@ -325,7 +332,8 @@ void ScriptRunner::Start(size_t a, const ScriptView& view, std::vector<Walker>& 
   // what the camera sees at the start: its centre and axis on the floor
   const Eigen::Vector2d c_W = view.X_WC.translation().head<2>();
   Eigen::Vector2d axis = view.X_WC.linear().col(2).head<2>();
-  axis = axis.norm() > 1e-6 ? Eigen::Vector2d(axis.normalized()) : Eigen::Vector2d(std::cos(view.robot_heading_rad), std::sin(view.robot_heading_rad));
+  axis = axis.norm() > 1e-6 ? Eigen::Vector2d(axis.normalized())
+                            : Eigen::Vector2d(std::cos(view.robot_heading_rad), std::sin(view.robot_heading_rad));
   const Eigen::Vector2d left(-axis.y(), axis.x());
   const Eigen::Vector2d robot_forward(std::cos(view.robot_heading_rad), std::sin(view.robot_heading_rad));
   const Eigen::Vector2d robot_left(-robot_forward.y(), robot_forward.x());
@@ -427,10 +435,10 @@ void ScriptRunner::Start(size_t a, const ScriptView& view, std::vector<Walker>& 
       case ActionKind::kLeaveView: {
         const double s = side_sign(action.side);
         const double r = side_sign(action.reenter_side);
-        actor.legs = {{clear(c_W + kOutOfViewDistance_m * Rotate(axis, s * (h + kOutOfViewBeyond_rad))), action.for_s, true,
-                       Facing::kFree, true},
-                      {clear(c_W + kOutOfViewDistance_m * Rotate(axis, r * (h - kReenterInside_rad))), 0.0, false,
-                       Facing::kFree, true}};
+        actor.legs = {
+            {clear(c_W + kOutOfViewDistance_m * Rotate(axis, s * (h + kOutOfViewBeyond_rad))), action.for_s, true, Facing::kFree,
+             true},
+            {clear(c_W + kOutOfViewDistance_m * Rotate(axis, r * (h - kReenterInside_rad))), 0.0, false, Facing::kFree, true}};
         break;
       }
       case ActionKind::kLeaveGroup: {
@@ -484,7 +492,8 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
   }
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d to = view.head_W[k] - p_WC;
-    const bool in_view = to.norm() > 1e-6 && std::acos(std::clamp(to.normalized().dot(axis_W), -1.0, 1.0)) < config_.view_half_angle_rad;
+    const bool in_view =
+        to.norm() > 1e-6 && std::acos(std::clamp(to.normalized().dot(axis_W), -1.0, 1.0)) < config_.view_half_angle_rad;
     if (!first && in_view && !was_in_view_[k] && entered_s_[k] < 0.0) entered_s_[k] = view.time_s;
     if (!first && !in_view && was_in_view_[k] && left_s_[k] < 0.0) left_s_[k] = view.time_s;
     was_in_view_[k] = in_view ? 1 : 0;
@@ -493,10 +502,9 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
     if (!started_[a] && Triggered(config_.actions[a], view)) Start(a, view, walkers);
   }
   // steer the actors
-  std::vector<char> ended_actor(n, 0);
   for (size_t k = 0; k < n; ++k) {
     Actor& actor = actors_[k];
-    if (actor.action < 0) continue;
+    if (actor.action < 0) continue;  // (an actor that is done goes straight to waiting, below)
     ActionRecord& record = records_[static_cast<size_t>(actor.action)];
     Walker& w = walkers[k];
     while (actor.leg < actor.legs.size()) {
@@ -504,7 +512,8 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
       if (actor.hold_until_s >= 0.0) {
         if (view.time_s < actor.hold_until_s - 1e-9) break;
         // the hold is over: the next leg
-        if (leg.main && leg.hold_s > 0.0) record.hold_end_s = std::isnan(record.hold_end_s) ? view.time_s : std::min(record.hold_end_s, view.time_s);
+        if (leg.main && leg.hold_s > 0.0)
+          record.hold_end_s = std::isnan(record.hold_end_s) ? view.time_s : std::min(record.hold_end_s, view.time_s);
         if (++actor.leg < actor.legs.size()) StartLeg(actor, view, w);
         continue;
       }
@@ -513,7 +522,8 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
       const double reach = last ? kGoalReached_m : kWaypointReached_m;
       // arrived, or as near as the crowd lets it (someone stands on the goal: it stopped close by)
       const double distance = (w.p_W - target).norm();
-      const bool blocked = last && distance < kNearGoal_m && w.v_W.norm() < kStoppedSpeed_mps && view.time_s > actor.leg_start_s + 1.0;
+      const bool blocked =
+          last && distance < kNearGoal_m && w.v_W.norm() < kStoppedSpeed_mps && view.time_s > actor.leg_start_s + 1.0;
       if (distance < reach || blocked || view.time_s > actor.leg_deadline_s) {
         if (!last && view.time_s <= actor.leg_deadline_s) {
           ++actor.waypoint;
@@ -536,9 +546,14 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
       break;
     }
     if (actor.leg >= actor.legs.size()) {
-      w.group = actor.group;
-      actor.action = -1;
-      ended_actor[k] = 1;
+      // done: it stands where its last leg took it until every actor of the action is done (the
+      // action ends, below, and the crowd model takes them all back at once)
+      const Eigen::Vector2d spot = actor.legs.back().goal_W;
+      const double off_m = (spot - w.p_W).norm();
+      actor.done = true;
+      w.group = -1;
+      w.goal_W = spot;
+      w.desired_speed_mps = off_m > kSettled_m ? std::min(kSettleSpeed_mps, kSettleGain_per_s * off_m) : 0.0;
       continue;
     }
     const Leg& leg = actor.legs[actor.leg];
@@ -554,12 +569,19 @@ void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>
       w.desired_speed_mps = actor.speed_mps;
     }
   }
-  // an action ends when none of its actors is still in it
+  // an action ends when all of its actors are done; they go back to the crowd together
   for (size_t a = 0; a < config_.actions.size(); ++a) {
     if (!started_[a] || !std::isnan(records_[a].ended_s) || IsRobotAction(config_.actions[a].kind)) continue;
     bool running = false;
-    for (const Actor& actor : actors_) running = running || actor.action == static_cast<int>(a);
-    if (!running) records_[a].ended_s = view.time_s;
+    for (const Actor& actor : actors_) running = running || (actor.action == static_cast<int>(a) && !actor.done);
+    if (running) continue;
+    records_[a].ended_s = view.time_s;
+    for (size_t k = 0; k < n; ++k) {
+      if (actors_[k].action != static_cast<int>(a)) continue;
+      walkers[k].group = actors_[k].group;
+      actors_[k].action = -1;
+      actors_[k].done = false;
+    }
   }
 }
 

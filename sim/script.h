@@ -56,17 +56,17 @@ struct ScriptedAction {
   double offset_s{0.0};
   std::string place;  // walk_to, hide_behind, swap's `behind`: a named place (PlaceNames())
   Eigen::Vector2d point_W{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  double for_s{0.0};   // how long the action's main hold lasts
+  double for_s{0.0};  // how long the action's main hold lasts
   Facing facing{Facing::kFree};
-  int with{0};         // swap: the other person; cross: the person passed in front of (0: none)
-  double distance_m{1.6};  // cross: from the camera, along its axis
-  double speed_mps{1.0};   // walking speed of the actor(s) (cross: across the view; it walks to its start at 1 m/s)
+  int with{0};                     // swap: the other person; cross: the person passed in front of (0: none)
+  double distance_m{1.6};          // cross: from the camera, along its axis
+  double speed_mps{1.0};           // walking speed of the actor(s) (cross: across the view; it walks to its start at 1 m/s)
   Side side{Side::kLeft};          // leave_view, leave_group, at_view_border: which side; cross: where it starts
   Side reenter_side{Side::kLeft};  // leave_view: where it comes back
-  double amplitude_deg{90.0};  // head_sweep; base_turn: the angle
-  double rate_dps{90.0};       // head_sweep, base_turn
-  std::string event;           // the event this action is judged as ("" : not judged)
-  int line{0};                 // the action's line in the scenario file (0: not read from one)
+  double amplitude_deg{90.0};      // head_sweep; base_turn: the angle
+  double rate_dps{90.0};           // head_sweep, base_turn
+  std::string event;               // the event this action is judged as ("" : not judged)
+  int line{0};                     // the action's line in the scenario file (0: not read from one)
 
   bool HasPoint() const { return point_W.allFinite(); }
   // The people it moves: person, and `with` for a swap.
@@ -125,14 +125,14 @@ struct RobotMove {
 // What the script runner sees of the world each frame.
 struct ScriptView {
   double time_s{0.0};
-  std::string phase;               // PhaseLabel of the tour's state
+  std::string phase;                                      // PhaseLabel of the tour's state
   Eigen::Isometry3d X_WC{Eigen::Isometry3d::Identity()};  // the camera
   Eigen::Vector2d robot_p_W{0.0, 0.0};
   double robot_heading_rad{0.0};
   double pan_rad{0.0};
-  std::vector<int> ids;                     // every person, group then strangers
-  std::vector<Eigen::Vector3d> head_W;      // their head centres
-  std::vector<double> radius_m;             // their walkers' radii
+  std::vector<int> ids;                 // every person, group then strangers
+  std::vector<Eigen::Vector3d> head_W;  // their head centres
+  std::vector<double> radius_m;         // their walkers' radii
 };
 
 // Runs a script: starts each action when its trigger fires, turns it into legs (walk to a point,
@@ -164,7 +164,7 @@ class ScriptRunner {
     double hold_s{0.0};
     bool main{false};  // its hold is the action's main hold
     Facing facing{Facing::kFree};
-    bool plan{true};  // plan a path around obstacles (false: straight, e.g. across the view)
+    bool plan{true};        // plan a path around obstacles (false: straight, e.g. across the view)
     double speed_mps{0.0};  // 0: the action's speed_mps
   };
   struct Actor {
@@ -177,7 +177,8 @@ class ScriptRunner {
     double leg_start_s{0.0};
     double leg_deadline_s{0.0};
     double speed_mps{1.0};
-    int group{0};  // the walker's crowd group to restore
+    int group{0};      // the walker's crowd group to restore
+    bool done{false};  // its legs are over; it waits for the action's other actors
   };
 
   bool Triggered(const ScriptedAction& action, const ScriptView& view) const;
@@ -190,9 +191,9 @@ class ScriptRunner {
   std::vector<Footprint> footprints_;
   std::vector<ActionRecord> records_;
   std::vector<char> started_;
-  std::vector<Actor> actors_;                 // by index into view.ids
-  std::vector<char> was_in_view_;             // by index, for the view triggers
-  std::vector<double> entered_s_, left_s_;    // last time each person entered / left the view
+  std::vector<Actor> actors_;               // by index into view.ids
+  std::vector<char> was_in_view_;           // by index, for the view triggers
+  std::vector<double> entered_s_, left_s_;  // last time each person entered / left the view
   std::string last_phase_;
   std::vector<std::pair<std::string, double>> phase_starts_;  // each phase label's first start
   RobotMove robot_move_;

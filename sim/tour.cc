@@ -65,7 +65,8 @@ void TourConfig::ValidateOrThrow() const {
   if (!(dwell_jitter_s >= 0.0 && dwell_jitter_s < dwell_s)) {
     throw FieldError(dwell_jitter_s, "tour.dwell_jitter_s must lie in [0, dwell_s), got " + ShortestText(dwell_jitter_s));
   }
-  if (head_hold_max_s < head_hold_min_s) throw FieldError(head_hold_max_s, "tour.head_hold_max_s must be >= tour.head_hold_min_s");
+  if (head_hold_max_s < head_hold_min_s)
+    throw FieldError(head_hold_max_s, "tour.head_hold_max_s must be >= tour.head_hold_min_s");
   if (!(head_random_share >= 0.0 && head_random_share <= 1.0)) {
     throw FieldError(head_random_share, "tour.head_random_share must lie in [0, 1], got " + ShortestText(head_random_share));
   }
@@ -166,11 +167,10 @@ TourScript::TourScript(const HallConfig& hall, const TourConfig& config, uint64_
     }
   }
   if (shortest_s > kMaxTourSeconds) {
-    throw InputError("tour: it would last at least " + ShortestText(shortest_s) + " s (greeting, " +
-                     std::to_string(hall_.exhibits.size()) + " stops of at least " +
-                     ShortestText(config_.dwell_s - config_.dwell_jitter_s) +
-                     " s, the drives at speed_mps), more than the limit of " + ShortestText(kMaxTourSeconds) +
-                     " s a sequence may last");
+    throw InputError(
+        "tour: it would last at least " + ShortestText(shortest_s) + " s (greeting, " + std::to_string(hall_.exhibits.size()) +
+        " stops of at least " + ShortestText(config_.dwell_s - config_.dwell_jitter_s) +
+        " s, the drives at speed_mps), more than the limit of " + ShortestText(kMaxTourSeconds) + " s a sequence may last");
   }
   state_.p_W = stops_[0];
   // facing the visitors, who gather from the hall: toward its centre (or, from the centre, away

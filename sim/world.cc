@@ -43,8 +43,8 @@ void WorldConfig::ValidateOrThrow() const {
     throw FieldError(group_size, "group.size must be 5 or 6, got " + std::to_string(group_size));
   }
   if (shared_outfit < 0 || shared_outfit >= static_cast<int>(SharedOutfits().size())) {
-    throw FieldError(shared_outfit, "group.shared_outfit must lie in 0.." + std::to_string(SharedOutfits().size() - 1) + ", got " +
-                     std::to_string(shared_outfit));
+    throw FieldError(shared_outfit, "group.shared_outfit must lie in 0.." + std::to_string(SharedOutfits().size() - 1) +
+                                        ", got " + std::to_string(shared_outfit));
   }
   if (!(frame_rate_hz >= 1.0 && frame_rate_hz <= 120.0)) {
     throw FieldError(frame_rate_hz, "frame_rate_hz must lie in 1..120, got " + ShortestText(frame_rate_hz));

@@ -159,7 +159,8 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
                 &err),
             2);
   EXPECT_THAT(err, HasSubstr("garbage.txt:2:"));
-  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-command false", &err), 2);
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-command false", &err),
+            2);
   EXPECT_THAT(err, HasSubstr("tracker command 'false' exited with status 1"));
   std::ofstream(root_ / "writes_garbage.sh") << "#!/bin/sh\necho 'frame id x' > \"$2\"\n";
   fs::permissions(root_ / "writes_garbage.sh", fs::perms::owner_all);
@@ -178,6 +179,50 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_FALSE(fs::exists(report));
   for (const auto& entry : fs::directory_iterator(root_))
     EXPECT_THAT(entry.path().filename().string(), ::testing::Not(HasSubstr("report")));
+}
+
+}  // namespace
+
+namespace {
+
+// A scripted 8-second round (a hide behind a pillar ahead, a stranger walking through) at 256 px.
+fs::path ScriptedRunScenario(const fs::path& root) {
+  const fs::path path = root / "scripted.yaml";
+  std::ofstream(path) << "name: scripted\nseed: 4\nduration_s: 8\ngroup: {seed: 3, size: 5}\n"
+                      << "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n"
+                      << "tour: {greeting_s: 60}\ncrowd: {greet_distance_m: 2.3}\n"
+                      << "hall:\n  pillars: [{position: [6.5, 7.5], radius_m: 0.4}, {position: [10.5, 10]}]\n"
+                      << "script:\n  strangers: [{start: [7.5, 13.5], outfit: group}]\n  actions:\n"
+                      << "    - {do: hide_behind, person: 3, place: pillar 1, start_s: 1, for_s: 2, event: hide_p3}\n"
+                      << "    - {do: walk_to, person: 101, point: [7.5, 9.5], start_s: 1, event: stranger_in}\n"
+                      << "pass:\n  - \"event hide_p3: ids_kept\"\n  - \"event stranger_in: no_group_id\"\n";
+  return path;
+}
+
+TEST_F(RunCommandTest, AScriptedRunIsByteIdenticalTwiceAndReportsItsEvents) {
+  std::string err;
+  const fs::path scenario = ScriptedRunScenario(root_);
+  for (const char* name : {"a", "b"}) {
+    const int code = Run("run " + scenario.string() + " --no-video --out " + (root_ / name).string(), &err);
+    // a short run may leave a criterion inconclusive (exit 4); it never fails on bad input
+    ASSERT_TRUE(code == 0 || code == 1 || code == 4) << code << err;
+  }
+  for (const char* file : {"trackers/TGRSIM-test/tgrmpt/data/scripted.txt", "gt/TGRSIM-test/scripted/gt/gt.txt",
+                           "gt/TGRSIM-test/scripted/gt/gt_hs.txt", "events.csv"}) {
+    EXPECT_EQ(Slurp(root_ / "a" / file), Slurp(root_ / "b" / file)) << file;
+  }
+  nlohmann::json a = Json(root_ / "a" / "metrics.json");
+  nlohmann::json b = Json(root_ / "b" / "metrics.json");
+  EXPECT_EQ(a["events"], b["events"]);
+  EXPECT_EQ(a["criteria"], b["criteria"]);
+  // the stranger is in the ground truth with an id of its own, and the events are in the report
+  EXPECT_THAT(Slurp(root_ / "a" / "gt/TGRSIM-test/scripted/gt/gt.txt"), HasSubstr(",101,"));
+  ASSERT_EQ(a["events"].size(), 2u);
+  EXPECT_EQ(a["events"][0]["event"], "hide_p3");
+  EXPECT_EQ(a["events"][0]["action"], "hide_behind");
+  EXPECT_THAT(Slurp(root_ / "a" / "events.csv"), HasSubstr("scripted_start"));
+  EXPECT_THAT(Slurp(root_ / "a" / "summary.txt"), HasSubstr("EVENT hide_p3 (hide_behind P3"));
+  EXPECT_TRUE(fs::exists(root_ / "a" / "paths.png"));
 }
 
 }  // namespace
