@@ -185,10 +185,10 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
 
 namespace {
 
-// A scripted 8-second round (a hide behind a pillar ahead, a stranger walking through) at 256 px.
+// A scripted 6-second round (a hide behind a pillar ahead, a stranger walking through) at 256 px.
 fs::path ScriptedRunScenario(const fs::path& root) {
   const fs::path path = root / "scripted.yaml";
-  std::ofstream(path) << "name: scripted\nseed: 4\nduration_s: 8\ngroup: {seed: 3, size: 5}\n"
+  std::ofstream(path) << "name: scripted\nseed: 4\nduration_s: 6\ngroup: {seed: 3, size: 5}\n"
                       << "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n"
                       << "tour: {greeting_s: 60}\ncrowd: {greet_distance_m: 2.3}\n"
                       << "hall:\n  pillars: [{position: [6.5, 7.5], radius_m: 0.4}, {position: [10.5, 10]}]\n"
