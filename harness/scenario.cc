@@ -298,6 +298,7 @@ Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {
   VisitScenario(reader, scenario);
   reader.Finish();
   ValidateAtKeyLine(reader, [&] { scenario.ValidateOrThrow(); });
+  scenario.world.script.file = label;  // for messages about actions during the run
   return scenario;
 }
 

@@ -3,6 +3,7 @@
 name: casual_first_stops
 seed: 17
 duration_s: 80
+long: true   # a whole-run stress run; the designed suite and same_cloth_first_stops cover it at CI size
 group: {seed: 5, size: 6, same_cloth: false}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}

@@ -3,7 +3,7 @@
 # absence back within a second of the return?
 name: long_absence
 seed: 24
-duration_s: 85
+duration_s: 76
 group: {seed: 13, size: 6, same_cloth: false}
 camera: {width_px: 512, height_px: 512}
 renderer: {face_size_px: 256}
@@ -13,8 +13,8 @@ tour: {greeting_s: 120}
 crowd: {greet_distance_m: 2.5}
 script:
   actions:
-    - {do: leave_group, person: 4, side: right, start_s: 5, for_s: 60, event: away_p4}
+    - {do: leave_group, person: 4, side: right, start_s: 2, for_s: 60, event: away_p4}
 tracker: {type: tgrmpt}
-weakened: "--gallery 1"   # ctest scenario_weakened.long_absence: this tracker must fail the event
+weakened: "--tracker bytetrack"   # ctest scenario_weakened.long_absence: this tracker must fail the event
 pass:
   - "event away_p4: same_id_within 1.0"

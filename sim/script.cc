@@ -270,6 +270,11 @@ void ScriptConfig::ValidateOrThrow(const HallConfig& hall, int group_size) const
   }
 }
 
+std::string ScriptRunner::RunTimeWhere(const ScriptedAction& action) const {
+  return (config_.file.empty() || action.line <= 0 ? std::string() : config_.file + ":" + std::to_string(action.line) + ": ") +
+         Where(action);
+}
+
 ScriptRunner::ScriptRunner(const ScriptConfig& config, const HallConfig& hall)
     : config_(config), hall_(hall), footprints_(HallFootprints(hall)) {
   records_.resize(config_.actions.size());
@@ -367,8 +372,8 @@ void ScriptRunner::Start(size_t a, const ScriptView& view, std::vector<Walker>& 
   const std::vector<int> ids = action.Actors();
   if (IsRobotAction(action.kind)) {
     if (robot_action_ >= 0) {
-      throw InputError(Where(action) + " starts at " + ShortestText(view.time_s) + " s while " +
-                       Where(config_.actions[static_cast<size_t>(robot_action_)]) + " of the robot still runs");
+      throw InputError(RunTimeWhere(action) + " starts at " + ShortestText(std::round(view.time_s * 100.0) / 100.0) +
+                       " s while " + Where(config_.actions[static_cast<size_t>(robot_action_)]) + " of the robot still runs");
     }
     robot_action_ = static_cast<int>(a);
     robot_move_ = RobotMove{};
@@ -388,9 +393,9 @@ void ScriptRunner::Start(size_t a, const ScriptView& view, std::vector<Walker>& 
   for (int id : ids) {
     const size_t k = IndexOf(id, view);
     if (actors_[k].action >= 0) {
-      throw InputError(Where(action) + " starts at " + ShortestText(view.time_s) + " s while " +
-                       Where(config_.actions[static_cast<size_t>(actors_[k].action)]) + " of person " + std::to_string(id) +
-                       " still runs");
+      throw InputError(RunTimeWhere(action) + " starts at " + ShortestText(std::round(view.time_s * 100.0) / 100.0) +
+                       " s while " + Where(config_.actions[static_cast<size_t>(actors_[k].action)]) + " of person " +
+                       std::to_string(id) + " still runs");
     }
     index.push_back(k);
     record.start_W.push_back(walkers[k].p_W);

@@ -87,6 +87,7 @@ struct ScriptConfig {
   std::vector<Stranger> strangers;
   std::vector<ScriptedAction> actions;
   double view_half_angle_rad{1.5707963267948966};  // the camera's half field of view (view triggers and places)
+  std::string file;                                // the scenario file it was read from ("" : none), for messages during the run
 
   bool Empty() const { return strangers.empty() && actions.empty(); }
   // Throws InputError (FieldError where a field is at fault) naming the first bad value: an
@@ -185,6 +186,7 @@ class ScriptRunner {
   void Start(size_t a, const ScriptView& view, std::vector<Walker>& walkers);
   void StartLeg(Actor& actor, const ScriptView& view, const Walker& walker);
   size_t IndexOf(int id, const ScriptView& view) const;
+  std::string RunTimeWhere(const ScriptedAction& action) const;  // "file:line: script action hold (line 3)"
 
   ScriptConfig config_;
   HallConfig hall_;

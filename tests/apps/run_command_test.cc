@@ -148,6 +148,18 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_THAT(err, HasSubstr("typo.yaml:8: pass[0]: criterion 'HOTTA >= 0.5': unknown metric 'HOTTA'"));
   EXPECT_EQ(Run("run " + Scenario("op", "  - HOTA => 0.5\n").string() + " --out " + report.string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("op.yaml:8: pass[0]: criterion 'HOTA => 0.5'"));
+  // a script: an action that starts while another of its person still runs, found during the run
+  const fs::path busy = root_ / "busy.yaml";
+  std::ofstream(busy) << "name: busy\nseed: 3\nduration_s: 3\ngroup: {seed: 2, size: 5}\n"
+                      << "camera: {width_px: 128, height_px: 128}\nrenderer: {face_size_px: 64}\nscript:\n  actions:\n"
+                      << "    - {do: hold, person: 2, start_s: 0.2, for_s: 2}\n"
+                      << "    - {do: hold, person: 2, after_phase: greeting, offset_s: 0.5, for_s: 1}\n";
+  EXPECT_EQ(Run("run " + busy.string() + " --out " + report.string() + " --no-video", &err), 2);
+  EXPECT_THAT(err, HasSubstr("busy.yaml:10: script action hold (line 10) starts at 0.56 s"));
+  EXPECT_THAT(err, HasSubstr("while script action hold (line 9) of person 2 still runs"));
+  EXPECT_FALSE(fs::exists(report));
+  EXPECT_EQ(Run("run " + Scenario("noevent", "  - \"event nope: ids_kept\"\n").string() + " --out " + report.string(), &err), 2);
+  EXPECT_THAT(err, HasSubstr("noevent.yaml:8: pass[0]: criterion 'event nope: ids_kept' names an unknown event 'nope'"));
   EXPECT_EQ(
       Run("run " + good.string() + " --out " + report.string() + " --tracker-output " + (root_ / "none.txt").string(), &err), 2);
   EXPECT_THAT(err, HasSubstr("none.txt: no such tracker output file"));
