@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "common/input_error.h"
@@ -105,7 +106,6 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
     e.hold_first = FrameAt(frames, record.hold_start_s);
     e.hold_last = std::isnan(record.hold_end_s) ? 0 : FrameAt(frames, record.hold_end_s);
     auto hidden = [&](const sim::PersonTruth& p) { return !p.in_view || p.visibility < rules.hidden_visibility; };
-    const std::string kind = sim::NamesOf(action.kind).Name(action.kind);
     if (e.start_frame == 0) {
       e.finding = "never started: its trigger did not fire before the sequence ended";
       out.push_back(e);
@@ -266,15 +266,15 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
         double low = 1e9;
         for (int f = e.start_frame; f <= e.end_frame; ++f) {
           const FrameRecord& r = frames[static_cast<size_t>(f - 1)];
-          const double angle = head ? r.pan_rad : std::remainder(r.base_heading_rad - record.robot_start_heading_rad, 2.0 * M_PI);
+          const double angle =
+              head ? r.pan_rad : std::remainder(r.base_heading_rad - record.robot_start_heading_rad, 2.0 * std::numbers::pi);
           high = std::max(high, angle);
           low = std::min(low, angle);
         }
-        const double amplitude = action.amplitude_deg * M_PI / 180.0;
+        const double amplitude = action.amplitude_deg * std::numbers::pi / 180.0;
         const double reached = head ? std::min(high, -low) / amplitude : high / amplitude;
-        need(reached, rules.robot_share,
-             std::string(head ? "the head swept to +-" : "the base turned by ") + Fixed(reached * action.amplitude_deg, 0) +
-                 " deg of " + Fixed(action.amplitude_deg, 0) + " deg; share reached");
+        e.premise_slack = reached - rules.robot_share;
+        e.realised = reached >= rules.robot_share;
         e.finding = std::string(head ? "the head swept to +-" : "the base turned by ") +
                     Fixed(reached * action.amplitude_deg, 0) + " deg (needed " +
                     Fixed(rules.robot_share * action.amplitude_deg, 0) + " deg)";
@@ -285,7 +285,6 @@ std::vector<EventOutcome> CheckEvents(const sim::ScriptConfig& script, const std
         break;
       }
     }
-    (void)kind;
     out.push_back(e);
   }
   return out;

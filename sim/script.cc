@@ -476,8 +476,7 @@ void ScriptRunner::RobotMoveDone(double time_s) {
   robot_move_ = RobotMove{};
 }
 
-void ScriptRunner::Step(const ScriptView& view, double dt_s, std::vector<Walker>& walkers) {
-  (void)dt_s;
+void ScriptRunner::Step(const ScriptView& view, std::vector<Walker>& walkers) {
   const size_t n = view.ids.size();
   actors_.resize(n);
   // phase starts and view changes (the triggers)

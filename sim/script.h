@@ -133,7 +133,6 @@ struct ScriptView {
   double pan_rad{0.0};
   std::vector<int> ids;                 // every person, group then strangers
   std::vector<Eigen::Vector3d> head_W;  // their head centres
-  std::vector<double> radius_m;         // their walkers' radii
 };
 
 // Runs a script: starts each action when its trigger fires, turns it into legs (walk to a point,
@@ -146,7 +145,7 @@ class ScriptRunner {
   // Starts the actions whose trigger fired and sets the goals, speeds and group of the walkers of
   // the actors in action (walkers[k] belongs to view.ids[k]). Throws InputError when an action
   // starts while another of its actor's still runs.
-  void Step(const ScriptView& view, double dt_s, std::vector<Walker>& walkers);
+  void Step(const ScriptView& view, std::vector<Walker>& walkers);
 
   // Whether the person (by index into view.ids) is steered by an action, and how it faces then.
   bool Steers(size_t index) const;

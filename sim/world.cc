@@ -186,10 +186,9 @@ void World::StepFrame() {
     for (const Person& p : people_) {
       view.ids.push_back(p.id);
       view.head_W.emplace_back(p.walker.p_W.x(), p.walker.p_W.y(), HeadCentreHeight(p.look));
-      view.radius_m.push_back(p.walker.radius_m);
     }
     const bool moving_before = script_->robot_move().Active();
-    script_->Step(view, dt, walkers);
+    script_->Step(view, walkers);
     if (!moving_before && script_->robot_move().Active()) tour_.StartMove(script_->robot_move());
   }
   obstacles_.back().a_W = tour_.state().p_W;  // the robot is an obstacle too

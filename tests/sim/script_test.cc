@@ -59,7 +59,6 @@ ScriptView ScriptTestView(double time_s, const std::vector<Walker>& walkers, con
   view.ids = {1, 2};
   for (const Walker& w : walkers) {
     view.head_W.emplace_back(w.p_W.x(), w.p_W.y(), 1.6);
-    view.radius_m.push_back(w.radius_m);
   }
   return view;
 }
@@ -88,7 +87,7 @@ TEST(ScriptTest, HideBehindGoesBeyondThePillarOnTheCameraRayAndHoldsThere) {
   // the ray from the camera centre (4, 7.5) through the pillar (8, 10.5) runs along (0.8, 0.6); the
   // spot lies pillar radius 0.3 + walker radius 0.25 + 0.15 = 0.7 m beyond the pillar's centre
   const Eigen::Vector2d spot_W(8.0 + 0.7 * 0.8, 10.5 + 0.7 * 0.6);  // (8.56, 10.92)
-  runner.Step(ScriptTestView(0.0, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(0.0, walkers), walkers);
   const ActionRecord& record = runner.records().at(0);
   EXPECT_EQ(record.started_s, 0.0);
   ASSERT_EQ(record.start_W.size(), 1u);
@@ -109,19 +108,19 @@ TEST(ScriptTest, HideBehindGoesBeyondThePillarOnTheCameraRayAndHoldsThere) {
 
   // arrived at 1 s: the hold starts, standing, facing away
   walkers[0].p_W = spot_W;
-  runner.Step(ScriptTestView(1.0, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(1.0, walkers), walkers);
   EXPECT_EQ(runner.records()[0].hold_start_s, 1.0);
   EXPECT_EQ(walkers[0].desired_speed_mps, 0.0);
   EXPECT_EQ(walkers[0].goal_W, spot_W);
   EXPECT_EQ(runner.FacingOf(0), Facing::kAway);
   EXPECT_EQ(walkers[0].group, -1);
-  runner.Step(ScriptTestView(2.5, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(2.5, walkers), walkers);
   EXPECT_TRUE(std::isnan(runner.records()[0].hold_end_s));
   EXPECT_TRUE(std::isnan(runner.records()[0].ended_s));
   EXPECT_TRUE(runner.Steers(0));
 
   // the 2 s hold is over at 3 s: the action ends and the crowd model takes person 1 back
-  runner.Step(ScriptTestView(3.0, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(3.0, walkers), walkers);
   EXPECT_EQ(runner.records()[0].hold_end_s, 3.0);
   EXPECT_EQ(runner.records()[0].ended_s, 3.0);
   EXPECT_EQ(walkers[0].group, 0);
@@ -140,19 +139,19 @@ TEST(ScriptTest, WalkToWithoutAHoldRecordsTheWalkAsItsWindow) {
   config.ValidateOrThrow(hall, 2);
   ScriptRunner runner(config, hall);
   std::vector<Walker> walkers = ScriptTestWalkers();
-  runner.Step(ScriptTestView(0.0, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(0.0, walkers), walkers);
   EXPECT_TRUE(std::isnan(runner.records()[0].started_s));  // not yet
   EXPECT_FALSE(runner.Steers(1));
-  runner.Step(ScriptTestView(0.5, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(0.5, walkers), walkers);
   EXPECT_EQ(runner.records()[0].started_s, 0.5);
   EXPECT_EQ(runner.records()[0].hold_start_s, 0.5);
   EXPECT_EQ(walkers[1].goal_W, Eigen::Vector2d(6.0, 9.0));
   EXPECT_EQ(walkers[1].desired_speed_mps, 0.8);
   walkers[1].p_W = {4.5, 9.0};  // half way
-  runner.Step(ScriptTestView(2.0, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(2.0, walkers), walkers);
   EXPECT_TRUE(std::isnan(runner.records()[0].hold_end_s));
   walkers[1].p_W = {5.95, 9.0};  // 5 cm from the goal: arrived
-  runner.Step(ScriptTestView(4.0, walkers), 0.04, walkers);
+  runner.Step(ScriptTestView(4.0, walkers), walkers);
   EXPECT_EQ(runner.records()[0].hold_end_s, 4.0);
   EXPECT_EQ(runner.records()[0].ended_s, 4.0);
   ASSERT_EQ(runner.records()[0].target_W.size(), 1u);
@@ -171,9 +170,9 @@ TEST(ScriptTest, AnActionStartingWhileAnotherOfItsActorRunsThrows) {
   config.ValidateOrThrow(hall, 2);
   ScriptRunner runner(config, hall);
   std::vector<Walker> walkers = ScriptTestWalkers();
-  runner.Step(ScriptTestView(0.0, walkers, "greeting"), 0.04, walkers);
+  runner.Step(ScriptTestView(0.0, walkers, "greeting"), walkers);
   try {
-    runner.Step(ScriptTestView(0.5, walkers, "dwell_E1"), 0.04, walkers);
+    runner.Step(ScriptTestView(0.5, walkers, "dwell_E1"), walkers);
     FAIL() << "no error";
   } catch (const InputError& error) {
     EXPECT_THAT(error.what(), HasSubstr("script action hold starts at 0.5 s while script action hide_behind"));
@@ -191,9 +190,9 @@ TEST(ScriptTest, HeadSweepAsksTheRobotToPanToBothSidesAndBack) {
   config.ValidateOrThrow(hall, 2);
   ScriptRunner runner(config, hall);
   std::vector<Walker> walkers = ScriptTestWalkers();
-  runner.Step(ScriptTestView(0.0, walkers, "greeting", 0.1), 0.04, walkers);
+  runner.Step(ScriptTestView(0.0, walkers, "greeting", 0.1), walkers);
   EXPECT_FALSE(runner.robot_move().Active());
-  runner.Step(ScriptTestView(1.0, walkers, "greeting", 0.1), 0.04, walkers);
+  runner.Step(ScriptTestView(1.0, walkers, "greeting", 0.1), walkers);
   const RobotMove& move = runner.robot_move();
   ASSERT_TRUE(move.Active());
   ASSERT_EQ(move.pan_targets_rad.size(), 3u);
