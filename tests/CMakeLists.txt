@@ -167,13 +167,14 @@ foreach(scenario_file ${TGRSIM_SCENARIO_FILES})
     COMMAND tgrsim run "${scenario_file}" --out "${CMAKE_BINARY_DIR}/scenario-reports/${scenario_name}")
   set_tests_properties("scenario.${scenario_name}" PROPERTIES LABELS "${scenario_labels}" TIMEOUT "${scenario_timeout}" COST 50)
   # `weakened: "FLAGS"`: the scenario must catch that weakened tracker (tgrsim run exits 1 with those
-  # flags); label `weakened` (and `full`: out of the default run, docs/scenarios.md's table is its record)
+  # flags); labels `scenario` and `weakened` (in the default release run: about 70 s at -j2, most
+  # weakened trackers need no colour images)
   if(scenario_text MATCHES "(^|\n)weakened: *\"([^\"]*)\"")
     separate_arguments(weakened_flags UNIX_COMMAND "${CMAKE_MATCH_2}")
     add_test(NAME "scenario_weakened.${scenario_name}"
       COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/harness/expect_exit.sh" 1 "$<TARGET_FILE:tgrsim>" run "${scenario_file}"
               --out "${CMAKE_BINARY_DIR}/scenario-reports/weakened-${scenario_name}" --no-video ${weakened_flags})
-    set_tests_properties("scenario_weakened.${scenario_name}" PROPERTIES LABELS "weakened;full" TIMEOUT "${scenario_timeout}")
+    set_tests_properties("scenario_weakened.${scenario_name}" PROPERTIES LABELS "scenario;weakened" TIMEOUT "${scenario_timeout}")
   endif()
 endforeach()
 
