@@ -357,9 +357,12 @@ cv::Mat DrawHallPaths(const sim::HallConfig& hall, const std::vector<FrameRecord
       OutlinedText(image, "P" + std::to_string(id), at(last->p_W.head<2>()) + cv::Point(5, -5), 0.45, colour, 1);
     }
   }
+  std::vector<std::string> labelled;  // an event with several places is named once
   for (const HallPlace& place : places) {
     const cv::Scalar colour = place.realised ? cv::Scalar(200, 80, 0) : cv::Scalar(200, 0, 200);
     cv::drawMarker(image, at(place.p_W), colour, cv::MARKER_TILTED_CROSS, 14, 2, cv::LINE_AA);
+    if (std::find(labelled.begin(), labelled.end(), place.label) != labelled.end()) continue;
+    labelled.push_back(place.label);
     OutlinedText(image, place.label, at(place.p_W) + cv::Point(8, 14), 0.4, colour, 1);
   }
   return image;
