@@ -65,6 +65,14 @@ std::optional<Footprint> ObstacleOf(const HallConfig& hall, const std::string& p
   return std::nullopt;
 }
 
+// Standing: the walker settles onto its spot (slower the nearer), so that a place on the view's
+// border or behind a pillar is held to a few centimetres, not to the arrival tolerance.
+void StandOn(const Eigen::Vector2d& spot_W, Walker& w) {
+  const double off_m = (spot_W - w.p_W).norm();
+  w.goal_W = spot_W;
+  w.desired_speed_mps = off_m > kSettled_m ? std::min(kSettleSpeed_mps, kSettleGain_per_s * off_m) : 0.0;
+}
+
 double PathLength(const std::vector<Eigen::Vector2d>& path) {
   double length = 0.0;
   for (size_t k = 1; k < path.size(); ++k) length += (path[k] - path[k - 1]).norm();
@@ -552,22 +560,15 @@ void ScriptRunner::Step(const ScriptView& view, std::vector<Walker>& walkers) {
     if (actor.leg >= actor.legs.size()) {
       // done: it stands where its last leg took it until every actor of the action is done (the
       // action ends, below, and the crowd model takes them all back at once)
-      const Eigen::Vector2d spot = actor.legs.back().goal_W;
-      const double off_m = (spot - w.p_W).norm();
       actor.done = true;
       w.group = -1;
-      w.goal_W = spot;
-      w.desired_speed_mps = off_m > kSettled_m ? std::min(kSettleSpeed_mps, kSettleGain_per_s * off_m) : 0.0;
+      StandOn(actor.legs.back().goal_W, w);
       continue;
     }
     const Leg& leg = actor.legs[actor.leg];
     w.group = -1;  // out of the group's cohesion while scripted
     if (actor.hold_until_s >= 0.0) {
-      // standing: settle onto the spot (slower the nearer), so that a place on the view's border or
-      // behind a pillar is held to a few centimetres, not to the arrival tolerance
-      const double off_m = (leg.goal_W - w.p_W).norm();
-      w.goal_W = leg.goal_W;
-      w.desired_speed_mps = off_m > kSettled_m ? std::min(kSettleSpeed_mps, kSettleGain_per_s * off_m) : 0.0;
+      StandOn(leg.goal_W, w);
     } else {
       w.goal_W = actor.path_W[actor.waypoint];
       w.desired_speed_mps = actor.speed_mps;
