@@ -10,6 +10,7 @@ add_library(tgrsim_sim
   gait.cc
   ground_truth.cc
   hall.cc
+  head_motion.cc
   mujoco_guard.cc
   mujoco_model.cc
   osmesa_context.cc

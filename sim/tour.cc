@@ -213,7 +213,28 @@ void TourScript::StartDwell(const Eigen::Vector2d& group_centre_W) {
   head_hold_until_s_ = state_.time_s;  // pick a head pose at once
 }
 
+void TourScript::EnableHeadControl(const AxisLimits& pan, const AxisLimits& tilt) {
+  controlled_ = true;
+  pan_limits_ = pan;
+  tilt_limits_ = tilt;
+}
+
+void TourScript::CommandHead(double pan_rad, double tilt_rad) {
+  command_pan_rad_ = pan_rad;
+  command_tilt_rad_ = tilt_rad;
+}
+
 void TourScript::StepHead(double dt_s) {
+  if (controlled_ && move_.pan_targets_rad.empty()) {
+    const bool steered = (state_.phase == TourPhase::kGreeting || state_.phase == TourPhase::kDwell) && !departing_;
+    const AxisState pan = StepAxis({state_.pan_rad, pan_rate_rps_}, steered ? command_pan_rad_ : 0.0, pan_limits_, dt_s);
+    const AxisState tilt = StepAxis({state_.tilt_rad, tilt_rate_rps_}, steered ? command_tilt_rad_ : 0.0, tilt_limits_, dt_s);
+    state_.pan_rad = pan.angle_rad;
+    pan_rate_rps_ = pan.rate_rps;
+    state_.tilt_rad = tilt.angle_rad;
+    tilt_rate_rps_ = tilt.rate_rps;
+    return;
+  }
   if (!move_.pan_targets_rad.empty()) {
     // a scripted sweep: through its targets at its own rate
     const double step = move_.pan_rate_rps * dt_s;

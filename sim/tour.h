@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "sim/hall.h"
+#include "sim/head_motion.h"
 #include "sim/script.h"
 
 namespace tgrsim::sim {
@@ -86,6 +87,16 @@ class TourScript {
   void StartMove(const RobotMove& move) { move_ = move; }
   bool MoveRunning() const { return move_.Active(); }
 
+  // Hands the head to a closed-loop controller from the next step on, for the rest of the tour:
+  // in the greeting and at stops the head follows the last CommandHead target, while leaving and
+  // driving it looks forward (the robot looks where it goes); either way within the pan and tilt
+  // limits (rates from head_rate_dps, accelerations from these). A scripted head or base move
+  // still takes the head while it runs. Without this call the head is the tour's own (forward or
+  // random poses, as in the paper's recordings).
+  void EnableHeadControl(const AxisLimits& pan, const AxisLimits& tilt);
+  void CommandHead(double pan_rad, double tilt_rad);
+  bool HeadControlled() const { return controlled_; }
+
   // Returns the floor point where the robot stops for stop k (0 = start, 1..4 = exhibits).
   const Eigen::Vector2d& StopPoint(int stop) const { return stops_[static_cast<size_t>(stop)]; }
 
@@ -111,6 +122,13 @@ class TourScript {
   double head_hold_until_s_{0.0};
   TourState state_;
   RobotMove move_;
+  bool controlled_{false};
+  AxisLimits pan_limits_;
+  AxisLimits tilt_limits_;
+  double pan_rate_rps_{0.0};  // closed loop: the axes' rates
+  double tilt_rate_rps_{0.0};
+  double command_pan_rad_{0.0};
+  double command_tilt_rad_{0.0};
 };
 
 }  // namespace tgrsim::sim

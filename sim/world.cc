@@ -149,6 +149,15 @@ Eigen::Isometry3d World::CameraPose() const {
   return FisheyeCameraPose(config_.robot, BasePose(s.p_W, s.heading_rad), s.pan_rad, s.tilt_rad);
 }
 
+void World::EnableHeadControl(double accel_dps2) {
+  constexpr double kRad = std::numbers::pi / 180.0;
+  const double rate = config_.tour.head_rate_dps * kRad;
+  const double accel = accel_dps2 * kRad;
+  const double pan = config_.robot.pan_limit_deg * kRad;
+  const double tilt = config_.robot.tilt_limit_deg * kRad;
+  tour_.EnableHeadControl({rate, accel, -pan, pan}, {rate, accel, -tilt, tilt});
+}
+
 void World::StepFrame() {
   const double dt = 1.0 / config_.frame_rate_hz;
   // the robot sets off once every visitor stands behind it (out of the camera's half space)

@@ -63,6 +63,12 @@ class World {
   // Advances one frame (1 / frame_rate_hz) and updates the MuJoCo state (mocap poses, joints).
   void StepFrame();
 
+  // Hands the head to a closed-loop controller (TourScript::EnableHeadControl): from the next frame
+  // on it follows CommandHead's pan and tilt targets within tour.head_rate_dps, accel_dps2 and the
+  // robot's joint limits (robot.pan_limit_deg, tilt_limit_deg).
+  void EnableHeadControl(double accel_dps2);
+  void CommandHead(double pan_rad, double tilt_rad) { tour_.CommandHead(pan_rad, tilt_rad); }
+
   // Returns whether the tour is over.
   bool Finished() const { return tour_.state().phase == TourPhase::kFinished; }
   // Returns the tour state (time, phase, robot pose, head).
