@@ -15,6 +15,7 @@
 #include "common/input_error.h"
 #include "harness/run.h"
 #include "harness/scenario.h"
+#include "head_control/registry.h"
 
 namespace tgrsim::apps {
 namespace {
@@ -29,6 +30,7 @@ struct RunArguments {
   bool no_video{false};
   std::optional<uint64_t> seed;
   std::optional<double> duration_s;
+  std::string head;
   TrackingFlags flags;
 };
 
@@ -67,6 +69,11 @@ void RunRun(const RunArguments& args) {
     scenario.duration_s = *args.duration_s;
   }
   scenario.tracking = args.flags.Apply(scenario.tracking);
+  if (!args.head.empty()) {
+    // another controller starts from its defaults; the scenario's own keeps its keys
+    if (args.head != scenario.head.controller.name) scenario.head.controller = head_control::MakeHeadControllerSpec(args.head);
+    scenario.head.given = true;
+  }
   harness::RunOptions options;
   options.report_dir = args.out.empty() ? fs::path("tgrsim-runs") / scenario.name : fs::path(args.out);
   options.video = !args.no_video;
@@ -87,7 +94,8 @@ void RunRun(const RunArguments& args) {
             << (options.video ? ", overlay.mp4" : "") << ")\n";
   if (result.outcome == harness::RunOutcome::kFailed) throw ScenarioFailed(scenario.name + ": a pass criterion failed");
   if (result.outcome == harness::RunOutcome::kNotRealised) {
-    throw PremiseFailed(scenario.name + ": a scripted event did not happen or a criterion judged nothing: the run tested nothing");
+    throw PremiseFailed(scenario.name +
+                        ": a scripted event did not happen or a criterion judged nothing: the run tested nothing");
   }
 }
 
@@ -107,6 +115,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-video", args->no_video, "Leave out overlay.mp4");
   cmd->add_option("--seed", args->seed, "Seed of the round (the scenario's seed otherwise)");
   cmd->add_option("--duration", args->duration_s, "Stop after this many seconds of the tour");
+  cmd->add_option("--head", args->head,
+                  "Head controller (replaces the scenario's head section's; " + JoinChoices(head_control::HeadControllerNames()) +
+                      "): the run reports what the robot saw");
   args->flags.AddTo(cmd, "YAML with detector, embedder and tracker sections that replace the scenario's; flags override it");
   cmd->get_option("--tracker-output")->excludes(cmd->get_option("--tracker-command"));
   cmd->callback([args] { RunRun(*args); });

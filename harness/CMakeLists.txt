@@ -7,6 +7,7 @@ add_library(tgrsim_harness
   scripted_events.cc
   event_config.cc
   generate.cc
+  head_figures.cc
   report_images.cc
   run.cc
   scenario.cc
@@ -15,5 +16,5 @@ add_library(tgrsim_harness
 add_library(tgrsim::harness ALIAS tgrsim_harness)
 target_include_directories(tgrsim_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_harness
-  PUBLIC tgrsim::sim tgrsim::tracker tgrsim::metrics tgrsim::dataset tgrsim::camera_model tgrsim::common
+  PUBLIC tgrsim::sim tgrsim::tracker tgrsim::head_control tgrsim::assignment tgrsim::metrics tgrsim::dataset tgrsim::camera_model tgrsim::common
   PRIVATE tgrsim::yaml nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio tgrsim::options)

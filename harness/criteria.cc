@@ -56,6 +56,14 @@ const std::map<std::string, std::string>& HarnessFigureNames() {
       {"EVENT_IDSW", "id switches on the id timeline (CLEAR's IDSW)"},
       {"ENTRY_EXIT_IDSW", "id switches within events.entry_exit_s after a person entered the ground truth or before it left"},
       {"SETTLED_IDSW", "the other id switches (EVENT_IDSW - ENTRY_EXIT_IDSW): identities lost while in view"},
+      // what the robot saw (a scenario with a head section; harness/head_figures.h)
+      {"GROUP_IN_VIEW", "share of stop frames with every group member in view at visibility >= 0.5"},
+      {"GROUP_MEMBERS_IN_VIEW", "mean number of group members in view at visibility >= 0.5 over the stop frames"},
+      {"REACQUIRE_S", "mean time from the robot stopping at an exhibit until every group member is tracked (s)"},
+      {"VIP_IN_VIEW", "share of stop frames with the VIP in view at visibility >= 0.5"},
+      {"VIP_CENTRED", "share of stop frames with the VIP in view within 20 degrees of the optical axis"},
+      {"VIP_ID_KEPT", "share of stop frames (once the VIP was first tracked) in which the head follows the VIP"},
+      {"VIP_FOLLOWED_OTHER", "share of those stop frames in which the head follows someone else"},
   };
   return names;
 }

@@ -26,6 +26,10 @@ class SequenceGenerator {
   // images() keeps the last rendered frame's images.
   bool Next(bool measure = true);
 
+  // Closed loop: hands the head to CommandHead's targets from the next frame on (sim::World).
+  void EnableHeadControl(double accel_dps2) { world_.EnableHeadControl(accel_dps2); }
+  void CommandHead(double pan_rad, double tilt_rad) { world_.CommandHead(pan_rad, tilt_rad); }
+
   // The current frame's record and images (after Next() returned true).
   const FrameRecord& frame() const { return frame_; }
   const sim::FisheyeImages& images() const { return images_; }

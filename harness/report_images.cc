@@ -187,7 +187,8 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   // one row per person: the state at each column's first frame
   for (int p = 0; p < people; ++p) {
     const int y0 = top + p * row_h;
-    Text(image, "person " + std::to_string(timeline.gt_ids[static_cast<size_t>(p)]), cv::Point(8, y0 + 17), 0.45,
+    const int gt_id = timeline.gt_ids[static_cast<size_t>(p)];
+    Text(image, gt_id == 0 ? std::string("head on") : "person " + std::to_string(gt_id), cv::Point(8, y0 + 17), 0.45,
          cv::Scalar(0, 0, 0));
     const std::vector<int>& row = timeline.assigned[static_cast<size_t>(p)];
     for (int x = 0; x < plot_w; ++x) {

@@ -38,6 +38,7 @@ struct TimelineMark {
 // the tracker id assigned (white: not in the ground truth, grey: in it without a track), tour
 // phases marked above, id switches as black ticks, re-appearances as triangles (green: the old id
 // came back, red: it did not), a time axis and a legend. phases[k] is frame k + 1's phase label.
+// A row of ground-truth id 0 is labelled "head on": the tracker id the robot's head followed.
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
                        const std::string& title, const std::vector<TimelineMark>& marks = {});
 

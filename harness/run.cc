@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include "common/stopwatch.h"
 #include "dataset/seqinfo.h"
 #include "harness/generate.h"
+#include "harness/head_figures.h"
 #include "harness/report_images.h"
 #include "harness/run_stages.h"
 #include "harness/sequence_files.h"
@@ -153,6 +155,28 @@ std::string FormatEventsCsv(const metrics::IdTimeline& timeline, const std::vect
   return out;
 }
 
+std::vector<head_control::HeadTrack> HeadTracksOf(const std::vector<dataset::MotRow>& rows) {
+  std::vector<head_control::HeadTrack> out;
+  for (const dataset::MotRow& row : rows) {
+    const tracker::Tlwh box = tracker::FromMotRow(row);
+    out.push_back({row.id, box.left, box.top, box.width, box.height, row.confidence});
+  }
+  return out;
+}
+
+// The tracker id that covers the VIP in this frame (IoU >= kHeadMatchIou, the largest), or 0.
+int VipTrackId(const FrameRecord& record, const std::vector<dataset::MotRow>& rows, int vip) {
+  FrameRecord one = record;
+  std::vector<dataset::MotRow> frame_rows = rows;
+  for (dataset::MotRow& row : frame_rows) row.frame_index = 1;
+  one.frame = 1;
+  const std::vector<std::map<int, int>> matches = MatchTracksToPeople({one}, frame_rows);
+  for (const auto& [track, person] : matches.front()) {
+    if (person == vip) return track;
+  }
+  return 0;
+}
+
 }  // namespace
 
 RunPaths RunPaths::Of(const fs::path& dir, const std::string& name) {
@@ -195,6 +219,21 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
   const std::unique_ptr<tracker::DetectionSource> detector = scenario.tracking.detector.config->Make(context);
   const bool colour = external || options.video || (tracker && tracker->NeedsImages());
   SequenceGenerator generator(scenario, colour);
+  // closed loop: the head controller sees each frame's tracks and steers the head for the next
+  std::unique_ptr<head_control::HeadController> head;
+  if (scenario.head.ClosedLoop()) {
+    if (external) {
+      throw InputError("head.controller " + scenario.head.controller.name +
+                       " steers the head from the tracker's output frame by frame, but an external tracker runs after the "
+                       "sequence is generated: use a built-in tracker, or head.controller scripted");
+    }
+    const double kRad = std::numbers::pi / 180.0;
+    head = scenario.head.controller.config->Make(
+        {scenario.camera, scenario.world.robot.pan_limit_deg * kRad, scenario.world.robot.tilt_limit_deg * kRad, fps});
+    generator.EnableHeadControl(scenario.head.accel_dps2);
+  }
+  const int vip = scenario.head.Vip();
+  int vip_track_id = 0;
   {
     Mp4 overlay(paths.dir / "overlay.mp4", fps);
     OrderedWorker worker;  // after what its tasks use: it stops first
@@ -214,6 +253,17 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
             overlay.Write(canvas);
           });
           report_s += draw.Seconds();
+        }
+        if (head) {
+          if (vip > 0 && vip_track_id == 0) vip_track_id = VipTrackId(record, rows, vip);
+          head_control::HeadInput input{record.frame,       record.time_s,
+                                        record.phase,       record.phase == "greeting" || record.phase.rfind("dwell", 0) == 0,
+                                        record.pan_rad,     record.tilt_rad,
+                                        HeadTracksOf(rows), vip_track_id};
+          const std::optional<head_control::HeadTarget> target = head->Step(input);
+          if (target) generator.CommandHead(target->pan_rad, target->tilt_rad);
+          run.head_log.push_back(
+              {record.frame, target ? target->followed_id : 0, target ? target->pan_rad : 0.0, target ? target->tilt_rad : 0.0});
         }
         run.tracks.insert(run.tracks.end(), rows.begin(), rows.end());
       } else {
@@ -373,6 +423,18 @@ std::string FormatMetricsJson(const Scenario& scenario, const RunResult& result)
                       {"premise_slack", NumberOrNull(e.premise_slack)}});
   }
   json["events"] = events;
+  if (scenario.head.given) {
+    const HeadReport& h = result.head;
+    nlohmann::json head = {{"controller", scenario.head.controller.name}, {"closed_loop", scenario.head.ClosedLoop()}};
+    if (h.vip > 0) {
+      head["vip"] = h.vip;
+      head["vip_track_id"] = h.vip_track_id;
+      head["vip_track_frame"] = h.vip_track_frame;
+      head["wrong_person_frame"] = h.wrong_frame;
+      head["wrong_person"] = h.wrong_person;
+    }
+    json["head"] = head;
+  }
   nlohmann::json figures;
   for (const auto& [name, value] : result.figures) figures[name] = NumberOrNull(value);
   json["metrics"] = figures;
@@ -396,8 +458,18 @@ void WriteReportImages(const Scenario& scenario, const RunResult& result, const 
         {e.name, e.people, e.start_frame, e.end_frame > 0 ? e.end_frame : static_cast<int>(frames.size()), e.realised});
     for (const Eigen::Vector2d& p : e.places_W) places.push_back({e.name, p, e.realised});
   }
+  metrics::IdTimeline drawn = result.timeline;
+  if (result.head.vip_track_frame > 0) {
+    // a last row, person 0: whom the head followed (the followed tracker id, in its colour)
+    drawn.gt_ids.push_back(0);
+    drawn.assigned.push_back(result.head.followed_track);
+    if (result.head.wrong_frame > 0) {
+      marks.push_back(
+          {"head on P" + std::to_string(result.head.wrong_person), {0}, result.head.wrong_frame, result.head.wrong_frame, true});
+    }
+  }
   const cv::Mat timeline =
-      DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
+      DrawIdTimeline(drawn, phases, scenario.world.frame_rate_hz,
                      scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person", marks);
   if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
     throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
@@ -482,6 +554,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       ScoreRun(layout.gt, tracks, layout.info.seq_length, scenario.events.InFrames(scenario.world.frame_rate_hz), tracker_label);
   result.figures = std::move(scores.figures);
   result.timeline = std::move(scores.timeline);
+  if (scenario.head.given) {
+    result.head = ComputeHeadReport(run.frames, tracks, run.head_log, scenario.world.group_size, scenario.head.Vip(),
+                                    scenario.world.frame_rate_hz);
+    for (const auto& [name, value] : result.head.figures) result.figures[name] = value;
+  }
   JudgeRun(scenario, run, &result);
   result.timings.score_s = score.Seconds();
   // 5. the report
@@ -515,6 +592,33 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
                 static_cast<double>(result.timeline.reappearances_settled_recovered), figure("REAPPEARANCES"),
                 figure("ENTRY_EXIT_IDSW"), figure("LOST_TRACKS"));
   out += line;
+  if (scenario.head.given) {
+    const HeadReport& h = result.head;
+    std::snprintf(line, sizeof(line), "  Head %s: GROUP_IN_VIEW %.3f, members in view %.2f, REACQUIRE_S %.2f\n",
+                  scenario.head.controller.name.c_str(), figure("GROUP_IN_VIEW"), figure("GROUP_MEMBERS_IN_VIEW"),
+                  figure("REACQUIRE_S"));
+    out += line;
+    if (h.vip > 0) {
+      std::snprintf(line, sizeof(line),
+                    "  VIP P%d: VIP_ID_KEPT %.3f, VIP_IN_VIEW %.3f, VIP_CENTRED %.3f, followed someone else %.3f\n", h.vip,
+                    figure("VIP_ID_KEPT"), figure("VIP_IN_VIEW"), figure("VIP_CENTRED"), figure("VIP_FOLLOWED_OTHER"));
+      out += line;
+      if (h.vip_track_frame == 0) {
+        out += "    the VIP was never tracked: the head followed no one\n";
+      } else {
+        std::snprintf(line, sizeof(line), "    the head follows tracker id %d from frame %d (the VIP's id then)\n",
+                      h.vip_track_id, h.vip_track_frame);
+        out += line;
+      }
+      if (h.wrong_frame > 0) {
+        const double t = result.head.wrong_frame > 0 ? (h.wrong_frame - 1) / scenario.world.frame_rate_hz : 0.0;
+        std::snprintf(line, sizeof(line),
+                      "    WRONG PERSON: from frame %d (%.2f s) tracker id %d is on P%d, and the head follows them\n",
+                      h.wrong_frame, t, h.vip_track_id, h.wrong_person);
+        out += line;
+      }
+    }
+  }
   if (!result.events.empty()) out += "  Scripted events (premises checked on the ground truth):\n";
   const int window =
       static_cast<int>(std::lround((scenario.events.grace_s + scenario.events.settle_s) * scenario.world.frame_rate_hz));

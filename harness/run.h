@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/criteria.h"
+#include "harness/head_figures.h"
 #include "harness/scenario.h"
 #include "harness/scripted_events.h"
 #include "metrics/id_events.h"
@@ -57,8 +58,9 @@ struct RunResult {
   std::vector<Verdict> verdicts;          // the scenario's criteria, in order
   std::vector<EventOutcome> events;       // every named scripted event, realised or not
   RunOutcome outcome{RunOutcome::kFailed};
-  bool passed{false};                     // outcome == kPassed
+  bool passed{false};  // outcome == kPassed
   metrics::IdTimeline timeline;
+  HeadReport head;  // with a head section: what the robot saw (its figures are in `figures` too)
   RunTimings timings;
 };
 

@@ -11,6 +11,7 @@
 
 #include "dataset/mot_file.h"
 #include "dataset/seqinfo.h"
+#include "harness/head_figures.h"
 #include "harness/run.h"
 #include "harness/sequence_files.h"
 #include "metrics/id_events.h"
@@ -35,8 +36,9 @@ struct GeneratedRun {
   std::vector<dataset::MotRow> tracks;  // the built-in tracker's rows (empty with an external tracker)
   std::vector<dataset::MotRow> det_wb;  // an external tracker's input detections
   std::vector<dataset::MotRow> det_hs;
-  RunTimings timings;  // frames, simulate, render, ground truth, detect, embed, track, report so far
+  RunTimings timings;                             // frames, simulate, render, ground truth, detect, embed, track, report so far
   std::vector<sim::ActionRecord> script_records;  // what each scripted action did
+  std::vector<HeadLogEntry> head_log;             // closed loop: what the head controller did each frame
 };
 
 // Generates the sequence in memory and tracks it frame by frame with the scenario's tracker (with

@@ -218,6 +218,19 @@ void VisitScenario(V& v, Scenario& s) {
       return "script.actions[" + std::to_string(k) + "]";
     });
   });
+  if (std::is_same_v<V, YamlReader> || s.head.given) {
+    v.Section("head", [&] {
+      v.OnRead([&] { s.head.given = true; });
+      std::string controller = s.head.controller.name;
+      v.Choice("controller", controller, head_control::HeadControllerNames());
+      v.OnRead([&] {
+        if (controller != s.head.controller.name) s.head.controller = head_control::MakeHeadControllerSpec(controller);
+      });
+      v.Value("accel_dps2", s.head.accel_dps2);
+      VisitorOf<V> fields(v);
+      s.head.controller.config->Visit(fields);
+    });
+  }
   v.Section("events", [&] {
     v.Value("iou_threshold", s.events.iou_threshold);
     v.Value("min_absence_s", s.events.min_absence_s);
@@ -238,6 +251,13 @@ void OutputConfig::ValidateOrThrow() const {
   }
 }
 
+void HeadSection::ValidateOrThrow(int group_size) const {
+  if (!(accel_dps2 > 0.0 && accel_dps2 <= 1e5)) {
+    throw FieldError(accel_dps2, "head.accel_dps2 must lie in (0, 100000], got " + ShortestText(accel_dps2));
+  }
+  controller.config->ValidateOrThrow(group_size);
+}
+
 void Scenario::ValidateOrThrow() const {
   if (name.empty() || name.find_first_of("/\\\n") != std::string::npos) {
     throw FieldError(name, "name must be a non-empty word without slashes, got '" + name + "'");
@@ -256,9 +276,22 @@ void Scenario::ValidateOrThrow() const {
   output.ValidateOrThrow();
   tracking.ValidateOrThrow();
   events.ValidateOrThrow();
+  head.ValidateOrThrow(world.group_size);
   for (size_t k = 0; k < pass.size(); ++k) {
     const Criterion& c = pass[k];
-    if (!c.OnEvent()) continue;
+    if (!c.OnEvent()) {
+      const bool head_figure = c.metric.find("GROUP_") == 0 || c.metric == "REACQUIRE_S";
+      const bool vip_figure = c.metric.find("VIP_") == 0;
+      if ((head_figure || vip_figure) && !head.given) {
+        throw InputError("pass[" + std::to_string(k) + "]: criterion '" + c.Text() +
+                         "' is a head figure: it needs a head section (head: {controller: scripted} for the tour's own head)");
+      }
+      if (vip_figure && head.Vip() == 0) {
+        throw InputError("pass[" + std::to_string(k) + "]: criterion '" + c.Text() + "' needs a VIP (head.controller " +
+                         head.controller.name + " follows no person; follow_person does)");
+      }
+      continue;
+    }
     std::vector<std::string> names;
     const sim::ScriptedAction* action = nullptr;
     for (const sim::ScriptedAction& a : world.script.actions) {

@@ -9,6 +9,7 @@
 #include "camera_model/camera_intrinsics.h"
 #include "harness/criteria.h"
 #include "harness/event_config.h"
+#include "head_control/registry.h"
 #include "metrics/id_events.h"
 #include "sim/fisheye_renderer.h"
 #include "sim/ground_truth.h"
@@ -38,6 +39,20 @@ struct OutputConfig {
   void ValidateOrThrow() const;
 };
 
+// Section `head`: what steers the robot's head (docs/scenarios.md). A scenario without the section
+// runs the tour's own head and reports what it always did; with it (even `controller: scripted`)
+// the run reports the head figures (GROUP_IN_VIEW, ...).
+struct HeadSection {
+  bool given{false};  // the scenario has a head section
+  head_control::HeadControllerSpec controller{head_control::MakeHeadControllerSpec("scripted")};
+  double accel_dps2{120.0};  // closed loop: the head's acceleration limit (its rate: tour.head_rate_dps)
+
+  bool ClosedLoop() const { return controller.config->ClosedLoop(); }
+  int Vip() const { return controller.config->Vip(); }
+  // Throws InputError naming a bad value (a VIP outside the group, ...).
+  void ValidateOrThrow(int group_size) const;
+};
+
 // One scenario: the world of one tour round, the camera and renderer, what is written, and (for
 // `tgrsim run`) the tracker under test, its detections and the criteria it must pass.
 struct Scenario {
@@ -51,11 +66,12 @@ struct Scenario {
   tracker::TrackingOptions tracking;  // sections detector, embedder, tracker
   std::vector<Criterion> pass;        // all must hold for the run to pass
   EventConfig events;
+  HeadSection head;
   bool long_run{false};  // key `long`: a full-length run, ctest label `full` as well
   // Tracking flags of a weakened tracker the scenario must catch (`tgrsim run ... FLAGS` exits 1):
   // ctest's scenario_weakened.<name>, label weakened (docs/scenarios.md). Not used by the run itself.
   std::string weakened;
-  int timeout_s{900};    // ctest's timeout for the scenario's test
+  int timeout_s{900};  // ctest's timeout for the scenario's test
   // `tgrsim run --tracker-command`: the command's process group is ended after this long, and a
   // file it writes may not reach this size (a larger write fails; a larger output is refused).
   double tracker_timeout_s{1800.0};
