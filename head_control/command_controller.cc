@@ -1,6 +1,8 @@
 #include "head_control/command_controller.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include <nlohmann/json.hpp>
@@ -97,8 +99,10 @@ HeadTarget ParseHeadAnswer(const std::string& line) {
     *member = it->get<double>() / kDeg;
   }
   if (const auto it = answer.find("follow"); it != answer.end()) {
-    if (!it->is_number_integer()) throw InputError("the answer " + quoted + ": follow must be a tracker id (an integer)");
-    target.followed_id = it->get<int>();
+    if (!it->is_number_integer() || it->get<int64_t>() < 0 || it->get<int64_t>() > std::numeric_limits<int>::max()) {
+      throw InputError("the answer " + quoted + ": follow must be a tracker id (an integer from 0), got " + it->dump());
+    }
+    target.followed_id = static_cast<int>(it->get<int64_t>());
   }
   for (const auto& [key, value] : answer.items()) {
     if (key != "pan_deg" && key != "tilt_deg" && key != "follow") {

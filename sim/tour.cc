@@ -236,7 +236,9 @@ void TourScript::StepHead(double dt_s) {
     return;
   }
   if (!move_.pan_targets_rad.empty()) {
-    // a scripted sweep: through its targets at its own rate
+    // a scripted sweep: through its targets at its own rate; a closed loop takes over from rest
+    pan_rate_rps_ = 0.0;
+    tilt_rate_rps_ = 0.0;
     const double step = move_.pan_rate_rps * dt_s;
     state_.pan_rad = Approach(state_.pan_rad, move_.pan_targets_rad.front(), step);
     if (state_.pan_rad == move_.pan_targets_rad.front()) move_.pan_targets_rad.erase(move_.pan_targets_rad.begin());
