@@ -33,6 +33,11 @@ tgrsim_add_test(camera_model_test
     camera_model/cube_map_test.cc
   LIBS tgrsim::camera_model opencv_core opencv_calib3d opencv_ccalib)
 
+tgrsim_add_test(head_control_test
+  SOURCES head_control/head_geometry_test.cc head_control/controllers_test.cc head_control/command_controller_test.cc
+    common/line_process_test.cc
+  LIBS tgrsim::head_control tgrsim::common nlohmann_json::nlohmann_json)
+
 tgrsim_add_test(dataset_test
   SOURCES
     dataset/feature_detections_test.cc
@@ -73,6 +78,7 @@ tgrsim_add_test(sim_test
     sim/frames_test.cc
     sim/gait_test.cc
     sim/hall_test.cc
+    sim/head_motion_test.cc
     sim/mujoco_guard_test.cc
     sim/mujoco_model_test.cc
     sim/person_test.cc
@@ -110,6 +116,7 @@ tgrsim_add_test(tracker_test
 tgrsim_add_test(harness_test
   SOURCES
     harness/criteria_test.cc
+    harness/head_figures_test.cc
     harness/run_stages_test.cc
     harness/scenario_test.cc
     harness/scripted_events_test.cc

@@ -238,3 +238,82 @@ TEST_F(RunCommandTest, AScriptedRunIsByteIdenticalTwiceAndReportsItsEvents) {
 }
 
 }  // namespace
+
+namespace {
+
+// A 3-second round standing in front of the robot at 256 px with the given head section.
+fs::path ClosedLoopScenario(const fs::path& root, const std::string& name, const std::string& head) {
+  const fs::path path = root / (name + ".yaml");
+  std::ofstream(path) << "name: " << name << "\nseed: 5\nduration_s: 3\ngroup: {seed: 4, size: 5}\n"
+                      << "camera: {width_px: 256, height_px: 256}\nrenderer: {face_size_px: 128}\n"
+                      << "tour: {greeting_s: 60}\n"
+                      << "head: " << head << "\n";
+  return path;
+}
+
+TEST_F(RunCommandTest, AClosedLoopRunIsByteIdenticalTwiceAndReportsWhatTheRobotSaw) {
+  std::string err;
+  const fs::path scenario = ClosedLoopScenario(root_, "vip", "{controller: follow_person, vip: 3}");
+  for (const char* name : {"a", "b"}) {
+    ASSERT_EQ(Run("run " + scenario.string() + " --no-video --out " + (root_ / name).string(), &err), 0) << err;
+  }
+  for (const char* file : {"trackers/TGRSIM-test/tgrmpt/data/vip.txt", "gt/TGRSIM-test/vip/gt/gt.txt", "events.csv",
+                           "summary.txt", "id_timeline.png"}) {
+    EXPECT_EQ(Slurp(root_ / "a" / file), Slurp(root_ / "b" / file)) << file;
+  }
+  nlohmann::json a = Json(root_ / "a" / "metrics.json");
+  EXPECT_EQ(a["metrics"], Json(root_ / "b" / "metrics.json")["metrics"]);
+  EXPECT_EQ(a["head"]["controller"], "follow_person");
+  EXPECT_EQ(a["head"]["vip"], 3);
+  EXPECT_GT(a["head"]["vip_track_id"].get<int>(), 0);
+  for (const char* figure : {"GROUP_IN_VIEW", "GROUP_MEMBERS_IN_VIEW", "VIP_IN_VIEW", "VIP_CENTRED", "VIP_ID_KEPT"}) {
+    EXPECT_TRUE(a["metrics"].contains(figure)) << figure;
+  }
+  EXPECT_THAT(Slurp(root_ / "a" / "summary.txt"), HasSubstr("VIP P3: VIP_ID_KEPT"));
+  // the closed-loop head moved: the ground truth differs from the scripted head's
+  const fs::path open = ClosedLoopScenario(root_, "vip", "{controller: scripted}");
+  ASSERT_EQ(Run("run " + open.string() + " --no-video --out " + (root_ / "open").string(), &err), 0) << err;
+  EXPECT_TRUE(Slurp(root_ / "a" / "gt/TGRSIM-test/vip/gt/gt.txt") != Slurp(root_ / "open" / "gt/TGRSIM-test/vip/gt/gt.txt"))
+      << "the closed-loop head did not move";
+  EXPECT_FALSE(Json(root_ / "open" / "metrics.json")["metrics"].contains("VIP_ID_KEPT"));
+}
+
+TEST_F(RunCommandTest, TheExampleHeadControllerSteersTheHead) {
+  std::string err;
+  const fs::path scenario = ClosedLoopScenario(root_, "ext",
+                                               "{controller: command, command: /usr/bin/python3 " TGRSIM_EXAMPLES_DIR
+                                               "/head_controllers/follow_nearest.py}");
+  ASSERT_EQ(Run("run " + scenario.string() + " --no-video --out " + (root_ / "ext").string(), &err), 0) << err;
+  EXPECT_EQ(Json(root_ / "ext" / "metrics.json")["head"]["controller"], "command");
+}
+
+TEST_F(RunCommandTest, ABadHeadControllerExitsWithTwoAndLeavesNoReport) {
+  std::string err;
+  const fs::path report = root_ / "report";
+  struct Case {
+    std::string head;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"{controller: command, command: 'exit 3'}", "head controller command 'exit 3' exited with status 3"},
+      {"{controller: command, command: 'sleep 30', timeout_s: 0.5}",
+       "head controller command 'sleep 30' did not answer within 0.5 s"},
+      {"{controller: command, command: 'while read l; do echo hello; done'}", "at frame 1: the answer 'hello' is not JSON"},
+      {"{controller: command, command: 'while read l; do echo \"{}\"; done'}", "has no finite number pan_deg"},
+  };
+  for (const Case& c : cases) {
+    const fs::path scenario = ClosedLoopScenario(root_, "bad", c.head);
+    EXPECT_EQ(Run("run " + scenario.string() + " --no-video --out " + report.string(), &err), 2) << c.head;
+    EXPECT_THAT(err, HasSubstr(c.message));
+    EXPECT_FALSE(fs::exists(report)) << c.head;
+  }
+  // a closed loop needs the tracker in the loop: an external tracker runs after the sequence
+  const fs::path follow = ClosedLoopScenario(root_, "ext", "{controller: follow_group}");
+  EXPECT_EQ(Run("run " + follow.string() + " --no-video --out " + report.string() + " --tracker-command false", &err), 2);
+  EXPECT_THAT(err, HasSubstr("an external tracker runs after the sequence is generated"));
+  EXPECT_EQ(Run("run " + follow.string() + " --no-video --out " + report.string() + " --head wobble", &err), 2);
+  EXPECT_THAT(err, HasSubstr("head.controller must be scripted, follow_group, follow_person, scan or command, got 'wobble'"));
+  EXPECT_FALSE(fs::exists(report));
+}
+
+}  // namespace

@@ -387,6 +387,59 @@ TEST(ScenarioTest, AScriptActionMissingAValueIsNamedAtTheActionsLine) {
               StartsWith("bad.yaml:3: "));
 }
 
+TEST(ScenarioTest, ReadsTheHeadSectionAndWritesItOnlyWhenGiven) {
+  // no head section: the tour's own head, nothing written (scenario.yaml as before)
+  const Scenario plain = ParseScenarioYaml("name: a\n", "a.yaml");
+  EXPECT_FALSE(plain.head.given);
+  EXPECT_FALSE(plain.head.ClosedLoop());
+  EXPECT_EQ(FormatScenarioYaml(plain).find("head:"), std::string::npos);
+  // a VIP controller with its keys, read back the same
+  const Scenario vip = ParseScenarioYaml(
+      "group: {size: 6}\n"
+      "head: {controller: follow_person, vip: 6, dead_band_deg: 8, accel_dps2: 90}\n",
+      "vip.yaml");
+  EXPECT_TRUE(vip.head.given);
+  EXPECT_TRUE(vip.head.ClosedLoop());
+  EXPECT_EQ(vip.head.controller.name, "follow_person");
+  EXPECT_EQ(vip.head.Vip(), 6);
+  EXPECT_DOUBLE_EQ(vip.head.accel_dps2, 90.0);
+  const std::string text = FormatScenarioYaml(vip);
+  const Scenario back = ParseScenarioYaml(text, "back.yaml");
+  EXPECT_EQ(back.head.controller.name, "follow_person");
+  EXPECT_EQ(back.head.Vip(), 6);
+  EXPECT_EQ(FormatScenarioYaml(back), text);
+  // `controller: scripted` is given: the head figures are reported
+  EXPECT_TRUE(ParseScenarioYaml("head: {controller: scripted}\n", "s.yaml").head.given);
+}
+
+TEST(ScenarioTest, BadHeadSectionsNameFileLineAndValue) {
+  using ::testing::HasSubstr;
+  using ::testing::StartsWith;
+  const std::string unknown = ScenarioErrorOf("name: a\nhead:\n  controller: wobble\n");
+  EXPECT_THAT(unknown, StartsWith("bad.yaml:3: "));
+  EXPECT_THAT(unknown, HasSubstr("must be one of scripted, follow_group, follow_person, scan, command"));
+  EXPECT_THAT(unknown, HasSubstr("'wobble'"));
+  // a VIP who is not in the group (of 5)
+  const std::string stranger = ScenarioErrorOf("name: a\nhead:\n  controller: follow_person\n  vip: 7\n");
+  EXPECT_THAT(stranger, StartsWith("bad.yaml:4: "));
+  EXPECT_THAT(stranger, HasSubstr("head.vip must be a person of the group (1..5), got 7"));
+  // a key of another controller
+  const std::string other = ScenarioErrorOf("head:\n  controller: follow_group\n  vip: 2\n");
+  EXPECT_THAT(other, StartsWith("bad.yaml:3: "));
+  EXPECT_THAT(other, HasSubstr("vip"));
+  // a command controller without its command, and a bad acceleration
+  EXPECT_THAT(ScenarioErrorOf("head: {controller: command}\n"),
+              HasSubstr("head.command must name the controller's command line"));
+  EXPECT_THAT(ScenarioErrorOf("head: {controller: follow_group, accel_dps2: 0}\n"),
+              HasSubstr("head.accel_dps2 must lie in (0, 100000], got 0"));
+  // head figures need a head section, VIP figures a VIP
+  const std::string figure = ScenarioErrorOf("pass:\n  - \"GROUP_IN_VIEW >= 0.5\"\n");
+  EXPECT_THAT(figure, StartsWith("bad.yaml:2: "));
+  EXPECT_THAT(figure, HasSubstr("is a head figure: it needs a head section"));
+  EXPECT_THAT(ScenarioErrorOf("head: {controller: follow_group}\npass:\n  - \"VIP_ID_KEPT >= 0.9\"\n"),
+              HasSubstr("needs a VIP (head.controller follow_group follows no person; follow_person does)"));
+}
+
 TEST(ScenarioTest, MissingFileIsNamed) {
   try {
     ReadScenarioFile("/nonexistent/tour.yaml");
