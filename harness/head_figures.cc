@@ -92,9 +92,24 @@ HeadReport ComputeHeadReport(const std::vector<FrameRecord>& frames, const std::
     }
     const auto it = matches[f].find(e.followed_id);
     if (it != matches[f].end()) report.followed_person[f] = it->second;
-    if (vip > 0 && report.wrong_frame == 0 && report.followed_person[f] > 0 && report.followed_person[f] != vip) {
-      report.wrong_frame = e.frame;
-      report.wrong_person = report.followed_person[f];
+  }
+  // the moment the head started to follow someone else: the first frame of the first spell, not
+  // interrupted by a frame on the VIP, with at least kWrongPersonMinS of frames on another person
+  // (a flicker of the tracker's ids for a frame or two is not the head turning away)
+  const int min_frames = std::max(1, static_cast<int>(std::lround(kWrongPersonMinS * frame_rate_hz)));
+  int spell_start = 0;
+  int spell_other = 0;
+  for (size_t f = 0; f < frames.size() && vip > 0 && report.wrong_frame == 0; ++f) {
+    const int person = report.followed_person[f];
+    if (person == vip) {
+      spell_start = 0;
+      spell_other = 0;
+    } else if (person > 0) {
+      if (spell_other == 0) spell_start = static_cast<int>(f) + 1;
+      if (++spell_other >= min_frames) {
+        report.wrong_frame = spell_start;
+        report.wrong_person = report.followed_person[static_cast<size_t>(spell_start - 1)];
+      }
     }
   }
   int stop_frames = 0;

@@ -26,8 +26,9 @@ struct HeadReport {
   int vip{0};                        // ground-truth id (0: no VIP)
   int vip_track_id{0};               // the tracker id the head was given for the VIP
   int vip_track_frame{0};            // the frame it was given
-  int wrong_frame{0};                // the first frame the followed id was on another person (0: never)
-  int wrong_person{0};               // that person's ground-truth id
+  int wrong_frame{0};                // the first frame the head followed someone else for a while (0: never;
+                                     // kWrongPersonMinS)
+  int wrong_person{0};               // whom it followed then (ground-truth id)
   std::vector<int> followed_person;  // per frame: the ground-truth id the followed track covered (0: none)
   std::vector<int> followed_track;   // per frame: the followed tracker id (-2: none)
 };
@@ -36,6 +37,7 @@ struct HeadReport {
 inline constexpr double kHeadInViewVisibility = 0.5;  // a person is "in view" at this visibility or more
 inline constexpr double kHeadMatchIou = 0.5;          // a track covers a person at this IoU or more (whole body)
 inline constexpr double kVipCentredDeg = 20.0;        // VIP_CENTRED: within this of the optical axis
+inline constexpr double kWrongPersonMinS = 0.5;       // following someone else this long is a wrong turn
 
 // For each frame, which ground-truth person each tracker id covers: a one-to-one assignment of
 // largest total IoU among pairs with IoU >= kHeadMatchIou (amodal whole-body boxes of people in

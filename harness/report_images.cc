@@ -93,6 +93,8 @@ std::string PhaseShort(const std::string& phase) {
 
 // Id switches close to an entry or exit (BGR orange): transients at the border of the view.
 const cv::Scalar kBorderSwitchColour(0, 140, 255);
+const cv::Scalar kHeadOnVipColour(60, 160, 40);    // BGR: green
+const cv::Scalar kHeadOnOtherColour(40, 40, 210);  // red
 
 // A re-appearance's marker: green when the first id and the id held 1 s later are the old one,
 // yellow when only the later one is (a transient), orange when only the first one is, red otherwise.
@@ -147,7 +149,7 @@ void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<da
 }
 
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
-                       const std::string& title, const std::vector<TimelineMark>& marks) {
+                       const std::string& title, const std::vector<TimelineMark>& marks, const HeadRow& head) {
   const int frames =
       timeline.assigned.empty() ? static_cast<int>(phases.size()) : static_cast<int>(timeline.assigned.front().size());
   const int people = static_cast<int>(timeline.gt_ids.size());
@@ -161,7 +163,8 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   const int axis_h = 34;
   const int legend_h = 64;
   const int top = title_h + phase_h + gap;
-  const int height = top + people * row_h + axis_h + legend_h;
+  const int rows = people + (head.person.empty() ? 0 : 1);
+  const int height = top + rows * row_h + axis_h + legend_h;
   cv::Mat image(height, left + plot_w + right, CV_8UC3, cv::Scalar(255, 255, 255));
   auto x_of = [&](double frame_index) {  // 0-based frame -> column
     return left + static_cast<int>(std::floor(frame_index * plot_w / std::max(1, frames)));
@@ -187,8 +190,7 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
   // one row per person: the state at each column's first frame
   for (int p = 0; p < people; ++p) {
     const int y0 = top + p * row_h;
-    const int gt_id = timeline.gt_ids[static_cast<size_t>(p)];
-    Text(image, gt_id == 0 ? std::string("head on") : "person " + std::to_string(gt_id), cv::Point(8, y0 + 17), 0.45,
+    Text(image, "person " + std::to_string(timeline.gt_ids[static_cast<size_t>(p)]), cv::Point(8, y0 + 17), 0.45,
          cv::Scalar(0, 0, 0));
     const std::vector<int>& row = timeline.assigned[static_cast<size_t>(p)];
     for (int x = 0; x < plot_w; ++x) {
@@ -208,6 +210,34 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
                                 : state == -1 ? cv::Scalar(170, 170, 170)
                                               : cv::Scalar(250, 250, 250);
       cv::line(image, cv::Point(left + x, y0 + 3), cv::Point(left + x, y0 + row_h - 4), colour, 1);
+    }
+    cv::rectangle(image, cv::Rect(left, y0 + 2, plot_w, row_h - 5), cv::Scalar(210, 210, 210), 1);
+  }
+  // whom the head followed: a run of columns per person, labelled where there is room
+  if (!head.person.empty()) {
+    const int y0 = top + people * row_h;
+    Text(image, "head on", cv::Point(8, y0 + 17), 0.45, cv::Scalar(0, 0, 0));
+    std::vector<int> column(static_cast<size_t>(plot_w), 0);
+    for (int x = 0; x < plot_w; ++x) {
+      const auto f0 = static_cast<int>(static_cast<long long>(x) * frames / plot_w);
+      const int f1 = std::max(f0 + 1, static_cast<int>(static_cast<long long>(x + 1) * frames / plot_w));
+      for (int f = f0; f < f1 && f < static_cast<int>(head.person.size()); ++f) {
+        const int p = head.person[static_cast<size_t>(f)];
+        if (p > 0) {
+          column[static_cast<size_t>(x)] = p;
+          if (p != head.vip) break;  // someone else shows, however short
+        }
+      }
+    }
+    for (int x = 0; x < plot_w;) {
+      int end = x;
+      while (end < plot_w && column[static_cast<size_t>(end)] == column[static_cast<size_t>(x)]) ++end;
+      const int p = column[static_cast<size_t>(x)];
+      const cv::Scalar colour = p == 0 ? cv::Scalar(250, 250, 250) : p == head.vip ? kHeadOnVipColour : kHeadOnOtherColour;
+      cv::rectangle(image, cv::Rect(cv::Point(left + x, y0 + 3), cv::Point(left + end - 1, y0 + row_h - 4)), colour, cv::FILLED);
+      if (p > 0 && end - x > 28)
+        Text(image, "P" + std::to_string(p), cv::Point(left + x + 3, y0 + 17), 0.4, cv::Scalar(255, 255, 255));
+      x = end;
     }
     cv::rectangle(image, cv::Rect(left, y0 + 2, plot_w, row_h - 5), cv::Scalar(210, 210, 210), 1);
   }
@@ -232,8 +262,9 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
     const cv::Scalar colour = mark.realised ? cv::Scalar(200, 80, 0) : cv::Scalar(200, 0, 200);
     for (int id : mark.people) {
       const auto it = std::find(timeline.gt_ids.begin(), timeline.gt_ids.end(), id);
-      if (it == timeline.gt_ids.end() || mark.first_frame <= 0) continue;
-      const int y0 = top + static_cast<int>(it - timeline.gt_ids.begin()) * row_h;
+      const bool on_head = id == 0 && !head.person.empty();
+      if ((it == timeline.gt_ids.end() && !on_head) || mark.first_frame <= 0) continue;
+      const int y0 = top + (on_head ? people : static_cast<int>(it - timeline.gt_ids.begin())) * row_h;
       const int x0 = x_of(mark.first_frame - 1);
       const int x1 = std::max(x0 + 2, x_of(std::max(mark.last_frame, mark.first_frame)));
       cv::rectangle(image, cv::Rect(cv::Point(x0, y0 + 1), cv::Point(x1, y0 + row_h - 2)), colour, 2);
@@ -242,7 +273,7 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
     }
   }
   // time axis
-  const int axis_y = top + people * row_h + 4;
+  const int axis_y = top + rows * row_h + 4;
   const double seconds = frames / frame_rate_hz;
   const double step_s = seconds > 600 ? 60 : seconds > 240 ? 30 : seconds > 60 ? 10 : seconds > 20 ? 5 : 1;
   for (double s = 0.0; s <= seconds + 1e-9; s += step_s) {
@@ -282,6 +313,14 @@ cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<st
     cv::fillConvexPoly(image, triangle, ReappearanceColour(event), cv::LINE_AA);
     Text(image, label, cv::Point(lx + 16, ly2), 0.42, cv::Scalar(0, 0, 0));
     lx += 28 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
+  }
+  if (!head.person.empty()) {
+    for (const auto& [colour, label] :
+         {std::pair{kHeadOnVipColour, "head on the VIP"}, std::pair{kHeadOnOtherColour, "head on someone else"}}) {
+      cv::rectangle(image, cv::Rect(lx, ly2 - 10, 14, 12), colour, cv::FILLED);
+      Text(image, label, cv::Point(lx + 18, ly2), 0.42, cv::Scalar(0, 0, 0));
+      lx += 26 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, nullptr).width;
+    }
   }
   return image;
 }

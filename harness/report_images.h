@@ -38,9 +38,14 @@ struct TimelineMark {
 // the tracker id assigned (white: not in the ground truth, grey: in it without a track), tour
 // phases marked above, id switches as black ticks, re-appearances as triangles (green: the old id
 // came back, red: it did not), a time axis and a legend. phases[k] is frame k + 1's phase label.
-// A row of ground-truth id 0 is labelled "head on": the tracker id the robot's head followed.
+// With a head row, a last row "head on" shows whom the robot's head followed (green: the VIP, red:
+// someone else, labelled P<id>); a mark on person 0 frames a moment on that row.
+struct HeadRow {
+  std::vector<int> person;  // per frame (index frame - 1): the ground-truth id the followed track covered, 0: none
+  int vip{0};
+};
 cv::Mat DrawIdTimeline(const metrics::IdTimeline& timeline, const std::vector<std::string>& phases, double frame_rate_hz,
-                       const std::string& title, const std::vector<TimelineMark>& marks = {});
+                       const std::string& title, const std::vector<TimelineMark>& marks = {}, const HeadRow& head = {});
 
 // A named place on the top-down picture of the hall (a scripted event's target).
 struct HallPlace {

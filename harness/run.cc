@@ -458,19 +458,18 @@ void WriteReportImages(const Scenario& scenario, const RunResult& result, const 
         {e.name, e.people, e.start_frame, e.end_frame > 0 ? e.end_frame : static_cast<int>(frames.size()), e.realised});
     for (const Eigen::Vector2d& p : e.places_W) places.push_back({e.name, p, e.realised});
   }
-  metrics::IdTimeline drawn = result.timeline;
+  HeadRow head;
   if (result.head.vip_track_frame > 0) {
-    // a last row, person 0: whom the head followed (the followed tracker id, in its colour)
-    drawn.gt_ids.push_back(0);
-    drawn.assigned.push_back(result.head.followed_track);
+    head.person = result.head.followed_person;
+    head.vip = result.head.vip;
     if (result.head.wrong_frame > 0) {
       marks.push_back(
           {"head on P" + std::to_string(result.head.wrong_person), {0}, result.head.wrong_frame, result.head.wrong_frame, true});
     }
   }
   const cv::Mat timeline =
-      DrawIdTimeline(drawn, phases, scenario.world.frame_rate_hz,
-                     scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person", marks);
+      DrawIdTimeline(result.timeline, phases, scenario.world.frame_rate_hz,
+                     scenario.name + ": tracker " + result.tracker_name + " - id per ground-truth person", marks, head);
   if (!cv::imwrite((paths.dir / "id_timeline.png").string(), timeline)) {
     throw InputError((paths.dir / "id_timeline.png").string() + ": cannot be written");
   }

@@ -110,28 +110,42 @@ TEST(HeadFigures, ReacquireIsTheTimeUntilEveryMemberIsTrackedAtEachExhibitStop) 
 }
 
 TEST(HeadFigures, VipIdKeptAndTheMomentTheHeadFollowsSomeoneElse) {
-  // 20 dwell frames; the head follows tracker id 5 from frame 3 (when the VIP, P2, got it); the
-  // tracker moves id 5 to P3 from frame 15 on
-  const std::vector<FrameRecord> frames = HeadFiguresFrames(20, "dwell_E1");
+  // 40 dwell frames; the head follows tracker id 5 from frame 3 (when the VIP, P2, got it); the
+  // tracker gives id 5 to P1 for frames 6-7 (a flicker: 2 frames, less than 0.5 s), then to P3
+  // from frame 25 on (16 frames: 0.64 s)
+  const std::vector<FrameRecord> frames = HeadFiguresFrames(40, "dwell_E1");
   std::vector<dataset::MotRow> tracks;
   std::vector<HeadLogEntry> log;
-  for (int f = 1; f <= 20; ++f) {
-    if (f >= 3) tracks.push_back(HeadFiguresRowOn(f, 5, f < 15 ? 2 : 3));
+  for (int f = 1; f <= 40; ++f) {
+    if (f >= 3) tracks.push_back(HeadFiguresRowOn(f, 5, f >= 25 ? 3 : (f == 6 || f == 7) ? 1 : 2));
     log.push_back({f, f >= 3 ? 5 : 0, 0.0, 0.0});
   }
   const HeadReport r = ComputeHeadReport(frames, tracks, log, 3, 2, 25.0);
   EXPECT_EQ(r.vip_track_id, 5);
   EXPECT_EQ(r.vip_track_frame, 3);
-  EXPECT_EQ(r.wrong_frame, 15);
+  EXPECT_EQ(r.wrong_frame, 25);
   EXPECT_EQ(r.wrong_person, 3);
-  // frames 3..20 count (18): 12 on the VIP, 6 on P3
-  EXPECT_DOUBLE_EQ(r.figures.at("VIP_ID_KEPT"), 12.0 / 18.0);
-  EXPECT_DOUBLE_EQ(r.figures.at("VIP_FOLLOWED_OTHER"), 6.0 / 18.0);
+  // frames 3..40 count (38): 20 on the VIP, 2 + 16 on someone else
+  EXPECT_DOUBLE_EQ(r.figures.at("VIP_ID_KEPT"), 20.0 / 38.0);
+  EXPECT_DOUBLE_EQ(r.figures.at("VIP_FOLLOWED_OTHER"), 18.0 / 38.0);
   EXPECT_DOUBLE_EQ(r.figures.at("VIP_IN_VIEW"), 1.0);
-  EXPECT_EQ(r.followed_person[13], 2);
-  EXPECT_EQ(r.followed_person[14], 3);
+  EXPECT_EQ(r.followed_person[4], 2);
+  EXPECT_EQ(r.followed_person[5], 1);
+  EXPECT_EQ(r.followed_person[24], 3);
   EXPECT_EQ(r.followed_track[0], -2);
   EXPECT_EQ(r.followed_track[2], 5);
+}
+
+TEST(HeadFigures, ASpellOnSomeoneElseShorterThanHalfASecondIsNoWrongTurn) {
+  // 12 frames (0.48 s) on P3, then back on the VIP: the head did not turn away
+  const std::vector<FrameRecord> frames = HeadFiguresFrames(30, "dwell_E1");
+  std::vector<dataset::MotRow> tracks;
+  std::vector<HeadLogEntry> log;
+  for (int f = 1; f <= 30; ++f) {
+    tracks.push_back(HeadFiguresRowOn(f, 5, f >= 10 && f < 22 ? 3 : 2));
+    log.push_back({f, 5, 0.0, 0.0});
+  }
+  EXPECT_EQ(ComputeHeadReport(frames, tracks, log, 3, 2, 25.0).wrong_frame, 0);
 }
 
 TEST(HeadFigures, AVipNeverTrackedKeepsNothing) {
