@@ -58,6 +58,8 @@ const std::map<std::string, std::string>& HarnessFigureNames() {
       {"SETTLED_IDSW", "the other id switches (EVENT_IDSW - ENTRY_EXIT_IDSW): identities lost while in view"},
       // what the robot saw (a scenario with a head section; harness/head_figures.h)
       {"GROUP_IN_VIEW", "share of stop frames with every group member in view at visibility >= 0.5"},
+      {"GROUP_IN_FIELD",
+       "share of stop frames with at least half of every group member's body in the field of view, hidden or not"},
       {"GROUP_MEMBERS_IN_VIEW", "mean number of group members in view at visibility >= 0.5 over the stop frames"},
       {"REACQUIRE_S", "mean time from the robot stopping at an exhibit until every group member is tracked (s)"},
       {"VIP_IN_VIEW", "share of stop frames with the VIP in view at visibility >= 0.5"},

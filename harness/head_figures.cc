@@ -38,6 +38,11 @@ bool InView(const FrameRecord& f, int id) {
   return p != nullptr && p->in_view && p->visibility >= kHeadInViewVisibility;
 }
 
+bool InField(const FrameRecord& f, int id) {
+  const sim::PersonTruth* p = Find(f, id);
+  return p != nullptr && p->in_view && p->in_field >= kHeadInViewVisibility;
+}
+
 }  // namespace
 
 std::vector<std::map<int, int>> MatchTracksToPeople(const std::vector<FrameRecord>& frames,
@@ -114,6 +119,7 @@ HeadReport ComputeHeadReport(const std::vector<FrameRecord>& frames, const std::
   }
   int stop_frames = 0;
   int all_in_view = 0;
+  int all_in_field = 0;
   double members = 0.0;
   int vip_in_view = 0;
   int vip_centred = 0;
@@ -138,6 +144,9 @@ HeadReport ComputeHeadReport(const std::vector<FrameRecord>& frames, const std::
       for (int id = 1; id <= group_size; ++id) seen += InView(frame, id) ? 1 : 0;
       members += seen;
       all_in_view += seen == group_size ? 1 : 0;
+      int framed = 0;
+      for (int id = 1; id <= group_size; ++id) framed += InField(frame, id) ? 1 : 0;
+      all_in_field += framed == group_size ? 1 : 0;
       int tracked = 0;
       for (int id = 1; id <= group_size; ++id) {
         bool covered = false;
@@ -166,6 +175,7 @@ HeadReport ComputeHeadReport(const std::vector<FrameRecord>& frames, const std::
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto share = [&](int n, int of) { return of > 0 ? static_cast<double>(n) / of : nan; };
   report.figures["GROUP_IN_VIEW"] = share(all_in_view, stop_frames);
+  report.figures["GROUP_IN_FIELD"] = share(all_in_field, stop_frames);
   report.figures["GROUP_MEMBERS_IN_VIEW"] = stop_frames > 0 ? members / stop_frames : nan;
   double sum = 0.0;
   for (double s : reacquire_s) sum += s;

@@ -46,7 +46,7 @@ std::vector<std::map<int, int>> MatchTracksToPeople(const std::vector<FrameRecor
                                                     const std::vector<dataset::MotRow>& tracks);
 
 // Computes the figures over the stop frames (the greeting and the exhibits' stops, phases greeting
-// and dwell_*): GROUP_IN_VIEW, GROUP_MEMBERS_IN_VIEW, REACQUIRE_S (exhibit stops only) and, with a VIP, VIP_IN_VIEW, VIP_CENTRED,
+// and dwell_*): GROUP_IN_VIEW, GROUP_IN_FIELD, GROUP_MEMBERS_IN_VIEW, REACQUIRE_S (exhibit stops only) and, with a VIP, VIP_IN_VIEW, VIP_CENTRED,
 // VIP_ID_KEPT, VIP_FOLLOWED_OTHER.
 HeadReport ComputeHeadReport(const std::vector<FrameRecord>& frames, const std::vector<dataset::MotRow>& tracks,
                              const std::vector<HeadLogEntry>& log, int group_size, int vip, double frame_rate_hz);

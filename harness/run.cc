@@ -593,9 +593,10 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
   out += line;
   if (scenario.head.given) {
     const HeadReport& h = result.head;
-    std::snprintf(line, sizeof(line), "  Head %s: GROUP_IN_VIEW %.3f, members in view %.2f, REACQUIRE_S %.2f\n",
-                  scenario.head.controller.name.c_str(), figure("GROUP_IN_VIEW"), figure("GROUP_MEMBERS_IN_VIEW"),
-                  figure("REACQUIRE_S"));
+    std::snprintf(line, sizeof(line),
+                  "  Head %s: GROUP_IN_VIEW %.3f, GROUP_IN_FIELD %.3f, members in view %.2f, REACQUIRE_S %.2f\n",
+                  scenario.head.controller.name.c_str(), figure("GROUP_IN_VIEW"), figure("GROUP_IN_FIELD"),
+                  figure("GROUP_MEMBERS_IN_VIEW"), figure("REACQUIRE_S"));
     out += line;
     if (h.vip > 0) {
       std::snprintf(line, sizeof(line),

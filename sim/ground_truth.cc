@@ -174,10 +174,12 @@ Eigen::Matrix3d Mat3(const mjtNum* m) {
 
 void GroundTruthConfig::ValidateOrThrow() const {
   if (visibility_stride_px < 1 || visibility_stride_px > 16) {
-    throw FieldError(visibility_stride_px, "ground_truth.visibility_stride_px must lie in 1..16, got " + std::to_string(visibility_stride_px));
+    throw FieldError(visibility_stride_px,
+                     "ground_truth.visibility_stride_px must lie in 1..16, got " + std::to_string(visibility_stride_px));
   }
   if (samples_per_circle < 8 || samples_per_circle > 256) {
-    throw FieldError(samples_per_circle, "ground_truth.samples_per_circle must lie in 8..256, got " + std::to_string(samples_per_circle));
+    throw FieldError(samples_per_circle,
+                     "ground_truth.samples_per_circle must lie in 8..256, got " + std::to_string(samples_per_circle));
   }
 }
 
@@ -323,6 +325,7 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
     const double hs_total = f.hs_grid_visible[k] + hs_occluded + hs_truncated;
     truth.visibility = wb_total > 0.0 ? f.wb_grid_visible[k] / wb_total : 0.0;
     truth.hs_visibility = hs_total > 0.0 ? f.hs_grid_visible[k] / hs_total : 0.0;
+    truth.in_field = wb_total > 0.0 ? (f.wb_grid_visible[k] + wb_occluded) / wb_total : 0.0;
   }
   return f.truths;
 }

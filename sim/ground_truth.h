@@ -55,6 +55,8 @@ struct PersonTruth {
   int hs_pixels{0};
   double visibility{0.0};                 // visible share of the body's projected silhouette (see GroundTruthExtractor)
   double hs_visibility{0.0};              // the same for the head-shoulder region
+  double in_field{0.0};                   // share of that silhouette inside the image and the field of
+                                          // view, hidden or not (1 - the truncated share)
   Eigen::Vector3d p_W{0.0, 0.0, 0.0};     // root on the floor, world frame (m)
   Eigen::Vector3d p_C{0.0, 0.0, 0.0};     // the same point in the camera's optical frame
   Eigen::Vector3d head_W{0.0, 0.0, 0.0};  // head centre, world frame

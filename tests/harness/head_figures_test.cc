@@ -30,6 +30,7 @@ std::vector<FrameRecord> HeadFiguresFrames(int n, const std::string& phase, int 
       p.id = id;
       p.in_view = true;
       p.visibility = 1.0;
+      p.in_field = 1.0;
       p.p_W = Eigen::Vector3d(3.0, 0.0, -1.0);  // straight ahead, below the camera
       p.head_W = Eigen::Vector3d(3.0, 0.0, 1.0);
       p.wb_amodal = {100.0 * id, 100.0, 100.0 * id + 100.0, 300.0};
@@ -85,10 +86,18 @@ TEST(HeadFigures, GroupInViewCountsStopFramesWithEveryMemberAtHalfVisibility) {
   for (int f = 1; f <= 4; ++f) HeadFiguresPerson(frames, f, 2).visibility = 0.49;   // greeting: 4 frames with P2 hidden
   for (int f = 21; f <= 23; ++f) HeadFiguresPerson(frames, f, 3).in_view = false;   // dwell: 3 frames without P3
   for (int f = 11; f <= 20; ++f) HeadFiguresPerson(frames, f, 1).visibility = 0.0;  // transit: ignored
+  // hidden, not cut off, counts against GROUP_IN_VIEW only: P2 above is hidden; P1 half cut at the
+  // border in 2 dwell frames counts against both (visibility follows the cut)
+  for (int f = 29; f <= 30; ++f) {
+    HeadFiguresPerson(frames, f, 1).in_field = 0.4;
+    HeadFiguresPerson(frames, f, 1).visibility = 0.4;
+  }
   const HeadReport r = ComputeHeadReport(frames, {}, {}, 3, 0, 25.0);
-  // 20 stop frames, 7 of them miss someone: 13 / 20; members: (4 * 2 + 3 * 2 + 13 * 3) / 20 = 2.65
-  EXPECT_DOUBLE_EQ(r.figures.at("GROUP_IN_VIEW"), 13.0 / 20.0);
-  EXPECT_DOUBLE_EQ(r.figures.at("GROUP_MEMBERS_IN_VIEW"), 53.0 / 20.0);
+  // 20 stop frames, 9 of them miss someone: 11 / 20; members: (4 * 2 + 3 * 2 + 2 * 2 + 11 * 3) / 20;
+  // in the field: all but the 3 frames without P3 and the 2 with P1 cut: 15 / 20
+  EXPECT_DOUBLE_EQ(r.figures.at("GROUP_IN_VIEW"), 11.0 / 20.0);
+  EXPECT_DOUBLE_EQ(r.figures.at("GROUP_MEMBERS_IN_VIEW"), 51.0 / 20.0);
+  EXPECT_DOUBLE_EQ(r.figures.at("GROUP_IN_FIELD"), 15.0 / 20.0);
   EXPECT_EQ(r.figures.count("VIP_ID_KEPT"), 0u);  // no VIP
 }
 

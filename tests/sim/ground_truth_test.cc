@@ -110,6 +110,8 @@ void CheckVisibilityGoesFromOneToZeroAndBack(const std::vector<Sample>& samples_
   EXPECT_NEAR(middle.y_m, 0.0, 1e-9);
   EXPECT_TRUE(middle.truth.in_view);
   EXPECT_LT(middle.truth.visibility, 0.03);
+  // hidden behind the pillar, not cut off: the whole silhouette stays in the field of view
+  for (const Sample& s : samples) EXPECT_GT(s.truth.in_field, 0.97) << "at y " << s.y_m;
   // with a 0.5 consider threshold the flag is set at both ends, cleared behind the pillar
   int flips = 0;
   for (size_t i = 1; i < samples.size(); ++i) {
@@ -343,6 +345,8 @@ TEST_F(FovBorderWalkTest, VisibilityAndBoxAgreeWithABruteForceRayCastOfTheSilhou
     SCOPED_TRACE("angle " + std::to_string(s.angle_deg));
     ++checked;
     EXPECT_NEAR(s.truth.visibility, s.reference_visibility, 0.03);
+    // nothing hides the person here: the share inside the field of view is the visibility
+    EXPECT_NEAR(s.truth.in_field, s.reference_visibility, 0.03);
     // no considered row whose visible part is under the threshold of its projected silhouette
     if (s.truth.visibility >= 0.1) {
       EXPECT_GE(s.reference_visibility, 0.1 - 0.03);
