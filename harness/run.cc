@@ -256,10 +256,15 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
         }
         if (head) {
           if (vip > 0 && vip_track_id == 0) vip_track_id = VipTrackId(record, rows, vip);
-          head_control::HeadInput input{record.frame,       record.time_s,
-                                        record.phase,       record.phase == "greeting" || record.phase.rfind("dwell", 0) == 0,
-                                        record.pan_rad,     record.tilt_rad,
-                                        HeadTracksOf(rows), vip_track_id};
+          head_control::HeadInput input;
+          input.frame = record.frame;
+          input.time_s = record.time_s;
+          input.phase = record.phase;
+          input.at_stop = record.phase == "greeting" || record.phase.rfind("dwell", 0) == 0;
+          input.pan_rad = record.pan_rad;
+          input.tilt_rad = record.tilt_rad;
+          input.tracks = HeadTracksOf(rows);
+          input.vip_track_id = vip_track_id;
           const std::optional<head_control::HeadTarget> target = head->Step(input);
           if (target) generator.CommandHead(target->pan_rad, target->tilt_rad);
           run.head_log.push_back(
