@@ -225,16 +225,6 @@ void TourScript::CommandHead(double pan_rad, double tilt_rad) {
 }
 
 void TourScript::StepHead(double dt_s) {
-  if (controlled_ && move_.pan_targets_rad.empty()) {
-    const bool steered = (state_.phase == TourPhase::kGreeting || state_.phase == TourPhase::kDwell) && !departing_;
-    const AxisState pan = StepAxis({state_.pan_rad, pan_rate_rps_}, steered ? command_pan_rad_ : 0.0, pan_limits_, dt_s);
-    const AxisState tilt = StepAxis({state_.tilt_rad, tilt_rate_rps_}, steered ? command_tilt_rad_ : 0.0, tilt_limits_, dt_s);
-    state_.pan_rad = pan.angle_rad;
-    pan_rate_rps_ = pan.rate_rps;
-    state_.tilt_rad = tilt.angle_rad;
-    tilt_rate_rps_ = tilt.rate_rps;
-    return;
-  }
   if (!move_.pan_targets_rad.empty()) {
     // a scripted sweep: through its targets at its own rate; a closed loop takes over from rest
     pan_rate_rps_ = 0.0;
@@ -244,6 +234,8 @@ void TourScript::StepHead(double dt_s) {
     if (state_.pan_rad == move_.pan_targets_rad.front()) move_.pan_targets_rad.erase(move_.pan_targets_rad.begin());
     return;
   }
+  // The tour's own pose: in closed loop too, where it is not used, so that the generator's later
+  // draws (the stops' lengths) are the same as in open loop: same seed, same round.
   if (state_.phase == TourPhase::kDwell && !departing_ && state_.time_s >= head_hold_until_s_) {
     std::bernoulli_distribution random_pose(config_.head_random_share);
     std::uniform_real_distribution<double> pan(-config_.pan_limit_deg * kDeg, config_.pan_limit_deg * kDeg);
@@ -260,6 +252,16 @@ void TourScript::StepHead(double dt_s) {
   } else if (state_.phase != TourPhase::kDwell || departing_) {
     head_target_pan_ = 0.0;  // looking forward while greeting, leaving and driving
     head_target_tilt_ = 0.0;
+  }
+  if (controlled_) {
+    const bool steered = (state_.phase == TourPhase::kGreeting || state_.phase == TourPhase::kDwell) && !departing_;
+    const AxisState pan = StepAxis({state_.pan_rad, pan_rate_rps_}, steered ? command_pan_rad_ : 0.0, pan_limits_, dt_s);
+    const AxisState tilt = StepAxis({state_.tilt_rad, tilt_rate_rps_}, steered ? command_tilt_rad_ : 0.0, tilt_limits_, dt_s);
+    state_.pan_rad = pan.angle_rad;
+    pan_rate_rps_ = pan.rate_rps;
+    state_.tilt_rad = tilt.angle_rad;
+    tilt_rate_rps_ = tilt.rate_rps;
+    return;
   }
   const double step = config_.head_rate_dps * kDeg * dt_s;
   state_.pan_rad = Approach(state_.pan_rad, head_target_pan_, step);

@@ -367,3 +367,46 @@ TEST(TourHeadTest, WithoutHeadControlTheCommandHasNoEffect) {
 
 }  // namespace
 }  // namespace tgrsim::sim
+
+namespace tgrsim::sim {
+namespace {
+
+// The length of each stop (greeting and exhibits: from the phase's start until the robot starts
+// leaving) of a whole tour with the group always behind, the head scripted or commanded to `pan`.
+std::vector<double> HmStopLengths(bool controlled, double pan) {
+  TourScript tour(HallConfig{}, TourConfig{}, 11);
+  if (controlled) {
+    tour.EnableHeadControl(HmDefaultPan(), HmDefaultTilt());
+    tour.CommandHead(pan, 0.0);
+  }
+  std::vector<double> lengths;
+  double start_s = 0.0;
+  bool stopped = true;
+  bool leaving = false;
+  for (int frame = 0; tour.state().phase != TourPhase::kFinished && frame < 25 * 3600; ++frame) {
+    tour.Step(kHmDt, HmBehind(tour.state()), true);
+    const TourState& s = tour.state();
+    const bool at_stop = s.phase == TourPhase::kGreeting || s.phase == TourPhase::kDwell;
+    if (at_stop && !stopped) start_s = s.time_s;
+    if (s.leaving && !leaving) lengths.push_back(s.time_s - start_s);
+    stopped = at_stop;
+    leaving = s.leaving;
+  }
+  return lengths;
+}
+
+TEST(TourHeadTest, AClosedLoopRoundHasTheOpenLoopsStops) {
+  // the scripted head's random poses and the stops' lengths come from one generator: the closed
+  // loop must draw the poses it does not use, or its stops would be other lengths than the open
+  // loop's (same seed, another round)
+  const std::vector<double> open = HmStopLengths(false, 0.0);
+  ASSERT_EQ(open.size(), 5u);  // the greeting and four exhibits
+  for (const double pan : {0.0, 0.8}) {
+    const std::vector<double> closed = HmStopLengths(true, pan);
+    ASSERT_EQ(closed.size(), open.size());
+    for (size_t k = 0; k < open.size(); ++k) EXPECT_NEAR(closed[k], open[k], 1e-9) << "stop " << k << ", pan " << pan;
+  }
+}
+
+}  // namespace
+}  // namespace tgrsim::sim
