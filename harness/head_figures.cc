@@ -11,8 +11,6 @@
 namespace tgrsim::harness {
 namespace {
 
-// The robot stands with its group: the greeting (stop 0) and the exhibits' stops.
-bool AtStop(const FrameRecord& f) { return f.phase == "greeting" || f.phase.rfind("dwell", 0) == 0; }
 bool AtExhibit(const FrameRecord& f) { return f.phase.rfind("dwell", 0) == 0; }
 
 double Iou(const sim::PixelBox& a, const dataset::MotRow& row) {
@@ -43,7 +41,40 @@ bool InField(const FrameRecord& f, int id) {
   return p != nullptr && p->in_view && p->in_field >= kHeadInViewVisibility;
 }
 
+// The same rows by address (one frame's share of a sequence's).
+std::map<int, int> MatchFrame(const FrameRecord& frame, const std::vector<const dataset::MotRow*>& rows) {
+  std::vector<const sim::PersonTruth*> people;
+  for (const sim::PersonTruth& p : frame.people) {
+    if (p.in_view && !p.wb_amodal.Empty()) people.push_back(&p);
+  }
+  std::map<int, int> out;
+  if (people.empty() || rows.empty()) return out;
+  std::vector<double> cost(people.size() * rows.size(), 0.0);
+  for (size_t i = 0; i < people.size(); ++i) {
+    for (size_t j = 0; j < rows.size(); ++j) {
+      const double iou = Iou(people[i]->wb_amodal, *rows[j]);
+      cost[i * rows.size() + j] = iou >= kHeadMatchIou ? -iou : 0.0;
+    }
+  }
+  const assignment::Assignment a =
+      assignment::SolveLinearSumAssignment(cost, static_cast<int>(people.size()), static_cast<int>(rows.size()));
+  for (size_t k = 0; k < a.row_indices.size(); ++k) {
+    const size_t i = static_cast<size_t>(a.row_indices[k]);
+    const size_t j = static_cast<size_t>(a.col_indices[k]);
+    if (cost[i * rows.size() + j] < 0.0) out[rows[j]->id] = people[i]->id;
+  }
+  return out;
+}
+
 }  // namespace
+
+bool AtStop(const FrameRecord& f) { return f.phase == "greeting" || f.phase.rfind("dwell", 0) == 0; }
+
+std::map<int, int> MatchFrame(const FrameRecord& frame, const std::vector<dataset::MotRow>& rows) {
+  std::vector<const dataset::MotRow*> pointers;
+  for (const dataset::MotRow& row : rows) pointers.push_back(&row);
+  return MatchFrame(frame, pointers);
+}
 
 std::vector<std::map<int, int>> MatchTracksToPeople(const std::vector<FrameRecord>& frames,
                                                     const std::vector<dataset::MotRow>& tracks) {
@@ -54,29 +85,7 @@ std::vector<std::map<int, int>> MatchTracksToPeople(const std::vector<FrameRecor
     }
   }
   std::vector<std::map<int, int>> out(frames.size());
-  std::vector<double> cost;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    std::vector<const sim::PersonTruth*> people;
-    for (const sim::PersonTruth& p : frames[f].people) {
-      if (p.in_view && !p.wb_amodal.Empty()) people.push_back(&p);
-    }
-    const std::vector<const dataset::MotRow*>& rows = by_frame[f];
-    if (people.empty() || rows.empty()) continue;
-    cost.assign(people.size() * rows.size(), 0.0);
-    for (size_t i = 0; i < people.size(); ++i) {
-      for (size_t j = 0; j < rows.size(); ++j) {
-        const double iou = Iou(people[i]->wb_amodal, *rows[j]);
-        cost[i * rows.size() + j] = iou >= kHeadMatchIou ? -iou : 0.0;
-      }
-    }
-    const assignment::Assignment a =
-        assignment::SolveLinearSumAssignment(cost, static_cast<int>(people.size()), static_cast<int>(rows.size()));
-    for (size_t k = 0; k < a.row_indices.size(); ++k) {
-      const size_t i = static_cast<size_t>(a.row_indices[k]);
-      const size_t j = static_cast<size_t>(a.col_indices[k]);
-      if (cost[i * rows.size() + j] < 0.0) out[f][rows[j]->id] = people[i]->id;
-    }
-  }
+  for (size_t f = 0; f < frames.size(); ++f) out[f] = MatchFrame(frames[f], by_frame[f]);
   return out;
 }
 

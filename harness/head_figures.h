@@ -39,6 +39,12 @@ inline constexpr double kHeadMatchIou = 0.5;          // a track covers a person
 inline constexpr double kVipCentredDeg = 20.0;        // VIP_CENTRED: within this of the optical axis
 inline constexpr double kWrongPersonMinS = 0.5;       // following someone else this long is a wrong turn
 
+// Whether the robot stands with its group in this frame: the greeting (stop 0) or an exhibit's stop.
+bool AtStop(const FrameRecord& frame);
+
+// Which ground-truth person each tracker id of one frame's rows covers (as MatchTracksToPeople).
+std::map<int, int> MatchFrame(const FrameRecord& frame, const std::vector<dataset::MotRow>& rows);
+
 // For each frame, which ground-truth person each tracker id covers: a one-to-one assignment of
 // largest total IoU among pairs with IoU >= kHeadMatchIou (amodal whole-body boxes of people in
 // view). Returns, per frame (index frame - 1), tracker id -> ground-truth id.
@@ -46,8 +52,8 @@ std::vector<std::map<int, int>> MatchTracksToPeople(const std::vector<FrameRecor
                                                     const std::vector<dataset::MotRow>& tracks);
 
 // Computes the figures over the stop frames (the greeting and the exhibits' stops, phases greeting
-// and dwell_*): GROUP_IN_VIEW, GROUP_IN_FIELD, GROUP_MEMBERS_IN_VIEW, REACQUIRE_S (exhibit stops only) and, with a VIP, VIP_IN_VIEW, VIP_CENTRED,
-// VIP_ID_KEPT, VIP_FOLLOWED_OTHER.
+// and dwell_*): GROUP_IN_VIEW, GROUP_IN_FIELD, GROUP_MEMBERS_IN_VIEW, REACQUIRE_S (exhibit stops only) and, with a VIP,
+// VIP_IN_VIEW, VIP_CENTRED, VIP_ID_KEPT, VIP_FOLLOWED_OTHER.
 HeadReport ComputeHeadReport(const std::vector<FrameRecord>& frames, const std::vector<dataset::MotRow>& tracks,
                              const std::vector<HeadLogEntry>& log, int group_size, int vip, double frame_rate_hz);
 

@@ -166,12 +166,7 @@ std::vector<head_control::HeadTrack> HeadTracksOf(const std::vector<dataset::Mot
 
 // The tracker id that covers the VIP in this frame (IoU >= kHeadMatchIou, the largest), or 0.
 int VipTrackId(const FrameRecord& record, const std::vector<dataset::MotRow>& rows, int vip) {
-  FrameRecord one = record;
-  std::vector<dataset::MotRow> frame_rows = rows;
-  for (dataset::MotRow& row : frame_rows) row.frame_index = 1;
-  one.frame = 1;
-  const std::vector<std::map<int, int>> matches = MatchTracksToPeople({one}, frame_rows);
-  for (const auto& [track, person] : matches.front()) {
+  for (const auto& [track, person] : MatchFrame(record, rows)) {
     if (person == vip) return track;
   }
   return 0;
@@ -260,7 +255,7 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
           input.frame = record.frame;
           input.time_s = record.time_s;
           input.phase = record.phase;
-          input.at_stop = record.phase == "greeting" || record.phase.rfind("dwell", 0) == 0;
+          input.at_stop = AtStop(record);
           input.pan_rad = record.pan_rad;
           input.tilt_rad = record.tilt_rad;
           input.tracks = HeadTracksOf(rows);

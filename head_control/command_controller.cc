@@ -21,10 +21,14 @@ constexpr size_t kMaxAnswerBytes = 1 << 16;
 class CommandController final : public HeadController {
  public:
   CommandController(const CommandControllerConfig& config, const HeadContext& context)
-      : config_(config), context_(context), process_(config.command, "head controller command '" + config.command + "'") {}
+      : config_(config),
+        context_(context),
+        camera_(context.camera),
+        process_(config.command, "head controller command '" + config.command + "'") {}
 
   std::optional<HeadTarget> Step(const HeadInput& input) override {
-    const std::string answer = process_.Exchange(FormatHeadInputLine(input, context_), config_.timeout_s, kMaxAnswerBytes);
+    const std::string answer =
+        process_.Exchange(FormatHeadInputLine(input, context_, camera_), config_.timeout_s, kMaxAnswerBytes);
     try {
       return ParseHeadAnswer(answer);
     } catch (const InputError& error) {
@@ -36,6 +40,7 @@ class CommandController final : public HeadController {
  private:
   CommandControllerConfig config_;
   HeadContext context_;
+  camera_model::CameraModel camera_;
   LineProcess process_;
 };
 
@@ -57,8 +62,7 @@ std::unique_ptr<HeadController> MakeHeadController(const CommandControllerConfig
   return std::make_unique<CommandController>(config, context);
 }
 
-std::string FormatHeadInputLine(const HeadInput& input, const HeadContext& context) {
-  const camera_model::CameraModel camera(context.camera);
+std::string FormatHeadInputLine(const HeadInput& input, const HeadContext& context, const camera_model::CameraModel& camera) {
   nlohmann::json tracks = nlohmann::json::array();
   for (const HeadTrack& t : input.tracks) {
     nlohmann::json track = {{"id", t.id}, {"box", {t.left_px, t.top_px, t.width_px, t.height_px}}, {"confidence", t.confidence}};

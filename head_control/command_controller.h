@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "camera_model/camera_model.h"
 #include "head_control/head_controller.h"
 
 namespace tgrsim::head_control {
@@ -23,7 +24,7 @@ struct CommandControllerConfig {
 std::unique_ptr<HeadController> MakeHeadController(const CommandControllerConfig& config, const HeadContext& context);
 
 // The JSON line a command controller gets for one frame (also for tests and the example).
-std::string FormatHeadInputLine(const HeadInput& input, const HeadContext& context);
+std::string FormatHeadInputLine(const HeadInput& input, const HeadContext& context, const camera_model::CameraModel& camera);
 
 // Parses a command controller's answer; throws InputError naming what is wrong with it.
 HeadTarget ParseHeadAnswer(const std::string& line);

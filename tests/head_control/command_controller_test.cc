@@ -118,7 +118,7 @@ TEST(FormatHeadInputLineTest, OneJsonObjectWithTheDocumentedKeys) {
   const camera_model::Projection p = ProjectRay_R(camera, ray, input.pan_rad, input.tilt_rad);
   ASSERT_TRUE(p.valid);
   input.tracks = {{4, p.uv_px.x() - 20.0, p.uv_px.y() - 40.0, 40.0, 80.0, 0.75}, {6, 0.0, 0.0, 8.0, 8.0, 0.5}};
-  const std::string line = FormatHeadInputLine(input, context);
+  const std::string line = FormatHeadInputLine(input, context, camera_model::CameraModel(context.camera));
   EXPECT_EQ(line.find('\n'), std::string::npos);
   const nlohmann::json json = nlohmann::json::parse(line);
   ASSERT_TRUE(json.is_object());
@@ -158,7 +158,8 @@ TEST(FormatHeadInputLineTest, OneJsonObjectWithTheDocumentedKeys) {
   EXPECT_TRUE(tracks[1]["elevation_deg"].is_null());
   // no tracks: an empty array
   input.tracks.clear();
-  EXPECT_EQ(nlohmann::json::parse(FormatHeadInputLine(input, context))["tracks"], nlohmann::json::array());
+  EXPECT_EQ(nlohmann::json::parse(FormatHeadInputLine(input, context, camera_model::CameraModel(context.camera)))["tracks"],
+            nlohmann::json::array());
 }
 
 // ---- real commands
