@@ -9,10 +9,11 @@
 
 namespace tgrsim::apps {
 namespace {
-constexpr int kExitFailed = 1;    // a scenario ran and a pass criterion failed
-constexpr int kExitBadInput = 2;  // bad input: a file, a flag
-constexpr int kExitInternal = 3;  // a bug: an invariant broke
-constexpr int kExitNotRealised = 4;  // a scenario's scripted event did not happen: it tested nothing
+constexpr int kExitFailed = 1;         // a scenario ran and a pass criterion failed
+constexpr int kExitBadInput = 2;       // bad input: a file, a flag
+constexpr int kExitInternal = 3;       // a bug: an invariant broke
+constexpr int kExitNotRealised = 4;    // a scenario's scripted event did not happen: it tested nothing
+constexpr int kExitReplayDiffers = 5;  // a replayed scenario's ground truth or tracks differ from its record
 }  // namespace
 
 int RunCommandLine(int argc, char** argv, const std::function<void(CLI::App&)>& add) {
@@ -37,6 +38,9 @@ int RunCommandLine(int argc, char** argv, const std::function<void(CLI::App&)>& 
   } catch (const PremiseFailed& unrealised) {
     std::cerr << "tgrsim: " << unrealised.what() << "\n";
     return kExitNotRealised;
+  } catch (const ReplayDiffers& differs) {
+    std::cerr << "tgrsim: " << differs.what() << "\n";
+    return kExitReplayDiffers;
   } catch (const InputError& error) {
     std::cerr << "tgrsim: " << error.what() << "\n";
     return kExitBadInput;

@@ -92,6 +92,10 @@ void RunRun(const RunArguments& args) {
                 t.embed_s, t.track_s, t.external_s, t.score_s, t.report_s);
   std::cout << line << "Report: " << options.report_dir.string() << " (metrics.json, summary.txt, events.csv, id_timeline.png"
             << (options.video ? ", overlay.mp4" : "") << ")\n";
+  if (result.replay_differs) {
+    throw ReplayDiffers(scenario.name +
+                        ": the replay's ground truth or tracks differ from the fingerprints in its replay section");
+  }
   if (result.outcome == harness::RunOutcome::kFailed) throw ScenarioFailed(scenario.name + ": a pass criterion failed");
   if (result.outcome == harness::RunOutcome::kNotRealised) {
     throw PremiseFailed(scenario.name +

@@ -15,6 +15,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/child_process.h"
+#include "common/fingerprint.h"
 #include "common/input_error.h"
 #include "common/ordered_worker.h"
 #include "common/staged_folder.h"
@@ -523,6 +524,52 @@ void JudgeRun(const Scenario& scenario, const GeneratedRun& run, RunResult* resu
   result->passed = result->outcome == RunOutcome::kPassed;
 }
 
+namespace {
+
+// Steps 3 and 4 of a run, shared by RunScenario and RunInMemory: the fingerprints, the scores, the
+// head figures, the verdicts.
+void ScoreAndJudge(const Scenario& scenario, const GeneratedRun& run, const std::vector<dataset::MotRow>& gt,
+                   const std::vector<dataset::MotRow>& tracks, const std::string& tracker_label, RunResult* result) {
+  const double min_visibility = scenario.output.min_visibility;
+  result->ground_truth_hash =
+      Fingerprint(dataset::FormatMotText(gt, dataset::MotFileKind::kGroundTruth) +
+                  dataset::FormatMotText(GroundTruthRows(run.frames, GtBox::kHeadShoulder, min_visibility),
+                                         dataset::MotFileKind::kGroundTruth));
+  result->tracks_hash = Fingerprint(dataset::FormatMotText(tracks, dataset::MotFileKind::kTracker));
+  result->replay_differs = scenario.replay.Given() && (result->ground_truth_hash != scenario.replay.ground_truth_hash ||
+                                                       result->tracks_hash != scenario.replay.tracks_hash);
+  RunScores scores = ScoreRun(gt, tracks, static_cast<int>(run.frames.size()),
+                              scenario.events.InFrames(scenario.world.frame_rate_hz), tracker_label);
+  result->figures = std::move(scores.figures);
+  result->timeline = std::move(scores.timeline);
+  if (scenario.head.given) {
+    result->head = ComputeHeadReport(run.frames, tracks, run.head_log, scenario.world.group_size, scenario.head.Vip(),
+                                     scenario.world.frame_rate_hz);
+    for (const auto& [name, value] : result->head.figures) result->figures[name] = value;
+  }
+  JudgeRun(scenario, run, result);
+}
+
+}  // namespace
+
+RunResult RunInMemory(const Scenario& scenario, const RunOptions& options) {
+  const Stopwatch start;
+  if (options.External()) throw InputError("a run in memory takes a built-in tracker, not an external one");
+  scenario.ValidateOrThrow();
+  RunOptions quiet = options;
+  quiet.video = false;
+  const GeneratedRun run = GenerateAndTrack(scenario, quiet, RunPaths{});
+  RunResult result;
+  result.tracker_name = scenario.tracking.tracker.name;
+  result.timings = run.timings;
+  const Stopwatch score;
+  ScoreAndJudge(scenario, run, GroundTruthRows(run.frames, GtBox::kWholeBody, scenario.output.min_visibility), run.tracks,
+                result.tracker_name, &result);
+  result.timings.score_s = score.Seconds();
+  result.timings.total_s = start.Seconds();
+  return result;
+}
+
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const Stopwatch start;
   CheckRunInput(scenario, options);
@@ -549,16 +596,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const std::string tracker_label = !options.tracker_output.empty() ? options.tracker_output.string()
                                     : options.External() ? "output of tracker command '" + options.tracker_command + "'"
                                                          : result.tracker_name;
-  RunScores scores =
-      ScoreRun(layout.gt, tracks, layout.info.seq_length, scenario.events.InFrames(scenario.world.frame_rate_hz), tracker_label);
-  result.figures = std::move(scores.figures);
-  result.timeline = std::move(scores.timeline);
-  if (scenario.head.given) {
-    result.head = ComputeHeadReport(run.frames, tracks, run.head_log, scenario.world.group_size, scenario.head.Vip(),
-                                    scenario.world.frame_rate_hz);
-    for (const auto& [name, value] : result.head.figures) result.figures[name] = value;
-  }
-  JudgeRun(scenario, run, &result);
+  ScoreAndJudge(scenario, run, layout.gt, tracks, tracker_label, &result);
   result.timings.score_s = score.Seconds();
   // 5. the report
   const Stopwatch files;
@@ -642,6 +680,12 @@ std::string FormatRunSummary(const Scenario& scenario, const RunResult& result) 
       std::snprintf(line, sizeof(line), "  %s  %-28s measured %s\n", status, v.criterion.Text().c_str(),
                     std::isnan(v.value) ? "n/a" : ShortestText(std::round(v.value * 1e4) / 1e4).c_str());
     }
+    out += line;
+  }
+  if (scenario.replay.Given()) {
+    std::snprintf(line, sizeof(line), "  REPLAY %s: ground truth %s (recorded %s), tracks %s (recorded %s)\n",
+                  result.replay_differs ? "DIFFERS" : "reproduced", result.ground_truth_hash.c_str(),
+                  scenario.replay.ground_truth_hash.c_str(), result.tracks_hash.c_str(), scenario.replay.tracks_hash.c_str());
     out += line;
   }
   const char* verdict = result.outcome == RunOutcome::kPassed ? "PASSED"

@@ -62,6 +62,11 @@ struct RunResult {
   metrics::IdTimeline timeline;
   HeadReport head;  // with a head section: what the robot saw (its figures are in `figures` too)
   RunTimings timings;
+  // Fingerprints of the ground truth (gt.txt then gt_hs.txt) and of the tracker's output file, as
+  // written: what a replay must reproduce (Scenario::replay).
+  std::string ground_truth_hash;
+  std::string tracks_hash;
+  bool replay_differs{false};  // the scenario has a replay section and a fingerprint differs
 };
 
 // Generates the scenario's sequence in memory, tracks it (the built-in tracker of its tracker
@@ -71,6 +76,10 @@ struct RunResult {
 // Throws InputError for bad input (a missing or malformed tracker output, a failing command);
 // nothing is left in report_dir then.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options);
+
+// The same run as RunScenario without a report: nothing is written (the search's runs). Only the
+// built-in trackers (options.External() is refused); options.video and report_dir are not used.
+RunResult RunInMemory(const Scenario& scenario, const RunOptions& options);
 
 // The summary table and one verdict line per criterion, as `tgrsim run` prints them.
 std::string FormatRunSummary(const Scenario& scenario, const RunResult& result);

@@ -231,6 +231,12 @@ void VisitScenario(V& v, Scenario& s) {
       s.head.controller.config->Visit(fields);
     });
   }
+  if (std::is_same_v<V, YamlReader> || s.replay.Given()) {
+    v.Section("replay", [&] {
+      v.Value("ground_truth_hash", s.replay.ground_truth_hash);
+      v.Value("tracks_hash", s.replay.tracks_hash);
+    });
+  }
   v.Section("events", [&] {
     v.Value("iou_threshold", s.events.iou_threshold);
     v.Value("min_absence_s", s.events.min_absence_s);
@@ -258,6 +264,17 @@ void HeadSection::ValidateOrThrow(int group_size) const {
   controller.config->ValidateOrThrow(group_size);
 }
 
+void ReplaySection::ValidateOrThrow() const {
+  for (const std::string* hash : {&ground_truth_hash, &tracks_hash}) {
+    const char* key = hash == &tracks_hash ? "replay.tracks_hash" : "replay.ground_truth_hash";
+    if (!Given()) break;
+    if (hash->empty()) throw FieldError(*hash, std::string(key) + " is missing: a replay names both fingerprints");
+    if (hash->size() != 16 || hash->find_first_not_of("0123456789abcdef") != std::string::npos) {
+      throw FieldError(*hash, std::string(key) + " must be 16 lower-case hex digits, got '" + *hash + "'");
+    }
+  }
+}
+
 void Scenario::ValidateOrThrow() const {
   if (name.empty() || name.find_first_of("/\\\n") != std::string::npos) {
     throw FieldError(name, "name must be a non-empty word without slashes, got '" + name + "'");
@@ -277,6 +294,7 @@ void Scenario::ValidateOrThrow() const {
   tracking.ValidateOrThrow();
   events.ValidateOrThrow();
   head.ValidateOrThrow(world.group_size);
+  replay.ValidateOrThrow();
   for (size_t k = 0; k < pass.size(); ++k) {
     const Criterion& c = pass[k];
     if (!c.OnEvent()) {

@@ -53,6 +53,18 @@ struct HeadSection {
   void ValidateOrThrow(int group_size) const;
 };
 
+// Section `replay`: the fingerprints a run of this scenario must reproduce (docs/scenarios.md,
+// "Replays"). `tgrsim search` writes it into every failure it keeps; `tgrsim run` compares and exits
+// 5 when either differs.
+struct ReplaySection {
+  std::string ground_truth_hash;  // Fingerprint of gt.txt and gt_hs.txt as written (16 hex digits)
+  std::string tracks_hash;        // Fingerprint of the tracker's output file as written
+
+  bool Given() const { return !ground_truth_hash.empty() || !tracks_hash.empty(); }
+  // Throws InputError unless both or neither are given, each 16 hex digits.
+  void ValidateOrThrow() const;
+};
+
 // One scenario: the world of one tour round, the camera and renderer, what is written, and (for
 // `tgrsim run`) the tracker under test, its detections and the criteria it must pass.
 struct Scenario {
@@ -67,6 +79,7 @@ struct Scenario {
   std::vector<Criterion> pass;        // all must hold for the run to pass
   EventConfig events;
   HeadSection head;
+  ReplaySection replay;
   bool long_run{false};  // key `long`: a full-length run, ctest label `full` as well
   // Tracking flags of a weakened tracker the scenario must catch (`tgrsim run ... FLAGS` exits 1):
   // ctest's scenario_weakened.<name>, label weakened (docs/scenarios.md). Not used by the run itself.
