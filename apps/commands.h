@@ -32,6 +32,9 @@ inline constexpr CommandInfo kCommands[] = {
     {"experiment", "tgrsim-sim",
      "The paper's tables (II-V, Fig. 4) on a synthetic TGRDB test split: render once, embed once, every tracker variant "
      "on the cache (exit 1: an ordering fails)"},
+    {"search", "tgrsim-sim",
+     "Falsification: sample a scenario space, climb toward failures by their margins, keep each failure as a scenario "
+     "file (and a shrunk one)"},
     {"render", "tgrsim-sim", "Render fisheye RGB, range and instance images of a MuJoCo scene"},
 };
 

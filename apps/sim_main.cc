@@ -1,10 +1,11 @@
 // tgrsim-sim: the commands that simulate and render (`tgrsim run`, `generate`, `dataset`,
-// `reid-data`, `experiment`, `render`): MuJoCo, the OSMesa renderer, video output.
+// `reid-data`, `experiment`, `search`, `render`): MuJoCo, the OSMesa renderer, video output.
 #include "apps/command_main.h"
 #include "apps/experiment_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
 #include "apps/run_command.h"
+#include "apps/search_command.h"
 #include "sim/mujoco_guard.h"
 
 int main(int argc, char** argv) {
@@ -17,5 +18,6 @@ int main(int argc, char** argv) {
     tgrsim::apps::AddReidDataCommand(app);
     tgrsim::apps::AddRunCommand(app);
     tgrsim::apps::AddExperimentCommand(app);
+    tgrsim::apps::AddSearchCommand(app);
   });
 }

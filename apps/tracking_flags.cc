@@ -117,4 +117,26 @@ tracker::TrackingOptions TrackingFlags::Apply(const tracker::TrackingOptions& ba
   return options;
 }
 
+std::string TrackingFlags::Text() const {
+  std::string text;
+  auto add = [&](const char* flag, const std::string& value) {
+    text += (text.empty() ? "" : " ") + std::string(flag) + " " + value;
+  };
+  if (!config.empty()) add("--config", config);
+  if (tracker_name) add("--tracker", *tracker_name);
+  if (features) add("--features", *features);
+  if (detections) add("--detections", *detections);
+  if (embedder_spec) add("--embedder", *embedder_spec);
+  if (detector_model) add("--detector", *detector_model);
+  if (detector_seed) add("--detector-seed", std::to_string(*detector_seed));
+  if (tau) add("--tau", ShortestText(*tau));
+  if (gallery) add("--gallery", std::to_string(*gallery));
+  if (distance) add("--distance", *distance);
+  if (max_age) add("--max-age", std::to_string(*max_age));
+  if (false_positives) add("--false-positives", ShortestText(*false_positives));
+  if (hs_miss) add("--hs-miss", ShortestText(*hs_miss));
+  if (jitter) add("--jitter", ShortestText(*jitter));
+  return text;
+}
+
 }  // namespace tgrsim::apps

@@ -34,6 +34,9 @@ struct TrackingFlags {
   // Returns `base` (or the --config file's options, when given) with the flags applied and
   // validated; throws InputError naming a bad flag value.
   tracker::TrackingOptions Apply(const tracker::TrackingOptions& base) const;
+
+  // The flags given, as a command line would spell them ("--tracker bytetrack --gallery 1"; "" for none).
+  std::string Text() const;
 };
 
 }  // namespace tgrsim::apps
