@@ -556,6 +556,10 @@ RunResult RunInMemory(const Scenario& scenario, const RunOptions& options) {
   const Stopwatch start;
   if (options.External()) throw InputError("a run in memory takes a built-in tracker, not an external one");
   scenario.ValidateOrThrow();
+  if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
+    throw InputError("detector.source " + scenario.tracking.detector.name +
+                     " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
+  }
   RunOptions quiet = options;
   quiet.video = false;
   const GeneratedRun run = GenerateAndTrack(scenario, quiet, RunPaths{});

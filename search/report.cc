@@ -89,6 +89,11 @@ void WriteCurve(const SearchSpace& space, const std::vector<RunRecord>& records,
     failures.push_back(failures.back() + (r.verdict == RunVerdict::kFail ? 1 : 0));
     distinct.push_back(CountDistinctFailures(space, so_far));
   }
+  std::string csv = "run,failures,distinct_failures\n";
+  for (size_t k = 1; k < failures.size(); ++k) {
+    csv += std::to_string(k) + "," + std::to_string(failures[k]) + "," + std::to_string(distinct[k]) + "\n";
+  }
+  WriteFileAtomically(file.parent_path() / "failures_per_run.csv", csv);
   PlotFrame plot(720, 420, 0, static_cast<double>(records.size()), 0, std::max(1, failures.back()));
   for (size_t k = 1; k < failures.size(); ++k) {
     cv::line(plot.image, plot.At(k - 1.0, failures[k - 1]), plot.At(static_cast<double>(k), failures[k]), {40, 40, 220}, 2,
@@ -227,7 +232,8 @@ Interval WilsonInterval(int successes, int trials) {
   const double p = successes / n;
   const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
   const double half = z / (1 + z * z / n) * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // exact at the ends: no successes reach 0, all of them 1
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == trials ? 1.0 : std::min(1.0, centre + half)};
 }
 
 void WriteSearchReport(const SearchSpace& space, const SearchReportInput& input, const std::vector<RunRecord>& records,

@@ -81,7 +81,7 @@ class RandomSampler : public Sampler {
 };
 
 // The cross-entropy method: the first round uniform; after each round, the worst share of it
-// (lowest ranking) refits the sampling distribution, a normal truncated to [0, 1) per numeric
+// (lowest ranking, ties at its quantile included) refits the sampling distribution, a normal truncated to [0, 1) per numeric
 // parameter and a categorical one per choice, smoothed with the previous fit; repeat.
 class CrossEntropySampler : public Sampler {
  public:
@@ -111,7 +111,11 @@ class CrossEntropySampler : public Sampler {
     std::vector<size_t> order(points.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ranking[a] < ranking[b]; });
-    const size_t elite = std::clamp<size_t>(static_cast<size_t>(std::ceil(elite_share_ * points.size())), 1, points.size());
+    // the elite: every point ranked at or below the elite share's quantile (ties included: runs
+    // that passed by the same saturated margin are equally good, and none of them is the fit alone)
+    size_t elite = std::clamp<size_t>(static_cast<size_t>(std::ceil(elite_share_ * points.size())), 1, points.size());
+    const double threshold = ranking[order[elite - 1]];
+    while (elite < points.size() && ranking[order[elite]] <= threshold) ++elite;
     for (size_t d = 0; d < choices_.size(); ++d) {
       if (choices_[d] > 0) {
         std::vector<double> counts(static_cast<size_t>(choices_[d]), 0.0);
@@ -140,15 +144,18 @@ class CrossEntropySampler : public Sampler {
   }
   void LoadState(const std::string& text) override {
     const json state = json::parse(text);
-    fitted_ = state.at("fitted").get<bool>();
-    mean_ = state.at("mean").get<std::vector<double>>();
-    std_ = state.at("std").get<std::vector<double>>();
-    probabilities_ = state.at("probabilities").get<std::vector<std::vector<double>>>();
-    rng_.Load(state.at("rng").get<std::string>());
-    if (mean_.size() != choices_.size() || std_.size() != choices_.size() || probabilities_.size() != choices_.size()) {
-      throw InputError("cross_entropy state: it has " + std::to_string(mean_.size()) + " parameters, the space " +
+    const auto mean = state.at("mean").get<std::vector<double>>();
+    const auto deviation = state.at("std").get<std::vector<double>>();
+    const auto probabilities = state.at("probabilities").get<std::vector<std::vector<double>>>();
+    if (mean.size() != choices_.size() || deviation.size() != choices_.size() || probabilities.size() != choices_.size()) {
+      throw InputError("cross_entropy state: it has " + std::to_string(mean.size()) + " parameters, the space " +
                        std::to_string(choices_.size()));
     }
+    rng_.Load(state.at("rng").get<std::string>());
+    fitted_ = state.at("fitted").get<bool>();
+    mean_ = mean;
+    std_ = deviation;
+    probabilities_ = probabilities;
   }
 
  private:

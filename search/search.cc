@@ -95,7 +95,14 @@ void SaveState(const SearchSpace& space, const SearchOptions& o, const State& s)
 
 std::unique_ptr<Sampler> SamplerAt(const SearchSpace& space, const SearchOptions& o, const State& s) {
   std::unique_ptr<Sampler> sampler = MakeSampler(o.sampler, ContextOf(space, o));
-  if (!s.sampler_state.empty()) sampler->LoadState(s.sampler_state);
+  if (!s.sampler_state.empty()) {
+    try {
+      sampler->LoadState(s.sampler_state);
+    } catch (const std::exception& error) {
+      throw InputError((o.out / "search.json").string() + ": sampler_state is not a " + o.sampler + " state (" + error.what() +
+                       ")");
+    }
+  }
   return sampler;
 }
 
@@ -197,7 +204,7 @@ void Finish(const SearchSpace& space, const SearchOptions& o, State* state) {
   fs::create_directories(o.out / "failures");
   std::vector<FailureFile> failures;
   for (const RunRecord& r : records) {
-    if (r.verdict != RunVerdict::kFail) continue;
+    if (r.verdict != RunVerdict::kFail || !o.failure_files) continue;
     FailureFile f;
     f.index = r.index;
     f.signature = r.failure;
@@ -233,7 +240,8 @@ void Finish(const SearchSpace& space, const SearchOptions& o, State* state) {
                                       "\n# FAILED " + shrunk.record.failure.Text() + ", margin " +
                                       Margin(shrunk.record.robustness) + "\n# replay: tgrsim run " + f.shrunk_file + "\n";
     WriteFailureFile(o.out / f.shrunk_file, shrunk.scenario, shrunk.record, shrunk_header);
-    f.shrunk_replayed = Replays(space, o.out / f.shrunk_file, r.failure, &replay);
+    // not shrunk: the same scenario as the original, replayed above
+    f.shrunk_replayed = steps.empty() ? f.replayed : Replays(space, o.out / f.shrunk_file, r.failure, &replay);
     Log(o, "failure " + f.shrunk_file + ": " + (steps.empty() ? "not shrunk" : steps) + "; replay " +
                (f.shrunk_replayed ? "reproduced" : "DIFFERS"));
     failures.push_back(f);

@@ -25,8 +25,9 @@ struct SearchOptions {
   int budget{40};      // runs
   int round_size{10};  // runs per round (the last round may be shorter)
   double elite_share{0.2};
-  int shrink_steps{6};  // runs each failure's shrinking may take (0: not shrunk)
-  int shard{0};         // 1..shards: run this shard of the current round only; 0: everything
+  int shrink_steps{6};       // runs each failure's shrinking may take (0: not shrunk)
+  bool failure_files{true};  // write, shrink and replay the failures (off: counting only, as in sampler comparisons)
+  int shard{0};              // 1..shards: run this shard of the current round only; 0: everything
   int shards{1};
   bool merge{false};  // merge the current round (every shard done), then finish if it was the last
   // Applied to every run's scenario (the command's tracking flags); `adjust_text` names it for

@@ -147,8 +147,9 @@ ShrinkOutcome Shrink(const SearchSpace& space, const harness::Scenario& failing,
         } catch (const YAML::Exception&) {
           continue;
         }
-        double next = now + (home - now) / 2.0;
-        if (p.kind == Parameter::Kind::kInteger) next = home > now ? std::floor(next) : std::ceil(next);
+        double next = p.Rounded(now + (home - now) / 2.0);
+        if (p.kind == Parameter::Kind::kInteger)
+          next = home > now ? std::floor(now + (home - now) / 2.0) : std::ceil(now + (home - now) / 2.0);
         if (p.kind == Parameter::Kind::kInteger && next == now) next = home;
         if (std::abs(next - now) < 1e-9 * std::max(1.0, std::abs(now))) continue;
         const std::string text =

@@ -186,8 +186,8 @@ void ReadParameter(SearchSpace& space, const YAML::Node& node, const YAML::Node&
   }
   for (const double u : probes) {
     YAML::Node tree = YAML::Clone(space.base);
-    SetKeyPath(tree, p.key, p.ValueAt(u));
     try {
+      SetKeyPath(tree, p.key, p.ValueAt(u));
       ParseTree(space, tree, "the base scenario with " + p.key + " = " + p.TextAt(u));
     } catch (const InputError& error) {
       throw InputError(
@@ -231,11 +231,7 @@ const NameTable<Parameter::Kind>& NamesOf(Parameter::Kind) {
 YAML::Node Parameter::ValueAt(double u) const {
   u = std::clamp(u, 0.0, std::nextafter(1.0, 0.0));
   switch (kind) {
-    case Kind::kUniform: {
-      // on a grid of 1e-4 of the range: short numbers in files, and still the range's extremes
-      const double step = (high - low) * 1e-4;
-      return YAML::Node(ShortestText(std::clamp(low + std::round(u * 1e4) * step, low, high)));
-    }
+    case Kind::kUniform: return YAML::Node(ShortestText(Rounded(low + u * (high - low))));
     case Kind::kInteger: {
       const double count = high - low + 1.0;
       return YAML::Node(std::to_string(static_cast<long long>(low + std::floor(u * count))));
@@ -243,6 +239,14 @@ YAML::Node Parameter::ValueAt(double u) const {
     case Kind::kChoice: break;
   }
   return YAML::Clone(choices[static_cast<size_t>(std::floor(u * choices.size()))]);
+}
+
+double Parameter::Rounded(double value) const {
+  if (kind == Kind::kInteger) return std::round(value);
+  if (kind != Kind::kUniform) return value;
+  // to about 1e-4 of the range: short numbers in files, and still the range's extremes
+  const double scale = std::pow(10.0, std::max(0.0, 4.0 - std::floor(std::log10(high - low))));
+  return std::clamp(std::round(value * scale) / scale, low, high);
 }
 
 std::string Parameter::TextAt(double u) const {

@@ -28,6 +28,9 @@ struct Parameter {
 
   // The parameter's YAML value at u in [0, 1).
   YAML::Node ValueAt(double u) const;
+  // A number of the range on the grid values are written on (about 1e-4 of a uniform range; whole
+  // numbers for an integer range).
+  double Rounded(double value) const;
   // The value as results.csv writes it ("0.8125", "7", "left").
   std::string TextAt(double u) const;
   // How many bins a parameter's range has for the distinct-failure cells and the regions: its
