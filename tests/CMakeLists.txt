@@ -128,6 +128,25 @@ tgrsim_add_test(harness_test
   LIBS tgrsim::experiment tgrsim::dataset_builder tgrsim::harness)
 target_compile_definitions(harness_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+tgrsim_add_test(search_test
+  SOURCES search/evaluation_test.cc search/report_test.cc search/sampler_test.cc search/shrink_test.cc search/space_test.cc
+  LIBS tgrsim::search)
+target_compile_definitions(search_test PRIVATE TGRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `tgrsim search` end to end on a tiny space (label search: release only): bad input refused, a
+# search's failures replayed by `tgrsim run`, shards merged round by round equal to one process.
+add_test(NAME search.tiny_crossing
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/search/search_cli_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
+          "${CMAKE_BINARY_DIR}/search-tests/tiny_crossing")
+set_tests_properties(search.tiny_crossing PROPERTIES LABELS search TIMEOUT 900 COST 120)
+# The samplers compared on a shipped space (docs/search.md): cross_entropy must find at least twice
+# as many distinct failures as random at the same budget, over 3 seeds (labels search and full:
+# about 40 minutes, left out of the default run).
+add_test(NAME search.samplers_compared
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/search/samplers_compared_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
+          "${CMAKE_BINARY_DIR}/search-tests/samplers_compared")
+set_tests_properties(search.samplers_compared PROPERTIES LABELS "search;full" TIMEOUT 7200)
+
 if(NOT TGRSIM_SANITIZE)
   tgrsim_add_test(harness_render_test
     SOURCES harness/generate_test.cc dataset_builder/reid_data_test.cc
@@ -239,6 +258,13 @@ add_test(NAME slurm.dataset_on_cluster
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/dataset_on_cluster_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/slurm-test")
 set_tests_properties(slurm.dataset_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200 COST 70)
+
+# A search through Slurm on the one-node cluster: two shards per round, one array and one merge
+# per round, equal to the one-process search (label slurm).
+add_test(NAME slurm.search_on_cluster
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/search_on_cluster_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
+          "${CMAKE_BINARY_DIR}/slurm-search-test")
+set_tests_properties(slurm.search_on_cluster PROPERTIES LABELS slurm TIMEOUT 1200 COST 60)
 
 # reid/train.py on a tiny crop set, exported and checked in OpenCV (label slow: release only).
 add_test(NAME reid.train_smoke
