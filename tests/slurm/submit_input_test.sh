@@ -23,9 +23,11 @@ expect() {  # expect MESSAGE_REGEX COMMAND...
 out="${scratch}/out"
 expect "--shards must be a whole number >= 1, got '0'" "${submit}" dataset "${scenario}" --out "${out}" --shards 0 --tgrsim "${tgrsim}"
 expect "--shards must be a whole number >= 1, got '3/2'" "${submit}" dataset "${scenario}" --out "${out}" --shards 3/2 --tgrsim "${tgrsim}"
-expect "KIND must be dataset, experiment or reid-data, got 'render'" "${submit}" render "${scenario}" --out "${out}"
+expect "KIND must be dataset, experiment, reid-data or search, got 'render'" "${submit}" render "${scenario}" --out "${out}"
 expect "nope.yaml: no such file" "${submit}" dataset "${scratch}/nope.yaml" --out "${out}" --tgrsim "${tgrsim}"
 expect "--rerun shard 5 is outside 1..4" "${submit}" dataset "${scenario}" --out "${out}" --shards 4 --rerun 5 --tgrsim "${tgrsim}"
+expect "--rounds is for a search only" "${submit}" dataset "${scenario}" --out "${out}" --rounds 2 --tgrsim "${tgrsim}"
+expect "--rounds must be a whole number >= 1, got 'x'" "${submit}" search "${scenario}" --out "${out}" --rounds x --tgrsim "${tgrsim}"
 expect "--out DIR is required" "${submit}" dataset "${scenario}" --tgrsim "${tgrsim}"
 # a PATH with the shell tools the script uses and no Slurm
 mkdir -p "${scratch}/bin"
