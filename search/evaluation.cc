@@ -16,10 +16,15 @@ using nlohmann::json;
 // A run whose premise failed ranks after every run whose premise held, by how far it missed.
 constexpr double kPremiseRank = 1000.0;
 
-double TermMargin(const ObjectiveTerm& term, const harness::Verdict& verdict) {
+double TermMargin(const ObjectiveTerm& term, const harness::Verdict& verdict, double frame_rate_hz) {
   using Status = harness::Verdict::Status;
   if (verdict.status == Status::kInconclusive || verdict.status == Status::kNotJudged) return kNaN;
-  if (term.criterion.OnEvent()) return verdict.margin_s / term.scale;
+  if (term.criterion.OnEvent()) {
+    if (std::isfinite(verdict.margin_s)) return verdict.margin_s / term.scale;
+    // failed without a measure of by how much (the id never came back): by its whole window
+    if (verdict.status == Status::kFail) return -(verdict.last_frame - verdict.first_frame + 1) / frame_rate_hz / term.scale;
+    return kNaN;
+  }
   if (!std::isfinite(verdict.value)) return kNaN;
   const double t = term.criterion.threshold;
   switch (term.criterion.op) {
@@ -66,7 +71,10 @@ RunRecord Assess(const SearchSpace& space, const harness::Scenario& scenario, co
       record.premise_slack = -1.0;  // not started: as far from holding as a rule measures
     }
   }
+  // a term fails with a margin below 0; one without a margin judged nothing (a figure that could
+  // not be computed, an inconclusive or unjudged event criterion)
   bool failed = false;
+  bool unjudged = false;
   const harness::Verdict* worst = nullptr;
   double worst_margin = 0.0;
   for (size_t k = 0; k < space.objective.size(); ++k) {
@@ -74,21 +82,24 @@ RunRecord Assess(const SearchSpace& space, const harness::Scenario& scenario, co
     TermResult term;
     term.status = harness::NamesOf(v.status).Name(v.status);
     term.value = v.criterion.OnEvent() ? v.margin_s : v.value;
-    term.margin = TermMargin(space.objective[k], v);
-    if (std::isnan(term.margin)) record.premise_held = false;
-    if (v.status == harness::Verdict::Status::kFail) {
-      failed = true;
-      const double m = std::isnan(term.margin) ? -1e9 : term.margin;
-      if (worst == nullptr || m < worst_margin) {
-        worst = &v;
-        worst_margin = m;
-      }
-    }
-    if (std::isfinite(term.margin)) {
+    term.margin = TermMargin(space.objective[k], v, scenario.world.frame_rate_hz);
+    if (std::isnan(term.margin)) {
+      unjudged = true;
+    } else {
       record.robustness = std::isnan(record.robustness) ? term.margin : std::min(record.robustness, term.margin);
+      if (v.status == harness::Verdict::Status::kFail) {
+        failed = true;
+        if (worst == nullptr || term.margin < worst_margin) {
+          worst = &v;
+          worst_margin = term.margin;
+        }
+      }
     }
     record.terms.push_back(term);
   }
+  // as `tgrsim run` decides: a failure counts when every event happened, even beside a term that
+  // judged nothing; without a failure, a term that judged nothing makes the run test nothing
+  record.premise_held = record.premise_held && (failed || !unjudged);
   if (!record.premise_held) {
     record.verdict = RunVerdict::kPremise;
     record.robustness = kNaN;
@@ -110,7 +121,6 @@ RunRecord Assess(const SearchSpace& space, const harness::Scenario& scenario, co
       std::sort(f.people.begin(), f.people.end());
     }
   }
-  (void)scenario;
   return record;
 }
 

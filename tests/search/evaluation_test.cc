@@ -178,18 +178,19 @@ TEST(AssessTest, AnEventThatNeverStartedRanksAsAFullMiss) {
   EXPECT_DOUBLE_EQ(r.ranking, 1001.0);
 }
 
-TEST(AssessTest, ANotJudgedVerdictGivesPremiseEvenWhenTheEventsHappened) {
+TEST(AssessTest, AFigureFailureBesideANotJudgedEventCriterionIsAFailureWhenTheEventsHappened) {
+  // every event happened and HOTA failed: tgrsim run exits 1, so the search counts a failure
   const SearchSpace space = ObjectiveSpace({{"HOTA >= 0.5", 0.1}, {"event cross_p5_p3: ids_kept", 2.0}});
   harness::RunResult result;
   result.verdicts = {FigureVerdict("HOTA >= 0.5", 0.2, Status::kFail),
                      EventVerdict("event cross_p5_p3: ids_kept", kNaN, Status::kNotJudged, 240)};
   result.events = {CrossEvent(true, 0.3)};
   const RunRecord r = Assess(space, kAnyScenario, result);
-  EXPECT_EQ(r.verdict, RunVerdict::kPremise);  // not a counterexample, though HOTA failed
-  EXPECT_FALSE(r.premise_held);
-  EXPECT_TRUE(std::isnan(r.robustness));
-  EXPECT_GE(r.ranking, 1000.0);
-  EXPECT_NEAR(r.terms[0].margin, -3.0, 1e-12);  // the figure's margin is still recorded
+  EXPECT_EQ(r.verdict, RunVerdict::kFail);
+  EXPECT_TRUE(r.premise_held);
+  EXPECT_NEAR(r.robustness, -3.0, 1e-12);  // (0.2 - 0.5) / 0.1
+  EXPECT_TRUE(std::isnan(r.terms[1].margin));
+  EXPECT_EQ(r.failure.criterion, "HOTA >= 0.5");
 }
 
 TEST(AssessTest, AnInconclusiveVerdictGivesPremise) {
@@ -330,6 +331,36 @@ TEST(RunVerdictTest, NamesArePassFailPremise) {
   EXPECT_EQ(NamesOf(RunVerdict{}).Name(RunVerdict::kPass), "pass");
   EXPECT_EQ(NamesOf(RunVerdict{}).Name(RunVerdict::kFail), "fail");
   EXPECT_EQ(NamesOf(RunVerdict{}).Name(RunVerdict::kPremise), "premise");
+}
+
+TEST(AssessTest, AnEventFailureWithoutAMarginFailsByItsWholeWindow) {
+  // same_id_within when the id never came back: JudgeEvents gives FAIL and no margin_s; the search
+  // counts it a failure by the window's length: frames 100-349 at 25 fps = 10 s, scale 2 -> -5
+  const SearchSpace space = ObjectiveSpace({{"event cross_p5_p3: same_id_within 1.0", 2.0}});
+  harness::RunResult result;
+  result.verdicts = {EventVerdict("event cross_p5_p3: same_id_within 1.0", kNaN, Status::kFail, 349)};
+  result.events = {CrossEvent(true, 0.5)};
+  harness::Scenario scenario;
+  scenario.world.frame_rate_hz = 25.0;
+  const RunRecord r = Assess(space, scenario, result);
+  EXPECT_EQ(r.verdict, RunVerdict::kFail);
+  EXPECT_NEAR(r.terms[0].margin, -5.0, 1e-12);
+  EXPECT_NEAR(r.robustness, -5.0, 1e-12);
+  EXPECT_EQ(r.failure.event, "cross_p5_p3");
+}
+
+TEST(AssessTest, AFailureBesideATermThatJudgedNothingIsAFailure) {
+  // as tgrsim run decides (a failed criterion outweighs an inconclusive one): exit 1, so a failure
+  const SearchSpace space =
+      ObjectiveSpace({{"event cross_p5_p3: same_id_within 1.0", 1.0}, {"event cross_p5_p3: ids_kept", 2.0}});
+  harness::RunResult result;
+  result.verdicts = {EventVerdict("event cross_p5_p3: same_id_within 1.0", kNaN, Status::kInconclusive, 349),
+                     EventVerdict("event cross_p5_p3: ids_kept", -0.88, Status::kFail, 349)};
+  result.events = {CrossEvent(true, 0.2)};
+  const RunRecord r = Assess(space, kAnyScenario, result);
+  EXPECT_EQ(r.verdict, RunVerdict::kFail);
+  EXPECT_NEAR(r.robustness, -0.44, 1e-12);
+  EXPECT_EQ(r.failure.criterion, "event cross_p5_p3: ids_kept");
 }
 
 }  // namespace evaluation_test
