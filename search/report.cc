@@ -63,8 +63,8 @@ struct PlotFrame {
       Text(ShortestText(std::round(y * 100) / 100), At(x0, y) + cv::Point(-60, 4), 0.4);
     }
     Text(x_label, {area.x + area.width / 2 - 60, image.rows - 20});
-    Text(y_label, {5, 20});
-    Text(title, {area.x + 120, 20}, 0.5);
+    Text(title, {area.x, 14}, 0.45);
+    Text(y_label, {5, area.y - 4}, 0.4);
   }
 };
 
@@ -306,8 +306,8 @@ void WriteSearchReport(const SearchSpace& space, const SearchReportInput& input,
       if (p.kind == Parameter::Kind::kChoice) {
         region = p.choice_texts[static_cast<size_t>(b)];
       } else {
-        region = "[" + ShortestText(AxisValue(p, double(b) / bins)) + ", " +
-                 ShortestText(AxisValue(p, std::nextafter((b + 1.0) / bins, 0.0))) + "]";
+        region = "[" + ShortestText(p.Rounded(AxisValue(p, double(b) / bins))) + ", " +
+                 ShortestText(p.Rounded(AxisValue(p, std::nextafter((b + 1.0) / bins, 0.0)))) + "]";
       }
       const Interval ci = WilsonInterval(bad, ok);
       md += "| `" + p.key + "` | " + region + " | " + std::to_string(runs) + " | " + std::to_string(ok) + " (" +

@@ -58,10 +58,16 @@ State LoadState(const SearchSpace& space, const SearchOptions& o) {
   std::error_code error;
   if (!fs::exists(file, error)) {
     if (fs::exists(o.out, error) && !fs::is_directory(o.out, error)) throw InputError(o.out.string() + ": not a folder");
-    if (fs::is_directory(o.out, error) && !fs::is_empty(o.out, error) && !fs::is_directory(o.out / "runs", error)) {
-      throw InputError(o.out.string() +
-                       ": a folder that holds something other than a search (no search.json, no runs/): "
-                       "give a new or empty folder");
+    // a new search goes into a missing or empty folder, or one holding only what a search writes
+    // (its runs, a Slurm submission's logs)
+    if (fs::is_directory(o.out, error)) {
+      const std::set<std::string> ours = {"runs", "slurm-logs"};
+      for (const fs::directory_entry& entry : fs::directory_iterator(o.out, error)) {
+        if (ours.count(entry.path().filename().string()) == 0) {
+          throw InputError(o.out.string() + ": a folder that holds something other than a search (" +
+                           entry.path().filename().string() + ", and no search.json): give a new or empty folder");
+        }
+      }
     }
     return {};
   }

@@ -76,18 +76,19 @@ common=(--parsable --mem "${mem}" --cpus-per-task "${cpus}" --time "${time_limit
 [[ -n "${extra_sbatch}" ]] && common+=(${extra_sbatch})
 
 if [[ "${kind}" == search ]]; then
-  # one array and one merge per round, each after the previous merge
+  # one array and one merge per round, each after the previous merge; a job whose dependency can
+  # no longer be met (a task failed) is cancelled, not left pending
   after=()
   for round in $(seq "${rounds}"); do
     tasks=$(sbatch "${common[@]}" "${after[@]}" --job-name "tgrsim-search-r${round}" --array "${array}" \
       --output "${out}/slurm-logs/%A_%a.out" \
       "${here}/task.sh" "${tgrsim}" "${kind}" "${target}" "${out}" "${shards}" "${tgrsim_args[@]}")
     tasks="${tasks%%;*}"
-    merge=$(sbatch "${common[@]}" --job-name "tgrsim-search-r${round}-merge" --dependency "afterok:${tasks}" \
+    merge=$(sbatch "${common[@]}" --job-name "tgrsim-search-r${round}-merge" --dependency "afterok:${tasks}" --kill-on-invalid-dep=yes \
       --output "${out}/slurm-logs/%j_merge.out" \
       "${here}/merge.sh" "${tgrsim}" "${kind}" "${target}" "${out}" "${tgrsim_args[@]}")
     merge="${merge%%;*}"
-    after=(--dependency "afterok:${merge}")
+    after=(--dependency "afterok:${merge}" --kill-on-invalid-dep=yes)
     echo "round ${round}: tasks ${tasks} (array ${array} of ${shards}), merge ${merge}"
   done
   echo "tasks ${tasks} (the last round's)"

@@ -9,7 +9,7 @@ tgrsim="$1"
 source_dir="$2"
 scratch="$3"
 space="${source_dir}/tests/search/spaces/tiny_crossing.yaml"
-search_args=(--budget 4 --round-size 2 --sampler cross_entropy --seed 5 --tracker bytetrack --no-failure-files --quiet)
+search_args=(--budget 3 --round-size 2 --sampler cross_entropy --seed 5 --tracker bytetrack --no-failure-files --quiet)
 submit="${source_dir}/scripts/slurm/submit.sh"
 rm -rf "${scratch}"
 mkdir -p "${scratch}"
@@ -38,7 +38,7 @@ jobs=$(sed -n 's/^round [0-9]*: tasks \([0-9]*\) .*, merge \([0-9]*\)$/\1,\2/p' 
 wait_jobs "${jobs}"
 echo "through Slurm: $(( $(date +%s) - start )) s"
 last_merge=$(sed -n 's/^merge \([0-9]*\) .*/\1/p' "${scratch}/submit.txt")
-grep -q "4 runs" "${scratch}"/sharded/slurm-logs/"${last_merge}"_merge.out || {
+grep -q "3 runs" "${scratch}"/sharded/slurm-logs/"${last_merge}"_merge.out || {
   cat "${scratch}"/sharded/slurm-logs/*; echo "the last merge did not finish the search" >&2; exit 1; }
 cmp "${scratch}/reference/results.csv" "${scratch}/sharded/results.csv"
 echo "the search through Slurm equals the one-process search"
