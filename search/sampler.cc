@@ -81,7 +81,7 @@ class RandomSampler : public Sampler {
 };
 
 // The cross-entropy method: the first round uniform; after each round, the worst share of it
-// (lowest ranking, ties at its quantile included) refits the sampling distribution, a normal truncated to [0, 1) per numeric
+// (lowest ranking, ties at its quantile and every failure included) refits the sampling distribution, a normal truncated to [0, 1) per numeric
 // parameter and a categorical one per choice, smoothed with the previous fit; repeat.
 class CrossEntropySampler : public Sampler {
  public:
@@ -112,10 +112,13 @@ class CrossEntropySampler : public Sampler {
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ranking[a] < ranking[b]; });
     // the elite: every point ranked at or below the elite share's quantile (ties included: runs
-    // that passed by the same saturated margin are equally good, and none of them is the fit alone)
+    // that passed by the same saturated margin are equally good, and none of them is the fit
+    // alone), and every failure (ranking < 0) once there are more than the quantile holds: as in
+    // cross-entropy for rare events, the level stops at the failure threshold, and the fit then
+    // covers the failures found rather than the few with the lowest margins
     size_t elite = std::clamp<size_t>(static_cast<size_t>(std::ceil(elite_share_ * points.size())), 1, points.size());
-    const double threshold = ranking[order[elite - 1]];
-    while (elite < points.size() && ranking[order[elite]] <= threshold) ++elite;
+    const double threshold = std::max(ranking[order[elite - 1]], -0.0);
+    while (elite < points.size() && (ranking[order[elite]] <= threshold || ranking[order[elite]] < 0.0)) ++elite;
     for (size_t d = 0; d < choices_.size(); ++d) {
       if (choices_[d] > 0) {
         std::vector<double> counts(static_cast<size_t>(choices_[d]), 0.0);
