@@ -81,13 +81,18 @@ class RandomSampler : public Sampler {
 };
 
 // The cross-entropy method: the first round uniform; after each round, the worst share of it
-// (lowest ranking, ties at its quantile and every failure included) refits the sampling distribution, a normal truncated to [0, 1) per numeric
+// (lowest ranking, ties at its quantile and every failure included) refits the sampling distribution
+// (a fifth of each later round still uniform), a normal truncated to [0, 1) per numeric
 // parameter and a categorical one per choice, smoothed with the previous fit; repeat.
 class CrossEntropySampler : public Sampler {
  public:
   static constexpr double kSmoothing = 0.7;  // weight of the new fit
   static constexpr double kMinStd = 0.05;    // in the unit cube: keeps exploring
   static constexpr double kMinShare = 0.05;  // of a choice's value, before normalising
+  // after the first round, this share of each round's points is drawn uniformly (a defensive
+  // mixture): failures of a tracker come in separate, noisy pockets, and a fit that found one
+  // pocket would otherwise never see the others
+  static constexpr double kUniformShare = 0.2;
 
   explicit CrossEntropySampler(const SamplerContext& context)
       : choices_(context.choices), elite_share_(context.elite_share), rng_(context.seed) {
@@ -101,7 +106,8 @@ class CrossEntropySampler : public Sampler {
     std::vector<Point> points;
     for (int k = 0; k < count; ++k) {
       Point p(choices_.size());
-      for (size_t d = 0; d < choices_.size(); ++d) p[d] = fitted_ ? DrawOne(d) : rng_.Uniform();
+      const bool uniform = !fitted_ || rng_.Uniform() < kUniformShare;
+      for (size_t d = 0; d < choices_.size(); ++d) p[d] = uniform ? rng_.Uniform() : DrawOne(d);
       points.push_back(p);
     }
     return points;

@@ -248,12 +248,15 @@ TEST(CrossEntropyTest, AChoiceConcentratesOnTheValueRankedFirst) {
     if (round < 4) sampler->Learn(points, rank(points));
   }
   int favoured = 0;
+  int fitted = 0;
   for (const Point& p : points) {
-    // a fitted choice is drawn at its value's middle: 1/6, 1/2 or 5/6
+    // a fitted choice is drawn at its value's middle (1/6, 1/2 or 5/6); a fifth of the round, on
+    // average, is the defensive mixture's uniform draws
     const double v = p[1] * 3.0 - 0.5;
-    EXPECT_NEAR(v, std::round(v), 1e-12);
+    fitted += std::abs(v - std::round(v)) < 1e-12 ? 1 : 0;
     favoured += p[1] >= 2.0 / 3.0 ? 1 : 0;
   }
+  EXPECT_GE(fitted, 10);
   EXPECT_GT(favoured, 10);  // more than half of the round
 }
 

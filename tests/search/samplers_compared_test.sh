@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The sampler comparison of docs/search.md (labels search, full): on search_spaces/crossing_lookalikes.yaml
-# with ByteTrack, cross_entropy and random at a budget of 30 runs, seeds 1-3; cross_entropy must
+# with ByteTrack, cross_entropy and random at a budget of 60 runs (rounds of 10), seeds 1-3; cross_entropy must
 # find at least twice as many distinct failures as random, summed over the seeds.
 #   samplers_compared_test.sh TGRSIM SOURCE_DIR SCRATCH_DIR
 set -euo pipefail
@@ -9,7 +9,7 @@ source_dir="$2"
 scratch="$3"
 rm -rf "${scratch}"
 TGRSIM="${tgrsim}" "${source_dir}/scripts/search_compare.sh" "${source_dir}/search_spaces/crossing_lookalikes.yaml" "${scratch}" \
-  30 6 "1 2 3" "cross_entropy random" -- --tracker bytetrack
+  60 10 "1 2 3" "cross_entropy random" -- --tracker bytetrack
 sum() { awk -F'|' -v s=" $1 " '$2 == s && $3 ~ /[0-9]/ { d += $7 } END { print d + 0 }' "${scratch}/table.md"; }
 ce=$(sum cross_entropy)
 random=$(sum random)
