@@ -140,8 +140,8 @@ add_test(NAME search.tiny_crossing
           "${CMAKE_BINARY_DIR}/search-tests/tiny_crossing")
 set_tests_properties(search.tiny_crossing PROPERTIES LABELS search TIMEOUT 900 COST 120)
 # The samplers compared on a shipped space (docs/search.md): cross_entropy must find at least twice
-# as many distinct failures as random at the same budget, over 3 seeds (labels search and full:
-# about 40 minutes, left out of the default run).
+# as many distinct failures as random at the same budget, over 6 seeds (labels search and full: about
+# 70 minutes, left out of the default run). It fails today (1.88x): issue 26's target is open.
 add_test(NAME search.samplers_compared
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/search/samplers_compared_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/search-tests/samplers_compared")
