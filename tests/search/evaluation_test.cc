@@ -328,9 +328,9 @@ TEST(RecordJsonTest, AnUnknownVerdictIsRefusedNamingTheLabelAndTheVerdict) {
 }
 
 TEST(RunVerdictTest, NamesArePassFailPremise) {
-  EXPECT_EQ(NamesOf(RunVerdict{}).Name(RunVerdict::kPass), "pass");
-  EXPECT_EQ(NamesOf(RunVerdict{}).Name(RunVerdict::kFail), "fail");
-  EXPECT_EQ(NamesOf(RunVerdict{}).Name(RunVerdict::kPremise), "premise");
+  EXPECT_STREQ(NamesOf(RunVerdict{}).Name(RunVerdict::kPass), "pass");
+  EXPECT_STREQ(NamesOf(RunVerdict{}).Name(RunVerdict::kFail), "fail");
+  EXPECT_STREQ(NamesOf(RunVerdict{}).Name(RunVerdict::kPremise), "premise");
 }
 
 TEST(AssessTest, AnEventFailureWithoutAMarginFailsByItsWholeWindow) {
