@@ -183,17 +183,27 @@ RunPaths RunPaths::Of(const fs::path& dir, const std::string& name) {
   return p;
 }
 
-void CheckRunInput(const Scenario& scenario, const RunOptions& options) {
+namespace {
+
+// What any run of a scenario needs, with a report or without: a valid scenario whose detections
+// come from the generated tour.
+void CheckScenarioRunnable(const Scenario& scenario) {
   scenario.ValidateOrThrow();
+  if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
+    throw InputError("run: detector.source " + scenario.tracking.detector.name +
+                     " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
+  }
+}
+
+}  // namespace
+
+void CheckRunInput(const Scenario& scenario, const RunOptions& options) {
+  CheckScenarioRunnable(scenario);
   if (!options.tracker_output.empty() && !options.tracker_command.empty()) {
     throw InputError("run: give a tracker output or a tracker command, not both");
   }
   if (!options.tracker_output.empty() && !fs::is_regular_file(options.tracker_output)) {
     throw InputError(options.tracker_output.string() + ": no such tracker output file");
-  }
-  if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
-    throw InputError("run: detector.source " + scenario.tracking.detector.name +
-                     " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
   }
   CheckReplaceableFolder(options.report_dir, {"metrics.json", "scenario.yaml"}, "tgrsim run report");
 }
@@ -555,11 +565,7 @@ void ScoreAndJudge(const Scenario& scenario, const GeneratedRun& run, const std:
 RunResult RunInMemory(const Scenario& scenario, const RunOptions& options) {
   const Stopwatch start;
   if (options.External()) throw InputError("a run in memory takes a built-in tracker, not an external one");
-  scenario.ValidateOrThrow();
-  if (scenario.tracking.detector.config->ReadsSequenceFiles()) {
-    throw InputError("detector.source " + scenario.tracking.detector.name +
-                     " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
-  }
+  CheckScenarioRunnable(scenario);
   RunOptions quiet = options;
   quiet.video = false;
   const GeneratedRun run = GenerateAndTrack(scenario, quiet, RunPaths{});

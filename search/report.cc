@@ -68,11 +68,6 @@ struct PlotFrame {
   }
 };
 
-double UnitOf(const Parameter& p, const RunRecord& r, size_t k) {
-  (void)p;
-  return r.u[k];
-}
-
 // The parameter's value at u, as a number on its axis (a choice: its index).
 double AxisValue(const Parameter& p, double u) {
   if (p.kind == Parameter::Kind::kChoice) return std::floor(u * p.choices.size());
@@ -130,8 +125,8 @@ void WriteScatter(const SearchSpace& space, const std::vector<RunRecord>& record
   }
   scale = std::max(scale, 1e-9);
   for (const RunRecord& r : records) {
-    const double y = two ? AxisValue(space.parameters[b], UnitOf(space.parameters[b], r, b)) : r.robustness;
-    const cv::Point at = plot.At(AxisValue(pa, UnitOf(pa, r, a)), std::isfinite(y) ? y : lo_b);
+    const double y = two ? AxisValue(space.parameters[b], r.u[b]) : r.robustness;
+    const cv::Point at = plot.At(AxisValue(pa, r.u[a]), std::isfinite(y) ? y : lo_b);
     if (r.verdict == RunVerdict::kPremise) {
       cv::drawMarker(plot.image, at, {160, 160, 160}, cv::MARKER_CROSS, 10, 1);
       continue;
@@ -296,8 +291,7 @@ void WriteSearchReport(const SearchSpace& space, const SearchReportInput& input,
     for (int b = 0; b < bins; ++b) {
       int runs = 0, ok = 0, bad = 0;
       for (const RunRecord& r : records) {
-        if (p.BinOf(r.u[k], 3) != b && p.kind != Parameter::Kind::kChoice) continue;
-        if (p.kind == Parameter::Kind::kChoice && p.BinOf(r.u[k], 3) != b) continue;
+        if (p.BinOf(r.u[k], 3) != b) continue;
         ++runs;
         ok += r.premise_held ? 1 : 0;
         bad += r.verdict == RunVerdict::kFail ? 1 : 0;

@@ -203,8 +203,8 @@ bool Replays(const SearchSpace& space, const fs::path& path, const FailureSignat
   return !result.replay_differs && run->verdict == RunVerdict::kFail && run->failure.SameAs(signature);
 }
 
-void Finish(const SearchSpace& space, const SearchOptions& o, State* state) {
-  const std::vector<RunRecord> records = ReadAllRuns(space, o);
+// Writes the results of a search whose rounds are all merged (records: all its runs).
+void Finish(const SearchSpace& space, const SearchOptions& o, const std::vector<RunRecord>& records, State* state) {
   WriteFileAtomically(o.out / "results.csv", FormatResultsCsv(space, records));
   WriteFileAtomically(o.out / "timings.csv", FormatTimingsCsv(records));
   fs::create_directories(o.out / "failures");
@@ -329,15 +329,15 @@ SearchStatus RunSearch(const SearchSpace& space, const SearchOptions& o) {
                " of " + std::to_string(runs.size()) + " failed");
     if (o.merge) break;  // one round per merge (Slurm: an array per round, then its merge)
   }
-  if (state.rounds_done == status.rounds && !state.finished && o.shard == 0) Finish(space, o, &state);
   status.rounds_done = state.rounds_done;
-  status.finished = state.finished;
   if (state.rounds_done == status.rounds) {
     const std::vector<RunRecord> records = ReadAllRuns(space, o);
+    if (!state.finished && o.shard == 0) Finish(space, o, records, &state);
     status.runs_done = static_cast<int>(records.size());
     for (const RunRecord& r : records) status.failures += r.verdict == RunVerdict::kFail ? 1 : 0;
     status.distinct_failures = CountDistinctFailures(space, records);
   }
+  status.finished = state.finished;
   return status;
 }
 

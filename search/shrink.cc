@@ -94,22 +94,16 @@ ShrinkOutcome Shrink(const SearchSpace& space, const harness::Scenario& failing,
   {
     int highest = std::max(out.scenario.head.Vip(), 1);
     int highest_stranger = 0;
+    auto named = [&](int id) {
+      if (id > sim::kStrangerIdBase)
+        highest_stranger = std::max(highest_stranger, id - sim::kStrangerIdBase);
+      else
+        highest = std::max(highest, id);
+    };
     for (const sim::ScriptedAction& a : out.scenario.world.script.actions) {
-      for (int id : PeopleOf(a)) {
-        if (id > sim::kStrangerIdBase)
-          highest_stranger = std::max(highest_stranger, id - sim::kStrangerIdBase);
-        else
-          highest = std::max(highest, id);
-      }
+      for (int id : PeopleOf(a)) named(id);
     }
-    for (const FailureSignature* f : {&failure.failure}) {
-      for (int id : f->people) {
-        if (id > sim::kStrangerIdBase)
-          highest_stranger = std::max(highest_stranger, id - sim::kStrangerIdBase);
-        else
-          highest = std::max(highest, id);
-      }
-    }
+    for (int id : failure.failure.people) named(id);
     harness::Scenario candidate = out.scenario;
     if (candidate.world.group_size > 5 && highest <= 5) candidate.world.group_size = 5;
     if (static_cast<int>(candidate.world.script.strangers.size()) > highest_stranger) {
@@ -126,11 +120,10 @@ ShrinkOutcome Shrink(const SearchSpace& space, const harness::Scenario& failing,
     moved = false;
     for (const Parameter& p : space.parameters) {
       const std::optional<std::string> key = RenumberedKey(p.key, kept);
-      const std::optional<std::string> base_key = p.key;
       if (!key) continue;
       const YAML::Node tree = YAML::Load(harness::FormatScenarioYaml(out.scenario));
       const YAML::Node current = FindKeyPath(tree, *key);
-      const YAML::Node base = FindKeyPath(base_spelled, *base_key);
+      const YAML::Node base = FindKeyPath(base_spelled, p.key);
       if (!current.IsDefined() || !base.IsDefined()) continue;
       YAML::Node target;
       std::string step;
