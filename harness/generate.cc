@@ -102,7 +102,8 @@ SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
       world_(scenario_.world),
       camera_(scenario_.camera),
       renderer_(world_.model(), scenario_.camera, scenario_.renderer),
-      extractor_(world_.model(), camera_, scenario_.ground_truth) {}
+      extractor_(world_.model(), camera_, scenario_.ground_truth),
+      person_geoms_(extractor_.PersonGeomMask()) {}
 
 bool SequenceGenerator::Next(bool measure) {
   if (frames_done_ > 0) {
@@ -120,7 +121,7 @@ bool SequenceGenerator::Next(bool measure) {
   }
   const Eigen::Isometry3d X_WC = world_.CameraPose();
   Stopwatch stopwatch;
-  if (measure) renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false}, images_);
+  if (measure) renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false, &person_geoms_}, images_);
   render_s_ += stopwatch.Lap();
   frame_.frame = ++frames_done_;
   frame_.time_s = tour.time_s;

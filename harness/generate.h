@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "harness/scenario.h"
 #include "harness/sequence_files.h"
@@ -48,6 +49,7 @@ class SequenceGenerator {
   camera_model::CameraModel camera_;
   sim::FisheyeRenderer renderer_;
   sim::GroundTruthExtractor extractor_;
+  std::vector<char> person_geoms_;  // the extractor's: ids are rendered only where people can be
   FrameRecord frame_;
   sim::FisheyeImages images_;
   int frames_done_{0};

@@ -1,8 +1,15 @@
 #include "sim/fisheye_renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
 #include <numbers>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/utility.hpp>
@@ -75,12 +82,25 @@ bool SphereOutside(const FaceFrustum& f, const Eigen::Vector3d& p_F, double r) {
 constexpr double kCullMarginM = 1e-3;
 constexpr double kCullMarginRelative = 1e-3;
 
+// Milliseconds since `start`; with `finish`, after the GL work queued so far is done.
+double MsSince(std::chrono::steady_clock::time_point start, bool finish) {
+  if (finish) mjr_finish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
+
+double RenderProfile::total_ms() const {
+  double sum = update_scene_ms + cull_ms + colour_read_ms + segment_read_ms + remap_ms + decode_ms;
+  for (double ms : colour_draw_ms) sum += ms;
+  for (double ms : segment_draw_ms) sum += ms;
+  return sum;
+}
 
 void RendererConfig::ValidateOrThrow() const {
   if (face_size_px < kMinFaceSizePx || face_size_px > kMaxFaceSizePx || face_size_px % 2 != 0) {
     throw FieldError(face_size_px, "renderer.face_size_px must be even and within " + std::to_string(kMinFaceSizePx) + ".." +
-                     std::to_string(kMaxFaceSizePx) + ", got " + std::to_string(face_size_px));
+                                       std::to_string(kMaxFaceSizePx) + ", got " + std::to_string(face_size_px));
   }
   if (!(headlight_ambient >= 0.0f && headlight_ambient <= 1.0f)) {
     throw FieldError(headlight_ambient, "renderer.headlight_ambient must lie in [0, 1], got " + ShortestText(headlight_ambient));
@@ -89,6 +109,141 @@ void RendererConfig::ValidateOrThrow() const {
     throw FieldError(znear_m, "renderer.znear_m must be positive, got " + ShortestText(znear_m));
   }
 }
+
+// One rendering pass's GL state: an OSMesa context, current on the thread that made it (and the
+// only thread that may use it), MuJoCo's scene and render context, each face's share of the
+// scene's geoms and the atlas read back from the off-screen buffer.
+struct PassContext {
+  PassContext(const mjModel& model, int max_geoms, size_t num_faces) {
+    mjv_defaultScene(&scene);
+    mjr_defaultContext(&context);
+    try {
+      GuardMujoco("mjv_makeScene", [&] { mjv_makeScene(&model, &scene, max_geoms); });
+      GuardMujoco("mjr_makeContext", [&] {
+        mjr_makeContext(&model, &context, mjFONTSCALE_100);
+        mjr_setBuffer(mjFB_OFFSCREEN, &context);
+      });
+      if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
+      face_geoms.resize(num_faces);
+      face_drawn.assign(num_faces, 1);
+      for (std::vector<mjvGeom>& kept : face_geoms) kept.reserve(static_cast<size_t>(scene.maxgeom));
+    } catch (...) {
+      // the destructor does not run for a constructor that throws
+      mjr_freeContext(&context);
+      mjv_freeScene(&scene);
+      throw;
+    }
+  }
+  ~PassContext() {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+  }
+  PassContext(const PassContext&) = delete;
+  PassContext& operator=(const PassContext&) = delete;
+
+  OsMesaContext gl;  // made current first: mjr_makeContext needs it
+  mjvScene scene{};
+  mjrContext context{};
+  std::vector<std::vector<mjvGeom>> face_geoms;  // per viewport: its share of scene.geoms (CullFaces)
+  bool culled{false};                            // whether this frame's faces draw their shares
+  std::vector<char> face_drawn;                  // per viewport: whether this pass draws it (RenderFaces)
+  FisheyeRenderer::DrawCounts draw_counts;       // this pass's draws in the last frame
+  std::vector<unsigned char> atlas_rgb;          // read-back buffers, sized on first use
+  std::vector<float> atlas_depth;
+  std::vector<unsigned char> atlas_ids;
+};
+
+// A thread that owns a second PassContext and runs one job at a time on it: the segmentation pass,
+// while the caller's thread renders the colour pass (llvmpipe draws a pass on one thread and fills
+// it on its own threads: two passes at once keep both cores busy).
+class PassWorker {
+ public:
+  explicit PassWorker(std::function<std::unique_ptr<PassContext>()> make_pass) {
+    thread_ = std::thread([this, make = std::move(make_pass)] { Loop(make); });
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return ready_; });
+    if (error_) {
+      lock.unlock();
+      thread_.join();
+      std::rethrow_exception(error_);
+    }
+  }
+  ~PassWorker() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+  PassWorker(const PassWorker&) = delete;
+  PassWorker& operator=(const PassWorker&) = delete;
+
+  // The worker's pass, for the caller to prepare while no job runs (scene update, culling).
+  PassContext& pass() { return *pass_; }
+
+  void Start(std::function<void(PassContext&)> job) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      job_ = std::move(job);
+      busy_ = true;
+    }
+    changed_.notify_all();
+  }
+  // Waits for the job; rethrows what it threw.
+  void Wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return !busy_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void Loop(const std::function<std::unique_ptr<PassContext>()>& make) {
+    try {
+      pass_ = make();
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      ready_ = true;
+    }
+    changed_.notify_all();
+    if (!pass_) return;
+    for (;;) {
+      std::function<void(PassContext&)> job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return stop_ || busy_; });
+        if (stop_) break;
+        job = std::move(job_);
+      }
+      std::exception_ptr error;
+      try {
+        job(*pass_);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        error_ = error;
+        busy_ = false;
+      }
+      changed_.notify_all();
+    }
+    pass_.reset();  // the GL objects are freed on the thread whose context they belong to
+  }
+
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::unique_ptr<PassContext> pass_;
+  std::function<void(PassContext&)> job_;
+  std::exception_ptr error_;
+  bool ready_{false};
+  bool busy_{false};
+  bool stop_{false};
+};
 
 struct FisheyeRenderer::Impl {
   Impl(mjModel& m, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& c)
@@ -120,28 +275,13 @@ struct FisheyeRenderer::Impl {
 
     mjv_defaultOption(&option);
     mjv_defaultCamera(&free_camera);
-    mjv_defaultScene(&scene);
-    mjr_defaultContext(&context);
-    const int max_geoms = std::max(kMinSceneGeoms, 2 * m.ngeom + kMinSceneGeoms);
-    try {
-      GuardMujoco("mjv_makeScene", [&] { mjv_makeScene(model, &scene, max_geoms); });
-      GuardMujoco("mjr_makeContext", [&] {
-        mjr_makeContext(model, &context, mjFONTSCALE_100);
-        mjr_setBuffer(mjFB_OFFSCREEN, &context);
-      });
-      if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
-      face_geoms.resize(lut.layout.viewports.size());
-      for (std::vector<mjvGeom>& kept : face_geoms) kept.reserve(static_cast<size_t>(scene.maxgeom));
-    } catch (...) {
-      // the destructor does not run for a constructor that throws
-      mjr_freeContext(&context);
-      mjv_freeScene(&scene);
-      throw;
-    }
+    max_geoms = std::max(kMinSceneGeoms, 2 * m.ngeom + kMinSceneGeoms);
+    main_pass = std::make_unique<PassContext>(m, max_geoms, lut.layout.viewports.size());
 
-    // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip
-    map_x = cv::Mat(lut.height_px, lut.width_px, CV_32FC1);
-    map_y = cv::Mat(lut.height_px, lut.width_px, CV_32FC1);
+    // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip; the colour
+    // maps in OpenCV's fixed-point form, which cv::remap computes from float maps on every call
+    cv::Mat map_x(lut.height_px, lut.width_px, CV_32FC1);
+    cv::Mat map_y(lut.height_px, lut.width_px, CV_32FC1);
     nearest.resize(lut.nearest.size());
     for (size_t p = 0; p < lut.nearest.size(); ++p) {
       const bool valid = lut.viewport[p] >= 0;
@@ -155,32 +295,33 @@ struct FisheyeRenderer::Impl {
         nearest[p] = -1;
       }
     }
-    atlas_rgb.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
-    atlas_depth.resize(static_cast<size_t>(atlas_width) * atlas_height);
-    atlas_ids.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
+    cv::convertMaps(map_x, map_y, remap_xy, remap_fraction, CV_16SC2);
   }
 
-  ~Impl() {
-    mjr_freeContext(&context);
-    mjv_freeScene(&scene);
+  // The segmentation pass's worker, started on first use.
+  PassWorker& Worker() {
+    if (!worker) {
+      worker = std::make_unique<PassWorker>(
+          [this] { return std::make_unique<PassContext>(*model, max_geoms, lut.layout.viewports.size()); });
+    }
+    return *worker;
   }
 
-  // After a scene update: each viewport's share of scene.geoms (in the scene's order, each keeping
-  // its segid, so ids decode through the full list), for both passes of the frame. Without culling
-  // (or with shadows: a geom outside a face can cast a shadow into it) every face draws every geom.
-  void CullFaces(const Eigen::Isometry3d& X_WC) {
-    draw_counts = {};
-    cull_active = config.cull_per_face && !config.shadows;
-    if (!cull_active) return;
+  // After a scene update: each viewport's share of the pass's scene.geoms (in the scene's order, each
+  // keeping its segid, so ids decode through the full list). Without culling (or with shadows: a
+  // geom outside a face can cast a shadow into it) every face draws every geom.
+  void CullFaces(PassContext& pass, const Eigen::Isometry3d& X_WC) const {
+    pass.culled = config.cull_per_face && !config.shadows;
+    if (!pass.culled) return;
     const Eigen::Matrix3d R_WC = X_WC.rotation();
     for (size_t f = 0; f < lut.layout.viewports.size(); ++f) {
       const FaceViewport& vp = lut.layout.viewports[f];
       const FaceFrustum frustum = FrustumOf(vp, near_m, far_m);
       const Eigen::Matrix3d R_FW = (R_WC * camera_model::FaceRotation(vp.face)).transpose();
-      std::vector<mjvGeom>& kept = face_geoms[f];
+      std::vector<mjvGeom>& kept = pass.face_geoms[f];
       kept.clear();
-      for (int k = 0; k < scene.ngeom; ++k) {
-        const mjvGeom& geom = scene.geoms[k];
+      for (int k = 0; k < pass.scene.ngeom; ++k) {
+        const mjvGeom& geom = pass.scene.geoms[k];
         if (geom.modelrbound > 0.0f) {  // 0: a plane or a decor geom, drawn everywhere
           const Eigen::Vector3d p_WG(geom.pos[0], geom.pos[1], geom.pos[2]);
           const double r = geom.modelrbound * (1.0 + kCullMarginRelative) + kCullMarginM;
@@ -191,8 +332,12 @@ struct FisheyeRenderer::Impl {
     }
   }
 
-  // Renders every viewport of the atlas with the current scene flags, each with its CullFaces share.
-  void RenderFaces(const Eigen::Isometry3d& X_WC) {
+  // Renders every viewport of the atlas with the pass's scene flags, each with its CullFaces share;
+  // with profiling, each viewport's time goes into `face_ms`.
+  void RenderFaces(PassContext& pass, const Eigen::Isometry3d& X_WC, std::vector<double>& face_ms) const {
+    face_ms.clear();
+    pass.draw_counts = {};
+    mjvScene& scene = pass.scene;
     const Eigen::Matrix3d R_WC = X_WC.rotation();
     mjvGeom* const all_geoms = scene.geoms;
     const int all_count = scene.ngeom;
@@ -203,14 +348,17 @@ struct FisheyeRenderer::Impl {
       SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m, -vp.b_max * near_m,
                   -vp.b_min * near_m);
       const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
-      if (cull_active) {
-        scene.geoms = face_geoms[f].data();
-        scene.ngeom = static_cast<int>(face_geoms[f].size());
+      if (!pass.face_drawn[f]) continue;
+      if (pass.culled) {
+        scene.geoms = pass.face_geoms[f].data();
+        scene.ngeom = static_cast<int>(pass.face_geoms[f].size());
       }
-      draw_counts.all += all_count;
-      draw_counts.drawn += scene.ngeom;
+      pass.draw_counts.all += all_count;
+      pass.draw_counts.drawn += scene.ngeom;
       try {
-        GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &context); });
+        const auto start = std::chrono::steady_clock::now();
+        GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &pass.context); });
+        if (profiling) face_ms.push_back(MsSince(start, true));
       } catch (...) {
         scene.geoms = all_geoms;
         scene.ngeom = all_count;
@@ -222,17 +370,150 @@ struct FisheyeRenderer::Impl {
   }
 
   // One scene update; a full geom buffer would silently drop geoms, so it is an error.
-  void UpdateScene(mjData& data) {
-    GuardMujoco("mjv_updateScene", [&] { mjv_updateScene(model, &data, &option, nullptr, &free_camera, mjCAT_ALL, &scene); });
-    if (scene.ngeom >= scene.maxgeom) {
-      throw MujocoError("renderer: the scene needs more than " + std::to_string(scene.maxgeom) + " visual geoms");
+  void UpdateScene(PassContext& pass, mjData& data) {
+    GuardMujoco("mjv_updateScene",
+                [&] { mjv_updateScene(model, &data, &option, nullptr, &free_camera, mjCAT_ALL, &pass.scene); });
+    if (pass.scene.ngeom >= pass.scene.maxgeom) {
+      throw MujocoError("renderer: the scene needs more than " + std::to_string(pass.scene.maxgeom) + " visual geoms");
     }
   }
 
-  void SetSegmentation(bool on) {
+  void SetSegmentation(mjvScene& scene, bool on) const {
     scene.flags[mjRND_SEGMENT] = on ? 1 : 0;
     scene.flags[mjRND_IDCOLOR] = on ? 1 : 0;
     scene.flags[mjRND_SHADOW] = !on && config.shadows ? 1 : 0;
+  }
+
+  // Reads the whole atlas: colour bytes into `rgb` and depth into `depth` where they are not null.
+  void ReadAtlas(PassContext& pass, unsigned char* rgb, float* depth) const {
+    const mjrRect atlas{0, 0, atlas_width, atlas_height};
+    GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(rgb, depth, atlas, &pass.context); });
+  }
+
+  unsigned char* RgbBuffer(std::vector<unsigned char>& buffer) const {
+    buffer.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
+    return buffer.data();
+  }
+  float* DepthBuffer(PassContext& pass) const {
+    pass.atlas_depth.resize(static_cast<size_t>(atlas_width) * atlas_height);
+    return pass.atlas_depth.data();
+  }
+
+  // The colour pass: colour (and depth, for a range without ids) read back; the colour remapped.
+  // The faces a pass draws: every face, or with culling and a geom mask only the faces whose
+  // share holds a wanted geom.
+  void ChooseFaces(PassContext& pass, const std::vector<char>* wanted_geoms) const {
+    const bool choose = wanted_geoms != nullptr && pass.culled;
+    for (size_t f = 0; f < pass.face_geoms.size(); ++f) {
+      char drawn = 1;
+      if (choose) {
+        drawn = 0;
+        for (const mjvGeom& geom : pass.face_geoms[f]) {
+          if (geom.objtype == mjOBJ_GEOM && (*wanted_geoms)[static_cast<size_t>(geom.objid)] != 0) {
+            drawn = 1;
+            break;
+          }
+        }
+      }
+      pass.face_drawn[f] = drawn;
+    }
+  }
+
+  void ColourPass(PassContext& pass, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, bool depth,
+                  FisheyeImages& images) {
+    auto clock = std::chrono::steady_clock::now();
+    ChooseFaces(pass, nullptr);
+    SetSegmentation(pass.scene, false);
+    RenderFaces(pass, X_WC, profile.colour_draw_ms);
+    clock = std::chrono::steady_clock::now();
+    ReadAtlas(pass, outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr, depth ? DepthBuffer(pass) : nullptr);
+    if (profiling) profile.colour_read_ms = MsSince(clock, true);
+    if (outputs.color) {
+      clock = std::chrono::steady_clock::now();
+      const cv::Mat atlas_rgb(atlas_height, atlas_width, CV_8UC3, pass.atlas_rgb.data());
+      cv::remap(atlas_rgb, images.color_rgb, remap_xy, remap_fraction, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+      if (profiling) profile.remap_ms = MsSince(clock, false);
+    }
+    if (depth) {
+      clock = std::chrono::steady_clock::now();
+      Decode(pass, outputs, /*ids=*/false, images);
+      if (profiling) profile.decode_ms = MsSince(clock, false);
+    }
+  }
+
+  // The segmentation pass: id colours (and depth, for the range) read back and decoded.
+  void SegmentPass(PassContext& pass, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, FisheyeImages& images) {
+    auto clock = std::chrono::steady_clock::now();
+    ChooseFaces(pass, outputs.ids_near_geoms);
+    SetSegmentation(pass.scene, true);
+    RenderFaces(pass, X_WC, profile.segment_draw_ms);
+    clock = std::chrono::steady_clock::now();
+    ReadAtlas(pass, RgbBuffer(pass.atlas_ids), outputs.range ? DepthBuffer(pass) : nullptr);
+    SetSegmentation(pass.scene, false);
+    if (profiling) profile.segment_read_ms = MsSince(clock, true);
+    clock = std::chrono::steady_clock::now();
+    Decode(pass, outputs, /*ids=*/true, images);
+    if (profiling) profile.decode_ms = MsSince(clock, false);
+  }
+
+  // One pass over the output pixels, each taking its nearest atlas texel (never blending depths or
+  // ids across a surface or a face border): depth -> range, id colour -> geom and body id.
+  void Decode(const PassContext& pass, const RenderOutputs& outputs, bool ids, FisheyeImages& images) {
+    // the id colour R + 256 G + 65536 B is the scene geom index + 1 (0: background); this frame's
+    // table turns it into model geom and body ids
+    const int num_scene_geoms = pass.scene.ngeom;
+    if (ids) {
+      geom_of_segment.assign(static_cast<size_t>(num_scene_geoms) + 1, -1);
+      body_of_segment.assign(static_cast<size_t>(num_scene_geoms) + 1, -1);
+      for (int k = 0; k < num_scene_geoms; ++k) {
+        const mjvGeom& geom = pass.scene.geoms[k];
+        if (geom.objtype != mjOBJ_GEOM) continue;
+        geom_of_segment[static_cast<size_t>(k) + 1] = geom.objid;
+        body_of_segment[static_cast<size_t>(k) + 1] = model->geom_bodyid[geom.objid];
+      }
+    }
+    // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
+    const float nf = static_cast<float>(near_m * far_m);
+    const float f = static_cast<float>(far_m);
+    const float f_minus_n = static_cast<float>(far_m - near_m);
+    const bool range = outputs.range;
+    const bool body = ids && outputs.body_ids;
+    const int width = lut.width_px;
+    const float* const depth = pass.atlas_depth.data();
+    const unsigned char* const id_rgb = pass.atlas_ids.data();
+    const int* const geom_table = geom_of_segment.data();
+    const int* const body_table = body_of_segment.data();
+    const signed char* const viewport_of = lut.viewport.data();
+    const char* const face_drawn = pass.face_drawn.data();
+    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& rows) {
+      const size_t begin = static_cast<size_t>(rows.start) * width;
+      const size_t end = static_cast<size_t>(rows.end) * width;
+      float* const range_out = range ? images.range_m.ptr<float>() : nullptr;
+      int* const geom_out = ids ? images.geom_id.ptr<int>() : nullptr;
+      int* const body_out = body ? images.body_id.ptr<int>() : nullptr;
+      for (size_t p = begin; p < end; ++p) {
+        // a texel of a face this pass did not draw holds an older frame: nothing seen
+        const int texel = nearest[p] >= 0 && face_drawn[viewport_of[p]] != 0 ? nearest[p] : -1;
+        if (range) {
+          float r = 0.0f;
+          if (texel >= 0) {
+            const float d = depth[texel];
+            if (d < kFarDepth) r = nf / (f - d * f_minus_n) * lut.inv_cos[p];
+          }
+          range_out[p] = r;
+        }
+        if (ids) {
+          int segment = 0;
+          if (texel >= 0) {
+            const unsigned char* rgb = id_rgb + static_cast<size_t>(texel) * 3;
+            segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
+            if (segment > num_scene_geoms) segment = 0;
+          }
+          geom_out[p] = geom_table[segment];
+          if (body) body_out[p] = body_table[segment];
+        }
+      }
+    });
   }
 
   mjModel* model;
@@ -243,20 +524,19 @@ struct FisheyeRenderer::Impl {
   int atlas_height{0};
   double near_m{0.0};  // near clip plane (m)
   double far_m{0.0};   // far clip plane (m)
-  OsMesaContext gl;    // must be current before mjr_makeContext
+  int max_geoms{0};    // scene capacity
   mjvOption option{};
   mjvCamera free_camera{};
-  mjvScene scene{};
-  mjrContext context{};
-  cv::Mat map_x;
-  cv::Mat map_y;
-  std::vector<int> nearest;
-  std::vector<unsigned char> atlas_rgb;
-  std::vector<float> atlas_depth;
-  std::vector<unsigned char> atlas_ids;
-  std::vector<std::vector<mjvGeom>> face_geoms;  // per viewport: its share of scene.geoms (CullFaces)
-  bool cull_active{false};                        // whether this frame's faces draw their shares
+  std::unique_ptr<PassContext> main_pass;  // on the constructing thread: every pass, or the colour pass
+  std::unique_ptr<PassWorker> worker;      // the segmentation pass beside the colour pass (parallel_passes)
+  cv::Mat remap_xy;                        // colour look-up table, fixed point (cv::convertMaps)
+  cv::Mat remap_fraction;
+  std::vector<int> nearest;          // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
+  std::vector<int> geom_of_segment;  // per id colour: model geom id, -1 for none (this frame)
+  std::vector<int> body_of_segment;  // per id colour: model body id, -1 for none
   DrawCounts draw_counts;
+  bool profiling{false};
+  RenderProfile profile;
 };
 
 FisheyeRenderer::FisheyeRenderer(mjModel& model, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& config)
@@ -266,6 +546,9 @@ FisheyeRenderer::~FisheyeRenderer() = default;
 
 FisheyeRenderer::DrawCounts FisheyeRenderer::last_draw_counts() const { return impl_->draw_counts; }
 void FisheyeRenderer::SetCullPerFace(bool on) { impl_->config.cull_per_face = on; }
+void FisheyeRenderer::SetParallelPasses(bool on) { impl_->config.parallel_passes = on; }
+void FisheyeRenderer::SetProfiling(bool on) { impl_->profiling = on; }
+const RenderProfile& FisheyeRenderer::last_profile() const { return impl_->profile; }
 const camera_model::CameraModel& FisheyeRenderer::camera() const { return impl_->camera; }
 const camera_model::CubeMapLut& FisheyeRenderer::lut() const { return impl_->lut; }
 
@@ -278,34 +561,21 @@ FisheyeImages FisheyeRenderer::Render(mjData& data, const Eigen::Isometry3d& X_W
 void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs,
                                  FisheyeImages& images) {
   Impl& s = *impl_;
-  const mjrRect atlas{0, 0, s.atlas_width, s.atlas_height};
-  s.UpdateScene(data);
-  s.CullFaces(X_WC);
+  if (outputs.ids_near_geoms != nullptr && outputs.ids_near_geoms->size() != static_cast<size_t>(s.model->ngeom)) {
+    throw InputError("renderer: the geom mask (ids_near_geoms) has " + std::to_string(outputs.ids_near_geoms->size()) +
+                     " entries, the model " + std::to_string(s.model->ngeom) + " geoms");
+  }
+  s.profile = {};
+  s.draw_counts = {};
   // the segmentation pass draws the same depth as the colour pass: range comes from whichever runs
-  const bool range_from_segmentation = outputs.instance;
-  if (outputs.color || (outputs.range && !range_from_segmentation)) {
-    s.SetSegmentation(false);
-    s.RenderFaces(X_WC);
-    const bool depth = outputs.range && !range_from_segmentation;
-    GuardMujoco("mjr_readPixels", [&] {
-      mjr_readPixels(outputs.color ? s.atlas_rgb.data() : nullptr, depth ? s.atlas_depth.data() : nullptr, atlas, &s.context);
-    });
-  }
-  if (outputs.instance) {
-    s.SetSegmentation(true);
-    s.RenderFaces(X_WC);
-    GuardMujoco("mjr_readPixels",
-                [&] { mjr_readPixels(s.atlas_ids.data(), outputs.range ? s.atlas_depth.data() : nullptr, atlas, &s.context); });
-    s.SetSegmentation(false);
-  }
+  const bool segment_pass = outputs.instance;
+  const bool colour_depth = outputs.range && !segment_pass;
+  const bool colour_pass = outputs.color || colour_depth;
 
+  // output buffers first (both passes write into them); create() keeps buffers of the right size
+  // and type: no page faults on every frame
   const int width = s.lut.width_px;
   const int height = s.lut.height_px;
-  if (outputs.color) {
-    const cv::Mat atlas_rgb(s.atlas_height, s.atlas_width, CV_8UC3, s.atlas_rgb.data());
-    cv::remap(atlas_rgb, images.color_rgb, s.map_x, s.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-  }
-  // create() keeps buffers of the right size and type: no page faults on every frame
   if (!outputs.color) images.color_rgb.release();
   if (outputs.range) {
     images.range_m.create(height, width, CV_32FC1);
@@ -323,41 +593,44 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
     images.geom_id.release();
     images.body_id.release();
   }
-  if (outputs.range || outputs.instance) {
-    // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
-    const float nf = static_cast<float>(s.near_m * s.far_m);
-    const float f = static_cast<float>(s.far_m);
-    const float f_minus_n = static_cast<float>(s.far_m - s.near_m);
-    const int num_scene_geoms = s.scene.ngeom;
-    // nearest sampling: never blend depths or ids across a surface or a face border
-    cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
-      for (int v = rows.start; v < rows.end; ++v) {
-        for (int u = 0; u < width; ++u) {
-          const size_t p = static_cast<size_t>(v) * width + u;
-          const int texel = s.nearest[p];
-          if (outputs.range) {
-            float range = 0.0f;
-            if (texel >= 0) {
-              const float d = s.atlas_depth[static_cast<size_t>(texel)];
-              if (d < kFarDepth) range = nf / (f - d * f_minus_n) * s.lut.inv_cos[p];
-            }
-            images.range_m.ptr<float>()[p] = range;
-          }
-          if (outputs.instance) {
-            int geom = -1;
-            if (texel >= 0) {
-              const unsigned char* rgb = &s.atlas_ids[static_cast<size_t>(texel) * 3];
-              const int id = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];  // segid + 1; 0 is background
-              if (id > 0 && id <= num_scene_geoms && s.scene.geoms[id - 1].objtype == mjOBJ_GEOM) {
-                geom = s.scene.geoms[id - 1].objid;
-              }
-            }
-            images.geom_id.ptr<int>()[p] = geom;
-            if (outputs.body_ids) images.body_id.ptr<int>()[p] = geom >= 0 ? s.model->geom_bodyid[geom] : -1;
-          }
-        }
+
+  auto clock = std::chrono::steady_clock::now();
+  PassContext& main = *s.main_pass;
+  const bool parallel = s.config.parallel_passes && colour_pass && segment_pass;
+  PassContext* const segment = parallel ? &s.Worker().pass() : &main;
+  // scene updates and culling on this thread, which owns `data`; the worker only renders
+  s.UpdateScene(main, data);
+  if (segment != &main) s.UpdateScene(*segment, data);
+  if (s.profiling) s.profile.update_scene_ms = MsSince(clock, false);
+  clock = std::chrono::steady_clock::now();
+  s.CullFaces(main, X_WC);
+  if (segment != &main) s.CullFaces(*segment, X_WC);
+  if (s.profiling) s.profile.cull_ms = MsSince(clock, false);
+
+  if (parallel) {
+    s.worker->Start([&](PassContext& pass) { s.SegmentPass(pass, X_WC, outputs, images); });
+    try {
+      s.ColourPass(main, X_WC, outputs, false, images);
+    } catch (...) {
+      try {
+        s.worker->Wait();
+      } catch (...) {  // the colour pass's error is the one reported
       }
-    });
+      throw;
+    }
+    s.worker->Wait();
+    s.draw_counts.drawn = main.draw_counts.drawn + segment->draw_counts.drawn;
+    s.draw_counts.all = main.draw_counts.all + segment->draw_counts.all;
+    return;
+  }
+  if (colour_pass) {
+    s.ColourPass(main, X_WC, outputs, colour_depth, images);
+    s.draw_counts = main.draw_counts;
+  }
+  if (segment_pass) {
+    s.SegmentPass(main, X_WC, outputs, images);
+    s.draw_counts.drawn += main.draw_counts.drawn;
+    s.draw_counts.all += main.draw_counts.all;
   }
 }
 
@@ -371,14 +644,15 @@ cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_
   if (!(fovy_deg > 0.0 && fovy_deg < 180.0)) {
     throw InputError("renderer: pinhole fovy_deg must lie in (0, 180), got " + ShortestText(fovy_deg));
   }
-  s.UpdateScene(data);
-  s.SetSegmentation(false);
+  PassContext& pass = *s.main_pass;
+  s.UpdateScene(pass, data);
+  s.SetSegmentation(pass.scene, false);
   const double top = s.near_m * std::tan(0.5 * fovy_deg * std::numbers::pi / 180.0);
-  SetGlCamera(s.scene, X_WC.translation(), X_WC.rotation(), s.near_m, s.far_m, 0.0, -top, top);
+  SetGlCamera(pass.scene, X_WC.translation(), X_WC.rotation(), s.near_m, s.far_m, 0.0, -top, top);
   const mjrRect rect{0, 0, width_px, height_px};
   cv::Mat bottom_up(height_px, width_px, CV_8UC3);
-  GuardMujoco("mjr_render", [&] { mjr_render(rect, &s.scene, &s.context); });
-  GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(bottom_up.data, nullptr, rect, &s.context); });
+  GuardMujoco("mjr_render", [&] { mjr_render(rect, &pass.scene, &pass.context); });
+  GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(bottom_up.data, nullptr, rect, &pass.context); });
   cv::Mat image;
   cv::flip(bottom_up, image, 0);
   return image;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
@@ -21,6 +22,9 @@ struct RendererConfig {
   // images are byte-identical: a geom outside a face's frustum cannot change its pixels). Off only
   // to check that, and always off with shadows (a geom outside a face can cast a shadow into it).
   bool cull_per_face{true};
+  // Render the segmentation pass on a second thread with its own GL context while this thread
+  // renders the colour pass (the images are the same: each pass is drawn as it would be alone).
+  bool parallel_passes{true};
 
   // Throws InputError naming a bad value.
   void ValidateOrThrow() const;
@@ -32,6 +36,11 @@ struct RenderOutputs {
   bool range{true};
   bool instance{true};
   bool body_ids{true};  // with instance: also the body-id image
+  // With instance and per-face culling: draw the segmentation pass (ids, and the range it gives)
+  // only into the cube faces that a geom of this mask reaches (one entry per model geom, non-zero:
+  // wanted); the other faces' pixels are -1 and range 0. For the ground truth of people: a face
+  // none of them reaches cannot show them, and nothing seen in it can hide them. Null: every face.
+  const std::vector<char>* ids_near_geoms{nullptr};
 };
 
 // One rendered fisheye view. Pixels outside the field of view: black, range 0, ids -1.
@@ -42,10 +51,27 @@ struct FisheyeImages {
   cv::Mat body_id;    // CV_32SC1, model body id of that geom, -1 for none
 };
 
+// Where one render's time went, stage by stage (FisheyeRenderer::SetProfiling). Each stage ends with
+// mjr_finish, so the GL work it queued is charged to it; without the overlap between CPU and the
+// rasteriser's threads the stages add up to a little more than an unprofiled render.
+struct RenderProfile {
+  double update_scene_ms{0.0};          // mjv_updateScene
+  double cull_ms{0.0};                  // per-face geom lists
+  std::vector<double> colour_draw_ms;   // colour pass, per atlas viewport (empty: no colour pass)
+  double colour_read_ms{0.0};           // its read-back
+  std::vector<double> segment_draw_ms;  // segmentation pass, per atlas viewport
+  double segment_read_ms{0.0};          // its read-back (ids and depth)
+  double remap_ms{0.0};                 // colour atlas -> fisheye (bilinear)
+  double decode_ms{0.0};                // depth -> range, id colours -> geom and body ids
+
+  double total_ms() const;
+};
+
 // Renders seamless fisheye RGB, range and instance images of a MuJoCo scene off-screen: the cube
 // faces (or half faces) the field of view needs are rendered after one scene update into one
 // off-screen buffer, read once per pass, and remapped with the camera model's look-up table
-// (linear for colour, nearest for range and ids). Owns the OSMesa and MuJoCo render contexts.
+// (linear for colour, nearest for range and ids). Owns the OSMesa and MuJoCo render contexts, and
+// with parallel_passes a thread with a second pair of them for the segmentation pass.
 class FisheyeRenderer {
  public:
   // Sets the model's off-screen buffer size, sample count and headlight for this renderer (so the
@@ -76,6 +102,12 @@ class FisheyeRenderer {
   // Turns RendererConfig::cull_per_face on or off for the next renders (tests and benchmarks
   // compare both in one process: one OSMesa context per thread).
   void SetCullPerFace(bool on);
+  // Turns RendererConfig::parallel_passes on or off for the next renders.
+  void SetParallelPasses(bool on);
+
+  // Turns the stage profile on or off for the next renders; last_profile() is the last one's.
+  void SetProfiling(bool on);
+  const RenderProfile& last_profile() const;
 
   // Returns the camera model.
   const camera_model::CameraModel& camera() const;

@@ -265,6 +265,12 @@ GroundTruthExtractor::RayHit GroundTruthExtractor::CastRay(const mjData& data, c
   return hit;
 }
 
+std::vector<char> GroundTruthExtractor::PersonGeomMask() const {
+  std::vector<char> mask(person_of_geom_.size(), 0);
+  for (size_t g = 0; g < person_of_geom_.size(); ++g) mask[g] = person_of_geom_[g] >= 0 ? 1 : 0;
+  return mask;
+}
+
 std::vector<int> GroundTruthExtractor::PersonIds() const {
   std::vector<int> ids;
   for (const PersonGeoms& person : people_) ids.push_back(person.id);

@@ -89,6 +89,10 @@ class GroundTruthExtractor {
   // Returns the person ids found in the model, ascending.
   std::vector<int> PersonIds() const;
 
+  // Returns one entry per model geom: 1 for a person's geom, 0 for the rest (what Extract needs
+  // the instance image for: RenderOutputs::ids_near_geoms).
+  std::vector<char> PersonGeomMask() const;
+
  private:
   struct BodyGeom {
     int geom{-1};

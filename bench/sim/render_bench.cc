@@ -8,7 +8,9 @@
 //                        colour + range + instance as `tgrsim generate` renders them, with the group in
 //                        view (greeting, 6 s in) and out of view (following the robot, transit to E1),
 //                        each with per-face culling (the default) and with every geom drawn in every face
+#include <map>
 #include <memory>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
@@ -123,24 +125,67 @@ TourFixture& SharedTour(bool group_in_view) {
   return *tour_fixture;
 }
 
-void Tour(benchmark::State& state, bool group_in_view, bool cull) {
+// How a tour frame is rendered: the default, and the earlier ways side by side in one process.
+enum class TourMode {
+  kDefault,    // per-face culling, the segmentation pass on a second thread
+  kOneThread,  // per-face culling, both passes on the calling thread (before the parallel passes)
+  kEveryGeom,  // every geom in every face, both passes on the calling thread (before culling)
+};
+
+void Tour(benchmark::State& state, bool group_in_view, TourMode mode) {
   TourFixture& f = SharedTour(group_in_view);
-  f.renderer->SetCullPerFace(cull);
+  f.renderer->SetCullPerFace(mode != TourMode::kEveryGeom);
+  f.renderer->SetParallelPasses(mode == TourMode::kDefault);
   tgrsim::sim::FisheyeImages images;
   for (auto _ : state) {
     f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), RenderOutputs{}, images);
     benchmark::DoNotOptimize(images);
   }
   const FisheyeRenderer::DrawCounts counts = f.renderer->last_draw_counts();
+  f.renderer->SetCullPerFace(true);
+  f.renderer->SetParallelPasses(true);
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["geom_draws"] = static_cast<double>(counts.drawn);
   state.counters["geom_draws_all"] = static_cast<double>(counts.all);
 }
 
-BENCHMARK_CAPTURE(Tour, TourGroupInView_culled, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(Tour, TourGroupInView_allGeoms, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_culled, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_allGeoms, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupInView, true, TourMode::kDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupInView_oneThread, true, TourMode::kOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupInView_everyGeom, true, TourMode::kEveryGeom)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupOutOfView, false, TourMode::kDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_oneThread, false, TourMode::kOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_everyGeom, false, TourMode::kEveryGeom)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The tour frame's render split into its stages (RenderProfile: each stage waits for the GL work it
+// queued), mean milliseconds per frame as counters; both passes on one thread, so that the stages
+// do not overlap and add up to the frame.
+void TourProfile(benchmark::State& state, bool group_in_view) {
+  TourFixture& f = SharedTour(group_in_view);
+  f.renderer->SetParallelPasses(false);
+  f.renderer->SetProfiling(true);
+  tgrsim::sim::FisheyeImages images;
+  std::map<std::string, double> sum_ms;
+  for (auto _ : state) {
+    f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), RenderOutputs{}, images);
+    benchmark::DoNotOptimize(images);
+    const tgrsim::sim::RenderProfile& p = f.renderer->last_profile();
+    sum_ms["update_scene"] += p.update_scene_ms;
+    sum_ms["cull"] += p.cull_ms;
+    for (size_t k = 0; k < p.colour_draw_ms.size(); ++k) sum_ms["colour_face" + std::to_string(k)] += p.colour_draw_ms[k];
+    sum_ms["colour_read"] += p.colour_read_ms;
+    for (size_t k = 0; k < p.segment_draw_ms.size(); ++k) sum_ms["segment_face" + std::to_string(k)] += p.segment_draw_ms[k];
+    sum_ms["segment_read"] += p.segment_read_ms;
+    sum_ms["remap"] += p.remap_ms;
+    sum_ms["decode"] += p.decode_ms;
+    sum_ms["sum"] += p.total_ms();
+  }
+  f.renderer->SetProfiling(false);
+  f.renderer->SetParallelPasses(true);
+  for (const auto& [stage, ms] : sum_ms) state.counters[stage] = ms / static_cast<double>(state.iterations());
+}
+
+BENCHMARK_CAPTURE(TourProfile, TourGroupInView_stages, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(TourProfile, TourGroupOutOfView_stages, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

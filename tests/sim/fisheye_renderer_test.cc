@@ -4,12 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/input_error.h"
 #include "sim/mujoco_model.h"
 #include "sim/render_images.h"
 #include "sim/world.h"
@@ -263,9 +265,11 @@ INSTANTIATE_TEST_SUITE_P(
                       OtherCamera{"pinhole 150 deg, off-centre", WidePinhole(), "Pinhole150"}),
     [](const ::testing::TestParamInfo<OtherCamera>& case_info) { return std::string(case_info.param.test_name); });
 
-// Per-face culling draws each geom only into the faces its bounding sphere reaches: the images must
-// be the very bytes of drawing every geom everywhere, on the tour world (hall, robot, six people)
-// through every camera kind, while the group greets the robot, fills the view and walks out of it.
+// Per-face culling draws each geom only into the faces its bounding sphere reaches, and the
+// segmentation pass runs on a second thread with its own GL context: the images must be the very
+// bytes of drawing every geom everywhere with both passes on one thread, on the tour world (hall,
+// robot, six people) through every camera kind, while the group greets the robot, fills the view
+// and walks out of it.
 TEST(FaceCullingTest, ImagesAreByteIdenticalToDrawingEveryGeomInEveryFace) {
   struct Case {
     const char* name;
@@ -290,9 +294,11 @@ TEST(FaceCullingTest, ImagesAreByteIdenticalToDrawingEveryGeomInEveryFace) {
       world.StepFrame();
       if (frame % 100 != 0) continue;
       renderer.SetCullPerFace(false);
+      renderer.SetParallelPasses(false);
       const FisheyeImages all = renderer.Render(world.data(), world.CameraPose());
       const FisheyeRenderer::DrawCounts every = renderer.last_draw_counts();
       renderer.SetCullPerFace(true);
+      renderer.SetParallelPasses(true);
       const FisheyeImages culled = renderer.Render(world.data(), world.CameraPose());
       const FisheyeRenderer::DrawCounts counts = renderer.last_draw_counts();
       EXPECT_EQ(every.drawn, every.all);
@@ -309,6 +315,59 @@ TEST(FaceCullingTest, ImagesAreByteIdenticalToDrawingEveryGeomInEveryFace) {
     std::printf("%s: %d frames, %.1f%% of the geom draws left after culling\n", c.name, frames, 100.0 * share);
     EXPECT_LT(share, 0.7);  // culling does happen: a person stands in one or two faces
   }
+}
+
+// With a geom mask the segmentation pass draws only the faces a wanted geom reaches: every pixel is
+// the full render's or nothing (-1, range 0), a wanted geom's pixels are all kept, faces are left
+// out while the group stands outside the view, and a mask of the wrong size is refused.
+TEST(FaceCullingTest, SegmentationOnlyWhereWantedGeomsCanBeSeen) {
+  WorldConfig config;
+  config.group_size = 6;
+  config.seed = 5;
+  World world(config);
+  FisheyeRenderer renderer(world.model(), camera_model::DefaultFisheye(1024, 1024, 180.0), RendererConfig{512});
+  const mjModel& m = world.model();
+  std::vector<char> people(static_cast<size_t>(m.ngeom), 0);
+  for (int g = 0; g < m.ngeom; ++g) {
+    const char* name = mj_id2name(&m, mjOBJ_GEOM, g);
+    people[static_cast<size_t>(g)] = name != nullptr && std::string(name).rfind("person", 0) == 0 ? 1 : 0;
+  }
+  RenderOutputs masked;
+  masked.ids_near_geoms = &people;
+  long long left_out_pixels = 0;
+  long long person_pixels = 0;
+  for (int frame = 0; frame < 900; ++frame) {  // 36 s: greeting, the first transit and stop
+    world.StepFrame();
+    if (frame % 100 != 0) continue;
+    const FisheyeImages full = renderer.Render(world.data(), world.CameraPose());
+    const FisheyeImages part = renderer.Render(world.data(), world.CameraPose(), masked);
+    EXPECT_EQ(cv::norm(full.color_rgb, part.color_rgb, cv::NORM_INF), 0.0) << "frame " << frame;
+    for (int v = 0; v < full.geom_id.rows; ++v) {
+      for (int u = 0; u < full.geom_id.cols; ++u) {
+        const int g_full = full.geom_id.at<int>(v, u);
+        const int g_part = part.geom_id.at<int>(v, u);
+        const float r_part = part.range_m.at<float>(v, u);
+        if (g_full >= 0 && people[static_cast<size_t>(g_full)] != 0) {
+          ++person_pixels;
+          ASSERT_EQ(g_part, g_full) << "frame " << frame << " pixel " << u << ", " << v;
+        }
+        if (g_part == g_full && r_part == full.range_m.at<float>(v, u) &&
+            part.body_id.at<int>(v, u) == full.body_id.at<int>(v, u)) {
+          continue;
+        }
+        ASSERT_EQ(g_part, -1) << "frame " << frame << " pixel " << u << ", " << v;
+        ASSERT_EQ(r_part, 0.0f);
+        ASSERT_EQ(part.body_id.at<int>(v, u), -1);
+        ++left_out_pixels;
+      }
+    }
+  }
+  std::printf("%lld pixels left out of the segmentation, %lld person pixels kept\n", left_out_pixels, person_pixels);
+  EXPECT_GT(person_pixels, 0);
+  EXPECT_GT(left_out_pixels, 0);  // faces without people are left out
+  std::vector<char> wrong_size(people.size() + 1, 0);
+  masked.ids_near_geoms = &wrong_size;
+  EXPECT_THROW(renderer.Render(world.data(), world.CameraPose(), masked), InputError);
 }
 
 }  // namespace

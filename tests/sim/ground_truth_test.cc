@@ -11,11 +11,13 @@
 #include <mujoco/mujoco.h>
 
 #include "camera_model/camera_intrinsics.h"
+#include "camera_model/camera_model.h"
 #include "common/input_error.h"
 #include "sim/fisheye_renderer.h"
 #include "sim/frames.h"
 #include "sim/mujoco_model.h"
 #include "sim/person.h"
+#include "sim/world.h"
 
 namespace tgrsim::sim {
 namespace {
@@ -369,6 +371,56 @@ TEST(GroundTruthConfigTest, NamesBadValues) {
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(), "ground_truth.visibility_stride_px must lie in 1..16, got 0");
   }
+}
+
+void ExpectSameBox(const PixelBox& a, const PixelBox& b, const char* what) {
+  EXPECT_EQ(a.left_px, b.left_px) << what;
+  EXPECT_EQ(a.top_px, b.top_px) << what;
+  EXPECT_EQ(a.right_px, b.right_px) << what;
+  EXPECT_EQ(a.bottom_px, b.bottom_px) << what;
+}
+
+// The instance image rendered only into the faces people reach (PersonGeomMask, as the sequence
+// generator asks for it) gives the same ground truth, field by field, as the full instance image:
+// on the tour world while the group greets the robot, walks out of view and stops again.
+TEST(GroundTruthTest, SegmentationOfPeoplesFacesOnlyGivesTheSameTruth) {
+  WorldConfig config;
+  config.group_size = 6;
+  config.seed = 5;
+  World world(config);
+  const camera_model::CameraModel camera(camera_model::DefaultFisheye(1024, 1024, 180.0));
+  FisheyeRenderer renderer(world.model(), camera.intrinsics(), RendererConfig{512});
+  const GroundTruthExtractor extractor(world.model(), camera, GroundTruthConfig{});
+  const std::vector<char> people = extractor.PersonGeomMask();
+  EXPECT_EQ(std::count(people.begin(), people.end(), 1) > 0, true);
+  RenderOutputs masked;
+  masked.color = false;
+  masked.ids_near_geoms = &people;
+  int compared = 0;
+  for (int frame = 0; frame < 900; ++frame) {
+    world.StepFrame();
+    if (frame % 50 != 0) continue;
+    const FisheyeImages full = renderer.Render(world.data(), world.CameraPose(), RenderOutputs{false, true, true, false});
+    const FisheyeImages part = renderer.Render(world.data(), world.CameraPose(), masked);
+    const std::vector<PersonTruth> a = extractor.Extract(world.data(), world.CameraPose(), full.geom_id, full.range_m);
+    const std::vector<PersonTruth> b = extractor.Extract(world.data(), world.CameraPose(), part.geom_id, part.range_m);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+      SCOPED_TRACE("frame " + std::to_string(frame) + ", person " + std::to_string(a[k].id));
+      EXPECT_EQ(a[k].in_view, b[k].in_view);
+      ExpectSameBox(a[k].wb_tight, b[k].wb_tight, "wb_tight");
+      ExpectSameBox(a[k].hs_tight, b[k].hs_tight, "hs_tight");
+      ExpectSameBox(a[k].wb_amodal, b[k].wb_amodal, "wb_amodal");
+      ExpectSameBox(a[k].hs_amodal, b[k].hs_amodal, "hs_amodal");
+      EXPECT_EQ(a[k].wb_pixels, b[k].wb_pixels);
+      EXPECT_EQ(a[k].hs_pixels, b[k].hs_pixels);
+      EXPECT_EQ(a[k].visibility, b[k].visibility);
+      EXPECT_EQ(a[k].hs_visibility, b[k].hs_visibility);
+      EXPECT_EQ(a[k].in_field, b[k].in_field);
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 18);
 }
 
 }  // namespace
