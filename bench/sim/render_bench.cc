@@ -11,11 +11,13 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "sim/fisheye_renderer.h"
 #include "sim/frames.h"
+#include "sim/ground_truth.h"
 #include "sim/mujoco_model.h"
 #include "sim/world.h"
 
@@ -54,8 +56,9 @@ struct TourFixture {
         if (++transit_frames >= 100) break;  // 4 s into the transit: the group walks behind the robot
       }
     }
-    renderer = std::make_unique<FisheyeRenderer>(world.model(), tgrsim::camera_model::DefaultFisheye(1024, 1024, 180.0),
-                                                 tgrsim::sim::RendererConfig{512});
+    const tgrsim::camera_model::CameraModel camera(tgrsim::camera_model::DefaultFisheye(1024, 1024, 180.0));
+    renderer = std::make_unique<FisheyeRenderer>(world.model(), camera.intrinsics(), tgrsim::sim::RendererConfig{512});
+    person_geoms = tgrsim::sim::GroundTruthExtractor(world.model(), camera, tgrsim::sim::GroundTruthConfig{}).PersonGeomMask();
   }
   static tgrsim::sim::WorldConfig Config() {
     tgrsim::sim::WorldConfig config;
@@ -65,6 +68,7 @@ struct TourFixture {
   tgrsim::sim::World world;
   int transit_frames{0};
   std::unique_ptr<FisheyeRenderer> renderer;
+  std::vector<char> person_geoms;  // the generator's geom mask (RenderOutputs::ids_near_geoms)
 };
 
 // OSMesa makes one context current per thread, so one renderer is alive at a time: asking for
@@ -127,6 +131,7 @@ TourFixture& SharedTour(bool group_in_view) {
 
 // How a tour frame is rendered: the default, and the earlier ways side by side in one process.
 enum class TourMode {
+  kGenerator,  // as the sequence generator asks: no body ids, ids only into the faces people reach
   kDefault,    // per-face culling, the segmentation pass on a second thread
   kOneThread,  // per-face culling, both passes on the calling thread (before the parallel passes)
   kEveryGeom,  // every geom in every face, both passes on the calling thread (before culling)
@@ -135,10 +140,14 @@ enum class TourMode {
 void Tour(benchmark::State& state, bool group_in_view, TourMode mode) {
   TourFixture& f = SharedTour(group_in_view);
   f.renderer->SetCullPerFace(mode != TourMode::kEveryGeom);
-  f.renderer->SetParallelPasses(mode == TourMode::kDefault);
+  f.renderer->SetParallelPasses(mode == TourMode::kDefault || mode == TourMode::kGenerator);
   tgrsim::sim::FisheyeImages images;
+  RenderOutputs outputs;
+  if (mode == TourMode::kGenerator) outputs = RenderOutputs{true, true, true, false, &f.person_geoms};
+  // the first frame of a mode may start the segmentation pass's thread and compile shaders: not timed
+  f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), outputs, images);
   for (auto _ : state) {
-    f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), RenderOutputs{}, images);
+    f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), outputs, images);
     benchmark::DoNotOptimize(images);
   }
   const FisheyeRenderer::DrawCounts counts = f.renderer->last_draw_counts();
@@ -149,6 +158,8 @@ void Tour(benchmark::State& state, bool group_in_view, TourMode mode) {
   state.counters["geom_draws_all"] = static_cast<double>(counts.all);
 }
 
+BENCHMARK_CAPTURE(Tour, TourGroupInView_generator, true, TourMode::kGenerator)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_generator, false, TourMode::kGenerator)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Tour, TourGroupInView, true, TourMode::kDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Tour, TourGroupInView_oneThread, true, TourMode::kOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Tour, TourGroupInView_everyGeom, true, TourMode::kEveryGeom)->Unit(benchmark::kMillisecond)->UseRealTime();
