@@ -399,7 +399,6 @@ struct FisheyeRenderer::Impl {
     return pass.atlas_depth.data();
   }
 
-  // The colour pass: colour (and depth, for a range without ids) read back; the colour remapped.
   // The faces a pass draws: every face, or with culling and a geom mask only the faces whose
   // share holds a wanted geom.
   void ChooseFaces(PassContext& pass, const std::vector<char>* wanted_geoms) const {
@@ -419,13 +418,13 @@ struct FisheyeRenderer::Impl {
     }
   }
 
+  // The colour pass: colour (and depth, for a range without ids) read back; the colour remapped.
   void ColourPass(PassContext& pass, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, bool depth,
                   FisheyeImages& images) {
-    auto clock = std::chrono::steady_clock::now();
     ChooseFaces(pass, nullptr);
     SetSegmentation(pass.scene, false);
     RenderFaces(pass, X_WC, profile.colour_draw_ms);
-    clock = std::chrono::steady_clock::now();
+    auto clock = std::chrono::steady_clock::now();
     ReadAtlas(pass, outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr, depth ? DepthBuffer(pass) : nullptr);
     if (profiling) profile.colour_read_ms = MsSince(clock, true);
     if (outputs.color) {
@@ -443,11 +442,10 @@ struct FisheyeRenderer::Impl {
 
   // The segmentation pass: id colours (and depth, for the range) read back and decoded.
   void SegmentPass(PassContext& pass, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, FisheyeImages& images) {
-    auto clock = std::chrono::steady_clock::now();
     ChooseFaces(pass, outputs.ids_near_geoms);
     SetSegmentation(pass.scene, true);
     RenderFaces(pass, X_WC, profile.segment_draw_ms);
-    clock = std::chrono::steady_clock::now();
+    auto clock = std::chrono::steady_clock::now();
     ReadAtlas(pass, RgbBuffer(pass.atlas_ids), outputs.range ? DepthBuffer(pass) : nullptr);
     SetSegmentation(pass.scene, false);
     if (profiling) profile.segment_read_ms = MsSince(clock, true);
