@@ -15,3 +15,7 @@ parameters:
   - {key: "script.actions[0].start_s", uniform: [2, 6]}
 objective:
   - {criterion: "event cross_p5_p3: ids_kept", scale: 2.0}
+  # never fails (AssA >= 0 always holds), but its margin ranks the passes: the event's margin is
+  # +1.5 s (its whole window) for nearly every pass, so without it the sampler would sort passes by
+  # noise; association accuracy drops as the tracker comes near to confusing the two
+  - {criterion: "AssA >= 0", scale: 2.0}

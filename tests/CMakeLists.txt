@@ -145,7 +145,7 @@ set_tests_properties(search.tiny_crossing PROPERTIES LABELS search TIMEOUT 900 C
 add_test(NAME search.samplers_compared
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/search/samplers_compared_test.sh" "$<TARGET_FILE:tgrsim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_BINARY_DIR}/search-tests/samplers_compared")
-set_tests_properties(search.samplers_compared PROPERTIES LABELS "search;full" TIMEOUT 7200)
+set_tests_properties(search.samplers_compared PROPERTIES LABELS "search;full" TIMEOUT 10800)
 
 if(NOT TGRSIM_SANITIZE)
   tgrsim_add_test(harness_render_test
