@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <exception>
 #include <functional>
-#include <mutex>
+#include <future>
 #include <numbers>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -16,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
+#include "common/ordered_worker.h"
 #include "sim/frames.h"
 #include "sim/mujoco_guard.h"
 #include "sim/osmesa_context.h"
@@ -155,26 +154,17 @@ struct PassContext {
 
 // A thread that owns a second PassContext and runs one job at a time on it: the segmentation pass,
 // while the caller's thread renders the colour pass (llvmpipe draws a pass on one thread and fills
-// it on its own threads: two passes at once keep both cores busy).
+// it on its own threads: two passes at once keep both cores busy). A GL context belongs to the
+// thread that made it, so the pass is made, used and freed by tasks on the worker's thread.
 class PassWorker {
  public:
-  explicit PassWorker(std::function<std::unique_ptr<PassContext>()> make_pass) {
-    thread_ = std::thread([this, make = std::move(make_pass)] { Loop(make); });
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return ready_; });
-    if (error_) {
-      lock.unlock();
-      thread_.join();
-      std::rethrow_exception(error_);
-    }
+  explicit PassWorker(const std::function<std::unique_ptr<PassContext>()>& make_pass) {
+    Launch([&] { pass_ = make_pass(); });
+    Wait();
   }
   ~PassWorker() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    changed_.notify_all();
-    thread_.join();
+    thread_.Push([this] { pass_.reset(); });
+    thread_.Finish();  // its tasks catch their errors: nothing to rethrow
   }
   PassWorker(const PassWorker&) = delete;
   PassWorker& operator=(const PassWorker&) = delete;
@@ -182,67 +172,31 @@ class PassWorker {
   // The worker's pass, for the caller to prepare while no job runs (scene update, culling).
   PassContext& pass() { return *pass_; }
 
+  // Starts a job on the worker's pass; Wait() for it before the next.
   void Start(std::function<void(PassContext&)> job) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      job_ = std::move(job);
-      busy_ = true;
-    }
-    changed_.notify_all();
+    Launch([this, job = std::move(job)] { job(*pass_); });
   }
   // Waits for the job; rethrows what it threw.
-  void Wait() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return !busy_; });
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  }
+  void Wait() { finished_.get(); }
 
  private:
-  void Loop(const std::function<std::unique_ptr<PassContext>()>& make) {
-    try {
-      pass_ = make();
-    } catch (...) {
-      error_ = std::current_exception();
-    }
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      ready_ = true;
-    }
-    changed_.notify_all();
-    if (!pass_) return;
-    for (;;) {
-      std::function<void(PassContext&)> job;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [this] { return stop_ || busy_; });
-        if (stop_) break;
-        job = std::move(job_);
-      }
-      std::exception_ptr error;
+  void Launch(std::function<void()> task) {
+    done_ = std::promise<void>();
+    finished_ = done_.get_future();
+    thread_.Push([this, task = std::move(task)] {
       try {
-        job(*pass_);
+        task();
+        done_.set_value();
       } catch (...) {
-        error = std::current_exception();
+        done_.set_exception(std::current_exception());
       }
-      {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        error_ = error;
-        busy_ = false;
-      }
-      changed_.notify_all();
-    }
-    pass_.reset();  // the GL objects are freed on the thread whose context they belong to
+    });
   }
 
-  std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
   std::unique_ptr<PassContext> pass_;
-  std::function<void(PassContext&)> job_;
-  std::exception_ptr error_;
-  bool ready_{false};
-  bool busy_{false};
-  bool stop_{false};
+  std::promise<void> done_;
+  std::future<void> finished_;
+  OrderedWorker thread_{1};  // last: its thread stops before what its tasks use goes
 };
 
 struct FisheyeRenderer::Impl {
@@ -605,6 +559,10 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
   if (segment != &main) s.CullFaces(*segment, X_WC);
   if (s.profiling) s.profile.cull_ms = MsSince(clock, false);
 
+  const auto add_counts = [&s](const PassContext& pass) {
+    s.draw_counts.drawn += pass.draw_counts.drawn;
+    s.draw_counts.all += pass.draw_counts.all;
+  };
   if (parallel) {
     s.worker->Start([&](PassContext& pass) { s.SegmentPass(pass, X_WC, outputs, images); });
     try {
@@ -617,18 +575,17 @@ void FisheyeRenderer::RenderInto(mjData& data, const Eigen::Isometry3d& X_WC, co
       throw;
     }
     s.worker->Wait();
-    s.draw_counts.drawn = main.draw_counts.drawn + segment->draw_counts.drawn;
-    s.draw_counts.all = main.draw_counts.all + segment->draw_counts.all;
+    add_counts(main);
+    add_counts(*segment);
     return;
   }
   if (colour_pass) {
     s.ColourPass(main, X_WC, outputs, colour_depth, images);
-    s.draw_counts = main.draw_counts;
+    add_counts(main);
   }
   if (segment_pass) {
     s.SegmentPass(main, X_WC, outputs, images);
-    s.draw_counts.drawn += main.draw_counts.drawn;
-    s.draw_counts.all += main.draw_counts.all;
+    add_counts(main);
   }
 }
 
