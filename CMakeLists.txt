@@ -11,6 +11,7 @@ option(TGRSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(TGRSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(TGRSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TGRSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; every library instrumented)" OFF)
+option(TGRSIM_BUILD_PYTHON "Build the Python module of python/ (pybind11)" ON)
 
 include(cmake/TgrsimOptions.cmake)
 

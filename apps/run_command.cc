@@ -28,6 +28,8 @@ struct RunArguments {
   std::string tracker_output;
   std::string tracker_command;
   bool no_video{false};
+  int overlay_width_px{harness::RunOptions{}.overlay_width_px};
+  bool overlay_mpeg4{false};
   std::optional<uint64_t> seed;
   std::optional<double> duration_s;
   std::string head;
@@ -77,6 +79,8 @@ void RunRun(const RunArguments& args) {
   harness::RunOptions options;
   options.report_dir = args.out.empty() ? fs::path("tgrsim-runs") / scenario.name : fs::path(args.out);
   options.video = !args.no_video;
+  options.overlay_width_px = args.overlay_width_px;
+  options.overlay_mpeg4 = args.overlay_mpeg4;
   options.tracker_output = args.tracker_output;
   options.tracker_command = args.tracker_command;
   options.progress = RunProgress(scenario);
@@ -117,6 +121,12 @@ void AddRunCommand(CLI::App& app) {
                   "Run this tracker instead: called as COMMAND SEQUENCE_DIR OUTPUT_FILE, it reads img1/, seqinfo.ini "
                   "and det/det_wb.txt, det/det_hs.txt and writes MOTChallenge tracks (docs/scenarios.md)");
   cmd->add_flag("--no-video", args->no_video, "Leave out overlay.mp4");
+  cmd->add_option("--overlay-width", args->overlay_width_px,
+                  "Width of overlay.mp4 in pixels (its height keeps the frame's aspect; 0: the frame's size)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("--overlay-mpeg4", args->overlay_mpeg4,
+                "Write overlay.mp4 as MPEG-4 part 2 (mp4v, as reports before H.264 were) instead of H.264");
   cmd->add_option("--seed", args->seed, "Seed of the round (the scenario's seed otherwise)");
   cmd->add_option("--duration", args->duration_s, "Stop after this many seconds of the tour");
   cmd->add_option("--head", args->head,

@@ -71,9 +71,10 @@ void OutlinedText(cv::Mat& image, const std::string& text, cv::Point at, double 
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
 }
 
-cv::Rect PixelRect(const sim::PixelBox& box) {
-  return cv::Rect(cv::Point(static_cast<int>(std::floor(box.left_px)), static_cast<int>(std::floor(box.top_px))),
-                  cv::Point(static_cast<int>(std::ceil(box.right_px)) - 1, static_cast<int>(std::ceil(box.bottom_px)) - 1));
+cv::Rect PixelRect(const sim::PixelBox& box, double scale = 1.0) {
+  return cv::Rect(
+      cv::Point(static_cast<int>(std::floor(box.left_px * scale)), static_cast<int>(std::floor(box.top_px * scale))),
+      cv::Point(static_cast<int>(std::ceil(box.right_px * scale)) - 1, static_cast<int>(std::ceil(box.bottom_px * scale)) - 1));
 }
 
 // Phase kinds and their colours in the timeline header (BGR).
@@ -115,36 +116,38 @@ metrics::IdEvent Reappearance(bool recovered, bool settled_recovered) {
 
 }  // namespace
 
-void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility) {
+void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility,
+                    double box_scale) {
   const double scale = bgr.cols / 1024.0;
+  const double font = std::max(0.75, scale);  // labels stay legible on a smaller overlay
   const int thin = std::max(1, static_cast<int>(std::lround(1.0 * scale)));
   const int thick = std::max(2, static_cast<int>(std::lround(3.0 * scale)));
   for (const sim::PersonTruth& person : frame.people) {
     if (!person.in_view) continue;
     const bool considered = person.visibility >= min_visibility;
     const cv::Scalar colour = considered ? cv::Scalar(255, 255, 255) : cv::Scalar(150, 150, 150);
-    cv::rectangle(bgr, PixelRect(person.wb_amodal), colour, thin);
+    const cv::Rect box = PixelRect(person.wb_amodal, box_scale);
+    cv::rectangle(bgr, box, colour, thin);
     char label[48];
     std::snprintf(label, sizeof(label), "P%d %.0f%%", person.id, 100.0 * person.visibility);
-    OutlinedText(
-        bgr, label,
-        cv::Point(static_cast<int>(person.wb_amodal.left_px) + 2, std::max(14, static_cast<int>(person.wb_amodal.top_px) - 5)),
-        0.5 * scale, colour, thin);
+    OutlinedText(bgr, label, cv::Point(box.x + 2, std::max(static_cast<int>(14 * scale), box.y - static_cast<int>(5 * scale))),
+                 0.5 * font, colour, thin);
   }
   for (const dataset::MotRow& t : tracks) {
     const cv::Scalar colour = IdColour(t.id);
-    const cv::Rect r(cv::Point(static_cast<int>(std::lround(t.x - 1.0)), static_cast<int>(std::lround(t.y - 1.0))),
-                     cv::Size(static_cast<int>(std::lround(t.width)), static_cast<int>(std::lround(t.height))));
+    const cv::Rect r(
+        cv::Point(static_cast<int>(std::lround((t.x - 1.0) * box_scale)), static_cast<int>(std::lround((t.y - 1.0) * box_scale))),
+        cv::Size(static_cast<int>(std::lround(t.width * box_scale)), static_cast<int>(std::lround(t.height * box_scale))));
     cv::rectangle(bgr, r, colour, thick);
-    OutlinedText(bgr, "T" + std::to_string(t.id), cv::Point(r.x + thick + 1, r.y + r.height - thick - 2), 0.6 * scale, colour,
+    OutlinedText(bgr, "T" + std::to_string(t.id), cv::Point(r.x + thick + 1, r.y + r.height - thick - 2), 0.6 * font, colour,
                  thin + 1);
   }
   char text[96];
   std::snprintf(text, sizeof(text), "frame %d  t %.1f s  %s", frame.frame, frame.time_s, frame.phase.c_str());
-  OutlinedText(bgr, text, cv::Point(static_cast<int>(10 * scale), static_cast<int>(30 * scale)), 0.7 * scale,
+  OutlinedText(bgr, text, cv::Point(static_cast<int>(10 * scale), static_cast<int>(30 * font)), 0.7 * font,
                cv::Scalar(255, 255, 255), thin + 1);
   OutlinedText(bgr, "white: ground truth P<id>   colour: tracker T<id>",
-               cv::Point(static_cast<int>(10 * scale), bgr.rows - static_cast<int>(14 * scale)), 0.55 * scale,
+               cv::Point(static_cast<int>(10 * scale), bgr.rows - static_cast<int>(14 * scale)), 0.55 * font,
                cv::Scalar(255, 255, 255), thin);
 }
 

@@ -21,8 +21,11 @@ void DrawGroundTruth(cv::Mat& bgr, const FrameRecord& frame, double min_visibili
 
 // Draws one frame of a run's overlay video onto a BGR image: the ground truth thin in white (id
 // and visibility above the box, grey below the consider threshold), the tracker's boxes thick in
-// their id's colour with "T<id>" inside the bottom edge, and the frame, time and phase.
-void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility);
+// their id's colour with "T<id>" inside the bottom edge, and the frame, time and phase. Boxes are
+// given in the frame's pixels and drawn times box_scale (the image's width over the frame's, for an
+// overlay drawn on a smaller copy of the frame); lines and text scale with the image's width.
+void DrawRunOverlay(cv::Mat& bgr, const FrameRecord& frame, const std::vector<dataset::MotRow>& tracks, double min_visibility,
+                    double box_scale = 1.0);
 
 // A scripted event marked on the id timeline: a frame on the rows of its people over its window,
 // with its name (blue when it was realised, magenta when not).

@@ -39,22 +39,40 @@ namespace {
 constexpr const char* kBenchmark = "TGRSIM";
 constexpr const char* kSplit = "test";
 
-// An MPEG-4 writer opened on the first frame.
-class Mp4 {
+// The report's overlay video: each frame shrunk to width_px (0: the frame's size) and drawn on,
+// written as H.264 (OpenCV's FFmpeg writer, fourcc avc1; MPEG-4 part 2 where that encoder is
+// missing) or, asked for, as MPEG-4 part 2 (mp4v). Opened on the first frame.
+class OverlayVideo {
  public:
-  Mp4(fs::path path, double fps) : path_(std::move(path)), fps_(fps) {}
-  void Write(const cv::Mat& bgr) {
-    if (!writer_.isOpened()) {
-      writer_.open(path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, bgr.size());
-      if (!writer_.isOpened()) throw InputError(path_.string() + ": OpenCV cannot open an MPEG-4 video writer");
+  OverlayVideo(fs::path path, double fps, const RunOptions& options)
+      : path_(std::move(path)), fps_(fps), width_px_(options.overlay_width_px), mpeg4_(options.overlay_mpeg4) {}
+  // Draws the frame's overlay on a copy of bgr (shrunk) and appends it.
+  void Write(const cv::Mat& bgr, const FrameRecord& record, const std::vector<dataset::MotRow>& tracks, double min_visibility) {
+    cv::Mat canvas;
+    double box_scale = 1.0;
+    if (width_px_ > 0 && width_px_ < bgr.cols) {
+      box_scale = static_cast<double>(width_px_) / bgr.cols;
+      cv::resize(bgr, canvas, cv::Size(width_px_, static_cast<int>(std::lround(bgr.rows * box_scale))), 0, 0, cv::INTER_AREA);
+    } else {
+      canvas = bgr.clone();
     }
-    writer_.write(bgr);
+    DrawRunOverlay(canvas, record, tracks, min_visibility, box_scale);
+    if (!writer_.isOpened()) {
+      const int mp4v = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+      if (mpeg4_ || !writer_.open(path_.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_, canvas.size())) {
+        writer_.open(path_.string(), mp4v, fps_, canvas.size());
+      }
+      if (!writer_.isOpened()) throw InputError(path_.string() + ": OpenCV cannot open an H.264 or MPEG-4 video writer");
+    }
+    writer_.write(canvas);
   }
   void Close() { writer_.release(); }
 
  private:
   fs::path path_;
   double fps_;
+  int width_px_;
+  bool mpeg4_;
   cv::VideoWriter writer_;
 };
 
@@ -241,7 +259,7 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
   const int vip = scenario.head.Vip();
   int vip_track_id = 0;
   {
-    Mp4 overlay(paths.dir / "overlay.mp4", fps);
+    OverlayVideo overlay(paths.dir / "overlay.mp4", fps, options);
     OrderedWorker worker;  // after what its tasks use: it stops first
     double report_s = 0.0;
     while (generator.Next()) {
@@ -254,9 +272,8 @@ GeneratedRun GenerateAndTrack(const Scenario& scenario, const RunOptions& option
         std::vector<dataset::MotRow> rows = tracker->Step(record.frame, truth, bgr);
         if (options.video) {
           const Stopwatch draw;
-          worker.Push([&overlay, canvas = bgr, record, rows, min_visibility]() mutable {  // bgr is this frame's own
-            DrawRunOverlay(canvas, record, rows, min_visibility);
-            overlay.Write(canvas);
+          worker.Push([&overlay, frame = bgr, record, rows, min_visibility] {  // bgr is this frame's own
+            overlay.Write(frame, record, rows, min_visibility);
           });
           report_s += draw.Seconds();
         }
@@ -360,13 +377,12 @@ std::vector<dataset::MotRow> RunExternalTracker(const Scenario& scenario, const 
     const Stopwatch draw;
     std::vector<std::vector<dataset::MotRow>> by_frame(static_cast<size_t>(info.seq_length) + 1);
     for (const dataset::MotRow& row : tracks) by_frame[static_cast<size_t>(row.frame_index)].push_back(row);
-    Mp4 overlay(paths.dir / "overlay.mp4", scenario.world.frame_rate_hz);
+    OverlayVideo overlay(paths.dir / "overlay.mp4", scenario.world.frame_rate_hz, options);
     for (const FrameRecord& record : run.frames) {
       char name[32];
       std::snprintf(name, sizeof(name), "%06d.jpg", record.frame);
       cv::Mat bgr = cv::imread((paths.input_dir / "img1" / name).string(), cv::IMREAD_COLOR);
-      DrawRunOverlay(bgr, record, by_frame[static_cast<size_t>(record.frame)], scenario.output.min_visibility);
-      overlay.Write(bgr);
+      overlay.Write(bgr, record, by_frame[static_cast<size_t>(record.frame)], scenario.output.min_visibility);
     }
     overlay.Close();
     timings->report_s += draw.Seconds();

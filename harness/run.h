@@ -18,6 +18,8 @@ namespace tgrsim::harness {
 struct RunOptions {
   std::filesystem::path report_dir;  // the report folder (staged, moved into place when complete)
   bool video{true};                  // overlay.mp4 in the report
+  int overlay_width_px{512};         // the overlay video's width (its height keeps the frame's aspect); 0: the frame's
+  bool overlay_mpeg4{false};         // MPEG-4 part 2 (mp4v, the codec of earlier reports) instead of H.264
   // A tracker other than the built-in ones (at most one of the two):
   std::filesystem::path tracker_output;  // its MOTChallenge output for the generated sequence
   std::string tracker_command;           // run as: TRACKER_COMMAND SEQUENCE_DIR OUTPUT_FILE (docs/scenarios.md)
