@@ -14,6 +14,11 @@ option(TGRSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; every library i
 option(TGRSIM_BUILD_PYTHON "Build the Python module of python/ (pybind11)" ON)
 
 include(cmake/TgrsimOptions.cmake)
+if(TGRSIM_BUILD_PYTHON)
+  # the libraries are linked into the Python module (a shared object) as well as into the programs
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)  # keep the programs' inlining as without -fPIC
+endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -32,6 +37,9 @@ add_subdirectory(dataset_builder)
 add_subdirectory(experiment)
 add_subdirectory(search)
 add_subdirectory(apps)
+if(TGRSIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(TGRSIM_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -271,3 +271,14 @@ add_test(NAME reid.train_smoke
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/reid/train_smoke_test.sh" "$<TARGET_FILE:tgrsim>" "$<TARGET_FILE:tracker_test>"
           "${PROJECT_SOURCE_DIR}")
 set_tests_properties(reid.train_smoke PROPERTIES LABELS slow TIMEOUT 600)
+
+# The Python module's tests (tests/python, pytest from Debian's python3-pytest): the module from the
+# build tree, compared with this build's `tgrsim`. In the release build only: an ASan-built module
+# would need the sanitizer runtime preloaded into the interpreter (docs/python.md).
+if(TGRSIM_BUILD_PYTHON AND NOT TGRSIM_SANITIZE)
+  add_test(NAME python.pytest
+    COMMAND ${TGRSIM_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider "${PROJECT_SOURCE_DIR}/tests/python"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 600 COST 60
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:tgrsim_python>;TGRSIM_BIN=$<TARGET_FILE_DIR:tgrsim>;PYTHONDONTWRITEBYTECODE=1")
+endif()
