@@ -11,6 +11,7 @@ add_library(tgrsim_sim
   ground_truth.cc
   hall.cc
   head_motion.cc
+  keyframes.cc
   mujoco_guard.cc
   mujoco_model.cc
   osmesa_context.cc

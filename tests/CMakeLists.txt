@@ -79,6 +79,7 @@ tgrsim_add_test(sim_test
     sim/gait_test.cc
     sim/hall_test.cc
     sim/head_motion_test.cc
+    sim/keyframes_test.cc
     sim/mujoco_guard_test.cc
     sim/mujoco_model_test.cc
     sim/person_test.cc
