@@ -21,12 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The scenario, validated, with the camera's field of view handed to the script (its view
-// triggers and places).
+// The scenario, validated, with the world SequenceWorldConfig makes of it.
 Scenario Prepared(const Scenario& scenario) {
-  scenario.ValidateOrThrow();
   Scenario out = scenario;
-  out.world.script.view_half_angle_rad = 0.5 * std::min(scenario.camera.fov_deg, 180.0) * std::numbers::pi / 180.0;
+  out.world = SequenceWorldConfig(scenario);
   return out;
 }
 
@@ -96,6 +94,28 @@ class FrameWriter {
 
 }  // namespace
 
+sim::WorldConfig SequenceWorldConfig(const Scenario& scenario) {
+  scenario.ValidateOrThrow();
+  sim::WorldConfig world = scenario.world;
+  world.script.view_half_angle_rad = 0.5 * std::min(scenario.camera.fov_deg, 180.0) * std::numbers::pi / 180.0;
+  return world;
+}
+
+bool StepToNextFrame(const Scenario& scenario, int frames_done, sim::World& world) {
+  if (frames_done > 0) {
+    if (world.Finished()) return false;
+    world.StepFrame();
+    if (world.Finished()) return false;
+  }
+  const sim::TourState& tour = world.tour();
+  if (scenario.duration_s > 0.0 && tour.time_s >= scenario.duration_s - 1e-9) return false;
+  if (tour.time_s > sim::kMaxTourSeconds) {
+    throw InputError("scenario '" + scenario.name + "': the tour did not finish within " + ShortestText(sim::kMaxTourSeconds) +
+                     " s (is the group able to follow the robot?)");
+  }
+  return true;
+}
+
 SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
     : scenario_(Prepared(scenario)),
       colour_(colour),
@@ -106,19 +126,13 @@ SequenceGenerator::SequenceGenerator(const Scenario& scenario, bool colour)
       person_geoms_(extractor_.PersonGeomMask()) {}
 
 bool SequenceGenerator::Next(bool measure) {
-  if (frames_done_ > 0) {
-    if (world_.Finished()) return false;
+  {
     const Stopwatch stopwatch;
-    world_.StepFrame();
+    const bool more = StepToNextFrame(scenario_, frames_done_, world_);
     simulate_s_ += stopwatch.Seconds();
-    if (world_.Finished()) return false;
+    if (!more) return false;
   }
   const sim::TourState& tour = world_.tour();
-  if (scenario_.duration_s > 0.0 && tour.time_s >= scenario_.duration_s - 1e-9) return false;
-  if (tour.time_s > sim::kMaxTourSeconds) {
-    throw InputError("scenario '" + scenario_.name + "': the tour did not finish within " + ShortestText(sim::kMaxTourSeconds) +
-                     " s (is the group able to follow the robot?)");
-  }
   const Eigen::Isometry3d X_WC = world_.CameraPose();
   Stopwatch stopwatch;
   if (measure) renderer_.RenderInto(world_.data(), X_WC, {colour_, true, true, false, &person_geoms_}, images_);

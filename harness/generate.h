@@ -13,6 +13,17 @@
 
 namespace tgrsim::harness {
 
+// Returns the world config a scenario's sequence is generated from: the scenario's, validated
+// (Scenario::ValidateOrThrow), with the camera's field of view handed to the script (its view
+// triggers and places).
+sim::WorldConfig SequenceWorldConfig(const Scenario& scenario);
+
+// Advances a world built from SequenceWorldConfig to the scenario's next sequence frame, as
+// SequenceGenerator::Next does: with frames_done 0 the world's start is the first frame, otherwise
+// one StepFrame. Returns false when the tour is over or the scenario's duration is reached; throws
+// InputError when the tour runs past an hour (sim::kMaxTourSeconds).
+bool StepToNextFrame(const Scenario& scenario, int frames_done, sim::World& world);
+
 // Runs a scenario's world frame by frame: steps the tour, renders the fisheye view and measures the
 // ground truth. Owns the world, the renderer and the extractor.
 class SequenceGenerator {
