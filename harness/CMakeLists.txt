@@ -11,6 +11,7 @@ add_library(tgrsim_harness
   report_images.cc
   run.cc
   scenario.cc
+  scene_export.cc
   sequence_files.cc
   tracking_config.cc)
 add_library(tgrsim::harness ALIAS tgrsim_harness)

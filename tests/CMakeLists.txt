@@ -120,6 +120,7 @@ tgrsim_add_test(harness_test
     harness/head_figures_test.cc
     harness/run_stages_test.cc
     harness/scenario_test.cc
+    harness/scene_export_test.cc
     harness/scripted_events_test.cc
     harness/sequence_files_test.cc
     harness/tracking_config_test.cc
