@@ -26,7 +26,7 @@ target_link_libraries(tgrsim-track PRIVATE tgrsim_tracking_flags tgrsim_cli tgrs
   tgrsim::metrics tgrsim::dataset opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc
-  search_command.cc)
+  scene_command.cc search_command.cc)
 target_link_libraries(tgrsim-sim PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::search tgrsim::experiment tgrsim::dataset_builder tgrsim::harness
   tgrsim::tracker tgrsim::metrics tgrsim::dataset tgrsim::sim tgrsim::camera_model opencv_imgproc opencv_imgcodecs tgrsim::options)
 

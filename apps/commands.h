@@ -36,6 +36,8 @@ inline constexpr CommandInfo kCommands[] = {
      "Falsification: sample a scenario space, climb toward failures by their margins, keep each failure as a scenario "
      "file (and a shrunk one)"},
     {"render", "tgrsim-sim", "Render fisheye RGB, range and instance images of a MuJoCo scene"},
+    {"scene", "tgrsim-sim",
+     "Export a scenario's tour world as one standalone MJCF file with a keyframe every S seconds (for MuJoCo's viewer)"},
 };
 
 // The help line of a subcommand (empty for an unknown name).

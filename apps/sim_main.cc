@@ -1,10 +1,11 @@
 // tgrsim-sim: the commands that simulate and render (`tgrsim run`, `generate`, `dataset`,
-// `reid-data`, `experiment`, `search`, `render`): MuJoCo, the OSMesa renderer, video output.
+// `reid-data`, `experiment`, `search`, `render`, `scene`): MuJoCo, the OSMesa renderer, video output.
 #include "apps/command_main.h"
 #include "apps/experiment_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
 #include "apps/run_command.h"
+#include "apps/scene_command.h"
 #include "apps/search_command.h"
 #include "sim/mujoco_guard.h"
 
@@ -19,5 +20,6 @@ int main(int argc, char** argv) {
     tgrsim::apps::AddRunCommand(app);
     tgrsim::apps::AddExperimentCommand(app);
     tgrsim::apps::AddSearchCommand(app);
+    tgrsim::apps::AddSceneCommand(app);
   });
 }

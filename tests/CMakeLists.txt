@@ -68,7 +68,7 @@ tgrsim_add_test(metrics_test
   LIBS tgrsim::metrics)
 
 tgrsim_add_test(apps_test
-  SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc
+  SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc apps/scene_command_test.cc
   LIBS tgrsim::dataset nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(apps_test tgrsim)
