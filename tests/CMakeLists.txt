@@ -68,7 +68,7 @@ tgrsim_add_test(metrics_test
   LIBS tgrsim::metrics)
 
 tgrsim_add_test(apps_test
-  SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc
+  SOURCES apps/eval_command_test.cc apps/lean_programs_test.cc apps/scene_command_test.cc
   LIBS tgrsim::dataset nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_test PRIVATE TGRSIM_BINARY="$<TARGET_FILE:tgrsim>" TGRSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(apps_test tgrsim)
@@ -79,6 +79,7 @@ tgrsim_add_test(sim_test
     sim/gait_test.cc
     sim/hall_test.cc
     sim/head_motion_test.cc
+    sim/keyframes_test.cc
     sim/mujoco_guard_test.cc
     sim/mujoco_model_test.cc
     sim/person_test.cc
@@ -119,6 +120,7 @@ tgrsim_add_test(harness_test
     harness/head_figures_test.cc
     harness/run_stages_test.cc
     harness/scenario_test.cc
+    harness/scene_export_test.cc
     harness/scripted_events_test.cc
     harness/sequence_files_test.cc
     harness/tracking_config_test.cc
