@@ -93,11 +93,19 @@ std::vector<Detection> SequenceTracker::TrackerDetections(FrameDetections& detec
 }
 
 void SequenceTracker::KeepForExport(int frame, const FrameDetections& detections) {
-  auto keep = [frame](const std::vector<Tlwh>& boxes, const std::vector<double>& confidences,
-                      const std::vector<Eigen::VectorXf>& features, std::vector<dataset::FeatureDetection>* used) {
+  // the features as the tracker fuses them: each part scaled to unit length when the options
+  // normalise parts (FuseDetections), so that a tool that normalises the concatenated vector
+  // (deep_sort's) measures the same cosine distances as tgrsim's trackers
+  const bool normalise = options_.normalise_parts;
+  auto keep = [frame, normalise](const std::vector<Tlwh>& boxes, const std::vector<double>& confidences,
+                                 const std::vector<Eigen::VectorXf>& features, std::vector<dataset::FeatureDetection>* used) {
     for (size_t k = 0; k < boxes.size(); ++k) {
       dataset::FeatureDetection d{ToMotRow(frame, boxes[k], confidences[k]), {}};
-      if (k < features.size()) d.feature.assign(features[k].data(), features[k].data() + features[k].size());
+      if (k < features.size()) {
+        Eigen::VectorXf feature = features[k];
+        if (normalise && feature.norm() > 0.0f) feature.normalize();
+        d.feature.assign(feature.data(), feature.data() + feature.size());
+      }
       used->push_back(std::move(d));
     }
   };

@@ -2,6 +2,7 @@
 // scores; a sequence without frames, or a bad option, gives exit code 2 and one message.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <sys/wait.h>
 
 #include "dataset/mot_file.h"
+#include "dataset/npy_file.h"
 #include "tests/apps/cli_test_support.h"
 
 namespace {
@@ -32,7 +34,8 @@ class TrackCommandTest : public ::testing::Test {
     // the two sequences are generated once per build and copied: the cases write into them
     for (const char* images : {"", "--no-images"}) {
       const std::string name = std::string(images).empty() ? "seq" : "seq_noimg";
-      const fs::path cached = tgrsim::testing::CachedSequence("track_command/" + name, tgrsim::testing::kSmall, std::string("--duration 5 ") + images);
+      const fs::path cached = tgrsim::testing::CachedSequence("track_command/" + name, tgrsim::testing::kSmall,
+                                                              std::string("--duration 5 ") + images);
       ASSERT_FALSE(cached.empty()) << "tgrsim generate failed for " << name;
       fs::copy(cached, *root_ / name, fs::copy_options::recursive);
     }
@@ -94,6 +97,19 @@ TEST_F(TrackCommandTest, ExportedFeaturesAloneGiveTheSameTracksWithoutFrames) {
             0)
       << err;
   ASSERT_TRUE(fs::exists(features / "det_wb.npy"));
+  // the features as the tracker fused them, each part of unit length (the learned models' raw
+  // embeddings are not): a deep_sort tool that normalises the concatenated vector then measures
+  // the distances tgrsim's trackers measure
+  for (const char* file : {"det_wb.npy", "det_hs.npy"}) {
+    const tgrsim::dataset::NpyMatrix npy = tgrsim::dataset::ParseNpy(Slurp(features / file), file);
+    ASSERT_GT(npy.rows, 100) << file;
+    ASSERT_GT(npy.cols, 10 + 64) << file;  // 10 MOTChallenge columns, then the feature
+    for (int64_t r = 0; r < npy.rows; ++r) {
+      double squares = 0.0;
+      for (int64_t c = 10; c < npy.cols; ++c) squares += npy.values[r * npy.cols + c] * npy.values[r * npy.cols + c];
+      ASSERT_NEAR(std::sqrt(squares), 1.0, 1e-6) << file << " row " << r;
+    }
+  }
   // the same scenario without images: the deep_sort files carry everything the tracker needs
   ASSERT_EQ(Run("track " + (*root_ / "seq_noimg").string() + " --out " + (*root_ / "fb.txt").string() +
                     " --detections features:" + (features / "det_wb.npy").string() + "," + (features / "det_hs.npy").string(),
