@@ -22,6 +22,7 @@
 #include "common/stopwatch.h"
 #include "dataset/seqinfo.h"
 #include "harness/generate.h"
+#include "harness/h264_writer.h"
 #include "harness/head_figures.h"
 #include "harness/report_images.h"
 #include "harness/run_stages.h"
@@ -39,41 +40,50 @@ namespace {
 constexpr const char* kBenchmark = "TGRSIM";
 constexpr const char* kSplit = "test";
 
-// The report's overlay video: each frame shrunk to width_px (0: the frame's size) and drawn on,
-// written as H.264 (OpenCV's FFmpeg writer, fourcc avc1; MPEG-4 part 2 where that encoder is
-// missing) or, asked for, as MPEG-4 part 2 (mp4v). Opened on the first frame.
+// The report's overlay video: each frame shrunk to width_px (0: the frame's size; both sides made
+// even, as H.264's 4:2:0 frames need) and drawn on, written as H.264 (H264Writer: libx264,
+// superfast, crf 26, one thread) or, asked for, as MPEG-4 part 2 (OpenCV's writer, mp4v, as reports
+// were before). Opened on the first frame.
 class OverlayVideo {
  public:
   OverlayVideo(fs::path path, double fps, const RunOptions& options)
-      : path_(std::move(path)), fps_(fps), width_px_(options.overlay_width_px), mpeg4_(options.overlay_mpeg4) {}
+      : path_(std::move(path)), fps_(fps), width_px_(options.overlay_width_px), mpeg4_(options.overlay_mpeg4) {
+    if (!mpeg4_) h264_ = std::make_unique<H264Writer>(path_, fps_);
+  }
   // Draws the frame's overlay on a copy of bgr (shrunk) and appends it.
   void Write(const cv::Mat& bgr, const FrameRecord& record, const std::vector<dataset::MotRow>& tracks, double min_visibility) {
+    const int width = (width_px_ > 0 && width_px_ < bgr.cols ? width_px_ : bgr.cols) & ~1;
+    const double box_scale = static_cast<double>(width) / bgr.cols;
+    const int height = static_cast<int>(std::lround(bgr.rows * box_scale)) & ~1;
     cv::Mat canvas;
-    double box_scale = 1.0;
-    if (width_px_ > 0 && width_px_ < bgr.cols) {
-      box_scale = static_cast<double>(width_px_) / bgr.cols;
-      cv::resize(bgr, canvas, cv::Size(width_px_, static_cast<int>(std::lround(bgr.rows * box_scale))), 0, 0, cv::INTER_AREA);
-    } else {
+    if (width == bgr.cols && height == bgr.rows) {
       canvas = bgr.clone();
+    } else {
+      cv::resize(bgr, canvas, cv::Size(width, height), 0, 0, cv::INTER_AREA);
     }
     DrawRunOverlay(canvas, record, tracks, min_visibility, box_scale);
-    if (!writer_.isOpened()) {
-      const int mp4v = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-      if (mpeg4_ || !writer_.open(path_.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_, canvas.size())) {
-        writer_.open(path_.string(), mp4v, fps_, canvas.size());
-      }
-      if (!writer_.isOpened()) throw InputError(path_.string() + ": OpenCV cannot open an H.264 or MPEG-4 video writer");
+    if (h264_) {
+      h264_->Write(canvas);
+      return;
     }
-    writer_.write(canvas);
+    if (!mpeg4_writer_.isOpened() &&
+        !mpeg4_writer_.open(path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, canvas.size())) {
+      throw InputError(path_.string() + ": OpenCV cannot open an MPEG-4 video writer");
+    }
+    mpeg4_writer_.write(canvas);
   }
-  void Close() { writer_.release(); }
+  void Close() {
+    if (h264_) h264_->Close();
+    mpeg4_writer_.release();
+  }
 
  private:
   fs::path path_;
   double fps_;
   int width_px_;
   bool mpeg4_;
-  cv::VideoWriter writer_;
+  std::unique_ptr<H264Writer> h264_;
+  cv::VideoWriter mpeg4_writer_;
 };
 
 // MOTChallenge detection rows (id -1, 1-based boxes) of one frame's boxes.

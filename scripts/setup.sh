@@ -19,6 +19,9 @@ main_packages=(
   libmujoco-dev
   libqhull-dev           # makes find_package(mujoco) generate (its target names the qhull headers)
   libosmesa6-dev
+  libavcodec-dev         # the report's H.264 overlay video (harness/h264_writer.h), with libavformat, libavutil
+  libavformat-dev
+  libavutil-dev
   ccache                 # compiler cache (cmake/TgrsimOptions.cmake), kept in the home folder across builds
 )
 # What the tests, benchmarks, fuzzing, the Python module and the offline tooling add.

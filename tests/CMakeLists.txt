@@ -117,6 +117,7 @@ tgrsim_add_test(tracker_test
 tgrsim_add_test(harness_test
   SOURCES
     harness/criteria_test.cc
+    harness/h264_writer_test.cc
     harness/head_figures_test.cc
     harness/run_stages_test.cc
     harness/scenario_test.cc
