@@ -2,7 +2,6 @@
 // --out it may not replace give exit code 2, one message naming the value, and no file.
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -38,8 +37,9 @@ class SceneCommandTest : public ::testing::Test {
 
 // The number of <key elements in an MJCF text.
 long KeyCount(const std::string& mjcf) {
-  const std::regex key("<key ");
-  return std::distance(std::sregex_iterator(mjcf.begin(), mjcf.end(), key), std::sregex_iterator());
+  long count = 0;
+  for (size_t at = mjcf.find("<key "); at != std::string::npos; at = mjcf.find("<key ", at + 1)) ++count;
+  return count;
 }
 
 TEST_F(SceneCommandTest, WritesTheTourWorldWithAKeyEverySoManySeconds) {
