@@ -72,8 +72,6 @@ H264Writer::~H264Writer() {
   }
 }
 
-bool H264Writer::Available() { return FindEncoder() != nullptr; }
-
 void H264Writer::Open(int width_px, int height_px) {
   const std::string name = path_.string();
   auto fail = [&](const std::string& what, int code) {

@@ -37,9 +37,6 @@ class H264Writer {
   // Flushes the encoder and writes the file's index; throws InputError naming the file on failure.
   void Close();
 
-  // Returns whether this FFmpeg has an H.264 encoder.
-  static bool Available();
-
  private:
   struct State;
   void Open(int width_px, int height_px);

@@ -50,14 +50,15 @@ class OverlayVideo {
       : path_(std::move(path)), fps_(fps), width_px_(options.overlay_width_px), mpeg4_(options.overlay_mpeg4) {
     if (!mpeg4_) h264_ = std::make_unique<H264Writer>(path_, fps_);
   }
-  // Draws the frame's overlay on a copy of bgr (shrunk) and appends it.
-  void Write(const cv::Mat& bgr, const FrameRecord& record, const std::vector<dataset::MotRow>& tracks, double min_visibility) {
+  // Draws the frame's overlay on bgr (the caller's own copy of the frame; drawn on in place when
+  // not shrunk) and appends it.
+  void Write(cv::Mat bgr, const FrameRecord& record, const std::vector<dataset::MotRow>& tracks, double min_visibility) {
     const int width = (width_px_ > 0 && width_px_ < bgr.cols ? width_px_ : bgr.cols) & ~1;
     const double box_scale = static_cast<double>(width) / bgr.cols;
     const int height = static_cast<int>(std::lround(bgr.rows * box_scale)) & ~1;
     cv::Mat canvas;
     if (width == bgr.cols && height == bgr.rows) {
-      canvas = bgr.clone();
+      canvas = bgr;
     } else {
       cv::resize(bgr, canvas, cv::Size(width, height), 0, 0, cv::INTER_AREA);
     }

@@ -353,12 +353,16 @@ Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label) {
   return scenario;
 }
 
-Scenario ReadScenarioFile(const std::filesystem::path& path) {
-  Scenario scenario = ParseScenarioYaml(ReadTextFile(path), path.string());
+Scenario ParseScenarioYamlOfFile(std::string_view text, std::string_view file_label, const std::filesystem::path& path) {
+  Scenario scenario = ParseScenarioYaml(text, file_label);
   // a model named relative to the scenario file
   tracker::OnnxEmbedderConfig& onnx = scenario.tracking.onnx;
   if (!onnx.model.empty() && onnx.model.is_relative()) onnx.model = path.parent_path() / onnx.model;
   return scenario;
+}
+
+Scenario ReadScenarioFile(const std::filesystem::path& path) {
+  return ParseScenarioYamlOfFile(ReadTextFile(path), path.string(), path);
 }
 
 std::string FormatScenarioYaml(const Scenario& scenario) {

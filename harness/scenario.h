@@ -104,6 +104,11 @@ Scenario ReadScenarioFile(const std::filesystem::path& path);
 // Parses scenario YAML text; file_label names it in messages.
 Scenario ParseScenarioYaml(std::string_view text, std::string_view file_label);
 
+// Parses the YAML text of the scenario file `path` (its text, or a changed copy of it): as
+// ParseScenarioYaml, with paths the file names relative to itself (an ONNX model) taken from
+// the file's folder, as ReadScenarioFile takes them.
+Scenario ParseScenarioYamlOfFile(std::string_view text, std::string_view file_label, const std::filesystem::path& path);
+
 // Returns the scenario as YAML with every value spelled out (the "scenario as run" beside each
 // generated sequence); ParseScenarioYaml reads it back to the same scenario.
 std::string FormatScenarioYaml(const Scenario& scenario);

@@ -105,17 +105,19 @@ SequenceScores CombineScores(std::span<const SequenceScores> sequences, const Me
   return combined;
 }
 
+int LastFrame(std::span<const dataset::MotRow> gt, std::span<const dataset::MotRow> tracker) {
+  int last = 1;
+  for (const dataset::MotRow& row : gt) last = std::max(last, row.frame_index);
+  for (const dataset::MotRow& row : tracker) last = std::max(last, row.frame_index);
+  return last;
+}
+
 EvalSequence PrepareFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,
                           std::optional<int> seq_length_option, const PreprocConfig& preproc) {
   const int max_length = seq_length_option.value_or(kMaxInferredLength);
   const std::vector<dataset::MotRow> gt = dataset::ReadMotFile(gt_file, dataset::MotFileKind::kGroundTruth, max_length);
   const std::vector<dataset::MotRow> tracker = dataset::ReadMotFile(tracker_file, dataset::MotFileKind::kTracker, max_length);
-  int seq_length = max_length;
-  if (!seq_length_option) {
-    seq_length = 1;
-    for (const dataset::MotRow& row : gt) seq_length = std::max(seq_length, row.frame_index);
-    for (const dataset::MotRow& row : tracker) seq_length = std::max(seq_length, row.frame_index);
-  }
+  const int seq_length = seq_length_option ? max_length : LastFrame(gt, tracker);
   return PrepareSequence(gt, tracker, seq_length, preproc, gt_file.string(), tracker_file.string());
 }
 

@@ -71,6 +71,10 @@ struct EvalOptions {
 // Throws InputError for the first bad file in (tracker, sequence) order.
 std::vector<TrackerEvaluation> EvaluatePlan(const dataset::EvalPlan& plan, const EvalOptions& options);
 
+// Returns the last frame either set of rows mentions (at least 1): a sequence's length when no
+// seqinfo.ini gives it.
+int LastFrame(std::span<const dataset::MotRow> gt, std::span<const dataset::MotRow> tracker);
+
 // Reads and checks one ground-truth file against one tracker file, ready to score. Without
 // seq_length, the sequence ends at the last frame either file mentions.
 EvalSequence PrepareFiles(const std::filesystem::path& gt_file, const std::filesystem::path& tracker_file,

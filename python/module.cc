@@ -66,11 +66,7 @@ PyScenario LoadScenario(const py::object& path_object, const std::optional<py::d
   YAML::Emitter emitter;
   emitter << root;
   const std::string label = path.string() + " (with overrides)";
-  harness::Scenario scenario = harness::ParseScenarioYaml(emitter.c_str(), label);
-  // a model named relative to the scenario file, as ReadScenarioFile takes it
-  tracker::OnnxEmbedderConfig& onnx = scenario.tracking.onnx;
-  if (!onnx.model.empty() && onnx.model.is_relative()) onnx.model = path.parent_path() / onnx.model;
-  return {std::move(scenario), label};
+  return {harness::ParseScenarioYamlOfFile(emitter.c_str(), label, path), label};
 }
 
 py::dict ScenarioDict(const harness::Scenario& scenario) {
@@ -267,12 +263,7 @@ metrics::SequenceScores ScoreOne(const py::handle& gt, const py::handle& pred, s
   const std::string pred_name = IsPath(pred) ? PathText(pred) : pred_label;
   const auto gt_rows = MotRowsOf(gt, gt_name, dataset::MotFileKind::kGroundTruth, max_length);
   const auto pred_rows = MotRowsOf(pred, pred_name, dataset::MotFileKind::kTracker, max_length);
-  int length = max_length;
-  if (!seq_length) {  // the last frame either mentions, as PrepareFiles infers it
-    length = 1;
-    for (const dataset::MotRow& row : gt_rows) length = std::max(length, row.frame_index);
-    for (const dataset::MotRow& row : pred_rows) length = std::max(length, row.frame_index);
-  }
+  const int length = seq_length ? *seq_length : metrics::LastFrame(gt_rows, pred_rows);
   py::gil_scoped_release release;
   return metrics::ScoreSequence(metrics::PrepareSequence(gt_rows, pred_rows, length, options.preproc, gt_name, pred_name),
                                 options.metrics);
