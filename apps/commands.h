@@ -29,6 +29,9 @@ inline constexpr CommandInfo kCommands[] = {
     {"dataset", "tgrsim-sim", "Generate a TGRDB-like dataset: groups x 5 rounds, train/test split"},
     {"reid-data", "tgrsim-sim",
      "Re-identification crops of a TGRDB-like dataset (Market-1501 layout, wb/ and hs/), from the simulated detector's boxes"},
+    {"det-data", "tgrsim-sim",
+     "Detector training frames of a TGRDB-like dataset in COCO json: whole-body and head-shoulder boxes, "
+     "visibility and truncation kept"},
     {"experiment", "tgrsim-sim",
      "The paper's tables (II-V, Fig. 4) on a synthetic TGRDB test split: render once, embed once, every tracker variant "
      "on the cache (exit 1: an ordering fails)"},

@@ -10,9 +10,11 @@
 
 #include "apps/command_main.h"
 #include "apps/commands.h"
+#include "camera_model/camera_intrinsics.h"
 #include "common/input_error.h"
 #include "dataset_builder/dataset_check.h"
 #include "dataset_builder/dataset_plan.h"
+#include "dataset_builder/det_data.h"
 #include "dataset_builder/reid_data.h"
 #include "harness/generate.h"
 #include "harness/scenario.h"
@@ -49,6 +51,11 @@ struct DatasetArguments : PlanArguments {
 
 struct ReidDataArguments : PlanArguments {
   dataset_builder::ReidDataConfig config;
+};
+
+struct DetDataArguments : PlanArguments {
+  dataset_builder::DetDataConfig config;
+  std::optional<int> image_px;  // square frames of this size instead of the scenario's camera size
 };
 
 // The plan options of `dataset` and `reid-data`; the help texts say what each writes.
@@ -197,6 +204,35 @@ void RunReidData(const ReidDataArguments& args) {
       report.train_crops, report.query_crops, report.gallery_crops, report.total_s, args.out.c_str());
 }
 
+void RunDetData(const DetDataArguments& args) {
+  dataset_builder::DatasetConfig config;
+  std::vector<dataset_builder::DatasetEntry> plan = PlanOf(args, "det-data", &config);
+  if (args.image_px) {
+    if (*args.image_px < 64 || *args.image_px > 4096) {
+      throw InputError("det-data: --image-px must lie in 64..4096, got " + std::to_string(*args.image_px));
+    }
+    for (dataset_builder::DatasetEntry& entry : plan) {
+      // as an experiment's scale: focal length and centre follow the size
+      entry.scenario.camera.width_px = *args.image_px;
+      entry.scenario.camera.height_px = *args.image_px;
+      camera_model::UseDefaultFocalAndCentre(entry.scenario.camera);
+    }
+  }
+  args.config.ValidateOrThrow();
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  const dataset_builder::DetDataReport report =
+      dataset_builder::WriteDetData(plan, config, args.config, args.out, [terminal](const std::string& name, int frame) {
+        if (terminal && frame % 50 == 0) std::fprintf(stderr, "\rdet-data %s: frame %d   ", name.c_str(), frame);
+      });
+  EndProgress();
+  std::printf("det-data shard %d/%d: %d sequences, %d of %d frames rendered, %ld annotations (wb + hs) in %.1f s; %s; wrote %s\n",
+              config.shard_index, config.shard_count, report.sequences, report.frames_rendered, report.frames_simulated,
+              report.annotations, report.total_s,
+              report.merged ? "annotations/train.json and test.json written (every sequence present)"
+                            : "other shards' sequences missing: train.json and test.json not yet written",
+              args.out.c_str());
+}
+
 }  // namespace
 
 // Parses "i/N" into the dataset config; `command` names the command in the message.
@@ -245,6 +281,19 @@ void AddReidDataCommand(CLI::App& app) {
   cmd->add_option("--every", args->config.every_frames, "Render and crop every K-th frame");
   cmd->add_option("--min-visibility", args->config.min_visibility, "Crops of people at least this visible");
   cmd->callback([args] { RunReidData(*args); });
+}
+
+void AddDetDataCommand(CLI::App& app) {
+  auto args = std::make_shared<DetDataArguments>();
+  CLI::App* cmd = app.add_subcommand("det-data", std::string(CommandSummary("det-data")));
+  AddPlanOptions(cmd, *args, "Base scenario YAML file (world, camera)",
+                 "Output folder (images/<sequence>/, annotations/{train,test}.json and sequences/)",
+                 "Number of groups (TGRDB: 18)", "Write shard i of N (1-based), e.g. 2/4");
+  cmd->add_option("--every", args->config.every_frames, "Render and keep every K-th frame");
+  cmd->add_option("--image-px", args->image_px,
+                  "Square frames of this size (focal length and centre follow, as an experiment's scale); default: the "
+                  "scenario's camera");
+  cmd->callback([args] { RunDetData(*args); });
 }
 
 }  // namespace tgrsim::apps

@@ -20,6 +20,10 @@ void AddDatasetCommand(CLI::App& app);
 // [--every K] [--min-visibility V]`: re-identification crops in the Market-1501 layout.
 void AddReidDataCommand(CLI::App& app);
 
+// Adds `tgrsim det-data SCENARIO --out DIR [--groups N] [--seed N] [--shard i/N] [--duration S]
+// [--every K]`: detector training frames with COCO json annotations (dataset_builder/det_data.h).
+void AddDetDataCommand(CLI::App& app);
+
 // Parses --shard "i/N" into the config (`command` names the command in the message); the config's
 // ValidateOrThrow then checks that it partitions.
 void ParseShard(const std::string& text, const char* command, dataset_builder::DatasetConfig* config);

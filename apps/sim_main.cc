@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     tgrsim::apps::AddGenerateCommand(app);
     tgrsim::apps::AddDatasetCommand(app);
     tgrsim::apps::AddReidDataCommand(app);
+    tgrsim::apps::AddDetDataCommand(app);
     tgrsim::apps::AddRunCommand(app);
     tgrsim::apps::AddExperimentCommand(app);
     tgrsim::apps::AddSearchCommand(app);

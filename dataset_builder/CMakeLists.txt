@@ -1,9 +1,11 @@
 # TGRDB-like datasets built from a base scenario: the plan (groups x rounds, train/test split,
-# shards), `tgrsim dataset --check`, and the re-id crop sets of `tgrsim reid-data`.
+# shards), `tgrsim dataset --check`, the re-id crop sets of `tgrsim reid-data` and the
+# detector training frames of `tgrsim det-data`.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(tgrsim_dataset_builder
   dataset_check.cc
   dataset_plan.cc
+  det_data.cc
   reid_crop_names.cc
   reid_data.cc)
 add_library(tgrsim::dataset_builder ALIAS tgrsim_dataset_builder)

@@ -152,8 +152,8 @@ set_tests_properties(search.samplers_compared PROPERTIES LABELS "search;full" TI
 
 if(NOT TGRSIM_SANITIZE)
   tgrsim_add_test(harness_render_test
-    SOURCES harness/generate_test.cc dataset_builder/reid_data_test.cc
-    LIBS tgrsim::dataset_builder tgrsim::harness
+    SOURCES harness/generate_test.cc dataset_builder/reid_data_test.cc dataset_builder/det_data_test.cc
+    LIBS tgrsim::dataset_builder tgrsim::harness nlohmann_json::nlohmann_json
     LABEL slow)
 endif()
 
