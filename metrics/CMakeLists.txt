@@ -3,6 +3,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(tgrsim_metrics
   box_iou.cc
   clear.cc
+  detection_ap.cc
   eval_sequence.cc
   evaluator.cc
   hota.cc

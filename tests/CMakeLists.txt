@@ -55,6 +55,7 @@ tgrsim_add_test(metrics_test
   SOURCES
     metrics/box_iou_test.cc
     metrics/clear_test.cc
+    metrics/detection_ap_test.cc
     metrics/eval_sequence_test.cc
     metrics/evaluator_test.cc
     metrics/hota_test.cc
