@@ -21,9 +21,9 @@ target_link_libraries(tgrsim PRIVATE tgrsim::options)
 add_executable(tgrsim-eval eval_main.cc eval_command.cc)
 target_link_libraries(tgrsim-eval PRIVATE tgrsim_cli tgrsim::harness tgrsim::metrics tgrsim::dataset tgrsim::options)
 
-add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc)
+add_executable(tgrsim-track track_main.cc track_command.cc draw_command.cc reid_eval_command.cc det_eval_command.cc)
 target_link_libraries(tgrsim-track PRIVATE tgrsim_tracking_flags tgrsim_cli tgrsim::tracker tgrsim::harness tgrsim::dataset_builder
-  tgrsim::metrics tgrsim::dataset opencv_imgproc opencv_imgcodecs tgrsim::options)
+  tgrsim::metrics tgrsim::dataset nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs tgrsim::options)
 
 add_executable(tgrsim-sim sim_main.cc experiment_command.cc generate_command.cc render_command.cc run_command.cc
   scene_command.cc search_command.cc)

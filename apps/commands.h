@@ -22,6 +22,8 @@ inline constexpr CommandInfo kCommands[] = {
     {"track", "tgrsim-track", "Track a sequence folder with TGRMPT or a baseline"},
     {"draw", "tgrsim-track", "Draw one frame of a sequence with its ground-truth (and tracker) boxes"},
     {"reid-eval", "tgrsim-track", "Re-identification figures of an embedder on reid-data's test split"},
+    {"det-eval", "tgrsim-track",
+     "COCO AP50 and AP50:95 per class, recall by visibility and box height, of a detector on det-data's test split"},
     {"run", "tgrsim-sim",
      "Run a scenario: generate the sequence, track it, score it, judge its pass criteria, write a report "
      "(exit 0: passed, 1: a criterion failed, 2: bad input)"},

@@ -12,6 +12,7 @@ add_library(tgrsim_tracker
   detection.cc
   file_detections.cc
   hog_detector.cc
+  learned_detector.cc
   kalman_filter.cc
   oc_sort_tracker.cc
   mot_boxes.cc

@@ -6,6 +6,7 @@
 #include "tracker/deep_sort_tracker.h"
 #include "tracker/file_detections.h"
 #include "tracker/hog_detector.h"
+#include "tracker/learned_detector.h"
 #include "tracker/oc_sort_tracker.h"
 #include "tracker/simulated_detector.h"
 
@@ -33,6 +34,8 @@ const std::vector<DetectionSourceEntry>& RegisteredDetectionSources() {
       {"hog", "OpenCV's HOG people detector on the frames (whole-body boxes only)",
        [] { return SourceConfigOf(HogDetectorConfig{}); }},
       {"features", "deep_sort files with features (.npy or text)", [] { return SourceConfigOf(FeatureFilesConfig{}); }},
+      {"learned", "the learned wb + hs detector on the frames (models/detector.onnx, detector/train.py)",
+       [] { return SourceConfigOf(LearnedDetectorConfig{}); }},
   };
   return kSources;
 }
