@@ -109,6 +109,7 @@ tgrsim_add_test(tracker_test
     tracker/deep_sort_tracker_test.cc
     tracker/hog_detector_test.cc
     tracker/kalman_filter_test.cc
+    tracker/learned_detector_test.cc
     tracker/onnx_embedder_test.cc
     tracker/pairing_test.cc
     tracker/simulated_detector_test.cc
@@ -166,7 +167,7 @@ target_compile_definitions(sim_render_test PRIVATE
   TGRSIM_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_out" TGRSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 tgrsim_add_test(apps_render_test
-  SOURCES apps/generate_command_test.cc apps/render_command_test.cc apps/reid_command_test.cc apps/run_command_test.cc
+  SOURCES apps/det_command_test.cc apps/generate_command_test.cc apps/render_command_test.cc apps/reid_command_test.cc apps/run_command_test.cc
     apps/track_command_test.cc
   LIBS tgrsim::common tgrsim::dataset nlohmann_json::nlohmann_json opencv_imgcodecs
   LABEL render)
