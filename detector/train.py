@@ -4,7 +4,7 @@ CenterNet-style) on frames written by `tgrsim det-data` (COCO json), on CPU, see
 as ONNX for OpenCV DNN.
 
   detector/train.py --data DIR --out models [--epochs 30] [--seed 1] [--threads 2] [--max-minutes 60]
-                    [--max-images N] [--max-steps N] [--batch 16] [--crop 256] [--fixtures DIR]
+                    [--max-images N] [--max-steps N] [--batch 16] [--crop 384] [--fixtures DIR]
 
 Data: DIR/annotations/train.json (and test.json, evaluated at the end when present), COCO with
 categories 1 whole_body and 2 head_shoulder, bbox = the amodal box [x, y, w, h] in the frame's
@@ -654,7 +654,7 @@ def main():
     parser.add_argument("--max-images", type=int, default=0, help="use the first N frames of each split only")
     parser.add_argument("--max-steps", type=int, default=0, help="at most N optimiser steps (the schedule spans them)")
     parser.add_argument("--batch", type=int, default=16)
-    parser.add_argument("--crop", type=int, default=256, help="training crop side, px (a multiple of 32)")
+    parser.add_argument("--crop", type=int, default=384, help="training crop side, px (a multiple of 32)")
     parser.add_argument("--lr", type=float, default=2e-3, help="peak learning rate of the one-cycle schedule")
     parser.add_argument("--fixtures", default="", help="write fixture frames and PyTorch's outputs here")
     args = parser.parse_args()
@@ -667,6 +667,7 @@ def main():
     log = lambda text: print(text, flush=True)
     torch.set_num_threads(args.threads)
     torch.use_deterministic_algorithms(True)
+    torch.set_flush_denormal(True)
 
     try:
         if not os.path.isdir(args.data):
