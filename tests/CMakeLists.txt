@@ -277,6 +277,15 @@ add_test(NAME reid.train_smoke
           "${PROJECT_SOURCE_DIR}")
 set_tests_properties(reid.train_smoke PROPERTIES LABELS slow TIMEOUT 600)
 
+# detector/train.py on a tiny det-data set: five steps, export, OpenCV DNN against PyTorch on the
+# fixture frames (label slow: release only); and its refusals of bad input (pure Python).
+add_test(NAME detector.train_smoke
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/detector/train_smoke_test.sh" "$<TARGET_FILE:tgrsim>" "$<TARGET_FILE:tracker_test>"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(detector.train_smoke PROPERTIES LABELS slow TIMEOUT 600)
+add_test(NAME detector.train_bad_input COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/detector/train_bad_input_test.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(detector.train_bad_input PROPERTIES LABELS slow TIMEOUT 300)
+
 # The Python module's tests (tests/python, pytest from Debian's python3-pytest): the module from the
 # build tree, compared with this build's `tgrsim`. In the release build only: an ASan-built module
 # would need the sanitizer runtime preloaded into the interpreter (docs/python.md).
