@@ -558,9 +558,13 @@ def average_precision(images, detections, c):
             "max_recall": round(float(recall[-1]), 4) if len(recall) else 0.0}
 
 
-def evaluate(net, images, frames):
-    heat, boxes = infer(net, frames)
-    detections = [decode(heat[i], boxes[i], image["width"], image["height"]) for i, image in enumerate(images)]
+def evaluate(net, images, frames, batch=8):
+    """AP50 per class on full frames, decoded batch by batch (the raw outputs are not kept)."""
+    detections = []
+    for start in range(0, len(frames), batch):
+        heat, boxes = infer(net, frames[start:start + batch], batch)
+        detections += [decode(heat[k], boxes[k], images[start + k]["width"], images[start + k]["height"])
+                       for k in range(len(heat))]
     return {name: average_precision(images, detections, c) for c, name in enumerate(CLASSES)}
 
 
@@ -607,7 +611,12 @@ def write_fixtures(net, images, frames, folder):
     with torch.no_grad():
         h64, b64 = export64(torch.from_numpy(frames[picks].astype(np.float64).transpose(0, 3, 1, 2) / 255.0))
     net.float()
-    spread = {"heatmap": float(np.abs(heat - h64.numpy()).max()), "boxes": float(np.abs(boxes - b64.numpy()).max())}
+    h64, b64 = h64.numpy(), b64.numpy()
+    offsets, sizes = [0, 1, 4, 5], [2, 3, 6, 7]
+    spread = {"heatmap_abs": float(np.abs(heat - h64).max()),
+              "offsets_abs": float(np.abs(boxes[:, offsets] - b64[:, offsets]).max()),
+              "sizes_abs": float(np.abs(boxes[:, sizes] - b64[:, sizes]).max()),
+              "sizes_relative": float((np.abs(boxes[:, sizes] - b64[:, sizes]) / np.abs(b64[:, sizes])).max())}
     entries = []
     for k, index in enumerate(picks):
         names = {"image": f"frame_{k}.png", "heatmap": f"heatmap_{k}.npy", "boxes": f"boxes_{k}.npy"}
@@ -617,7 +626,7 @@ def write_fixtures(net, images, frames, folder):
         entries.append(dict(names, source=images[index]["file_name"]))
     with open(os.path.join(folder, "fixtures.json"), "w") as f:
         json.dump({"frames": entries, "input": [1, 3, INPUT, INPUT], "heatmap": [2, OUT * OUT], "boxes": [8, OUT * OUT],
-                   "float32_vs_float64_max_abs": spread}, f, indent=2)
+                   "float32_vs_float64_max": spread}, f, indent=2)
         f.write("\n")
     return spread
 
@@ -780,7 +789,7 @@ def main():
                           "detections matching a less visible person ignored; AP at IoU 0.5, 101-point interpolation",
         }
         if spread:
-            card["fixtures_float32_vs_float64_max_abs"] = spread
+            card["fixtures_float32_vs_float64_max"] = spread
         card["total_s"] = round(time.time() - wall_start, 1)
         card["peak_rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1)
         with open(os.path.join(tmp_dir, "detector_card.json"), "w") as f:
