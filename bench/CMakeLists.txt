@@ -15,5 +15,5 @@ target_link_libraries(generate_bench PRIVATE tgrsim::harness benchmark::benchmar
 
 add_executable(track_bench tracker/track_bench.cc)
 target_include_directories(track_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(track_bench PRIVATE tgrsim::tracker benchmark::benchmark opencv_imgcodecs tgrsim::options)
+target_link_libraries(track_bench PRIVATE tgrsim::tracker benchmark::benchmark opencv_imgcodecs opencv_imgproc tgrsim::options)
 target_compile_definitions(track_bench PRIVATE TGRSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

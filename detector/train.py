@@ -66,6 +66,7 @@ CLASSES = ("whole_body", "head_shoulder")  # class c <-> COCO category_id c + 1
 MEAN = np.array([0.485, 0.456, 0.406], dtype=np.float32)  # ImageNet, RGB in [0, 1]
 STD = np.array([0.229, 0.224, 0.225], dtype=np.float32)
 TRAIN_MIN_VISIBILITY = 0.3
+CALIBRATION_MIN_VISIBILITY = 0.3  # a detection of a person at least this visible is a true one
 EVAL_MIN_VISIBILITY = 0.5
 SCORE_THRESHOLD = 0.05
 TOP_K = 100
@@ -568,6 +569,89 @@ def evaluate(net, images, frames, batch=8):
     return {name: average_precision(images, detections, c) for c, name in enumerate(CLASSES)}
 
 
+# --------------------------------------------------------------------------------- calibration
+
+
+def calibration_samples(net, images, frames, batch=8):
+    """Per class, (peak score, 1 or 0) of every decoded detection of the frames, matched greedily by
+    score at IoU >= 0.5 to the people at least CALIBRATION_MIN_VISIBILITY visible (1: a true
+    detection); a detection that matches only a less visible person is left out."""
+    samples = [[], []]
+    for start in range(0, len(frames), batch):
+        heat, boxes = infer(net, frames[start:start + batch], batch)
+        for k in range(len(heat)):
+            image = images[start + k]
+            detections = decode(heat[k], boxes[k], image["width"], image["height"])
+            for c in range(2):
+                mask = image["classes"] == c
+                gts, vis = image["boxes"][mask], image["visibility"][mask]
+                good = (vis >= CALIBRATION_MIN_VISIBILITY) & (gts[:, 2] > 0) & (gts[:, 3] > 0)
+                dets = detections[c][np.argsort(-detections[c][:, 4], kind="stable")]
+                iou = iou_matrix(dets[:, :4], gts) if len(gts) and len(dets) else np.zeros((len(dets), len(gts)))
+                matched = np.zeros(len(gts), dtype=bool)
+                for d in range(len(dets)):
+                    candidates = np.flatnonzero(good & ~matched)
+                    best = candidates[np.argmax(iou[d, candidates])] if len(candidates) else -1
+                    if best >= 0 and iou[d, best] >= 0.5:
+                        matched[best] = True
+                        samples[c].append((float(dets[d, 4]), 1))
+                    elif not np.any(iou[d, ~good] >= 0.5):
+                        samples[c].append((float(dets[d, 4]), 0))
+    return [np.array(s, dtype=np.float64).reshape(-1, 2) for s in samples]
+
+
+def fit_platt(scores, hits, ridge=1.0):
+    """Platt scaling: a, b minimising the logistic loss of sigmoid(a * logit(score) + b) against the
+    hits plus ridge * ((a - 1)^2 + b^2) (negligible against thousands of detections; it keeps a fit
+    on separable scores finite), by Newton's method; a stays in [0.05, 50] (positive: the map must
+    not reorder the peaks)."""
+    z = np.log(np.clip(scores, 1e-6, 1 - 1e-6) / (1 - np.clip(scores, 1e-6, 1 - 1e-6)))
+    a, b = 1.0, 0.0
+    for _ in range(100):
+        p = 1.0 / (1.0 + np.exp(-np.clip(a * z + b, -50, 50)))
+        w = np.maximum(p * (1 - p), 1e-12)
+        g = np.array([np.sum((p - hits) * z) + 2 * ridge * (a - 1), np.sum(p - hits) + 2 * ridge * b])
+        h = np.array([[np.sum(w * z * z) + 2 * ridge, np.sum(w * z)], [np.sum(w * z), np.sum(w) + 2 * ridge]])
+        step = np.linalg.solve(h, g)
+        a, b = float(np.clip(a - step[0], 0.05, 50.0)), b - step[1]
+        if np.max(np.abs(step)) < 1e-10:
+            break
+    return float(a), float(b)
+
+
+def reliability(scores, hits):
+    """Share of true detections per confidence bin: [lo, hi) -> (detections, share true)."""
+    edges = (0.05, 0.3, 0.5, 0.7, 0.8, 0.9, 1.0001)
+    table = {}
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        inside = (scores >= lo) & (scores < hi)
+        table[f"[{lo:g}, {min(hi, 1.0):g})"] = [int(inside.sum()), round(float(hits[inside].mean()), 4) if inside.any() else None]
+    return table
+
+
+def calibrate(net, images, frames, log):
+    """Fits Platt scaling per class on train frames and folds it into the heatmap's last
+    convolution (sigmoid(a * z + b): weights times a, bias a * bias + b), so the exported heatmap
+    is the probability that a peak is a person, as a YOLO detector's confidence reads; the peaks
+    and their order do not change. Returns the card's record."""
+    record = {}
+    before = calibration_samples(net, images, frames)
+    fitted = [fit_platt(s[:, 0], s[:, 1]) if len(s) and 0 < s[:, 1].sum() < len(s) else (1.0, 0.0) for s in before]
+    with torch.no_grad():
+        for c, (a, b) in enumerate(fitted):
+            net.heat_out.weight[c] *= a
+            net.heat_out.bias[c] = a * net.heat_out.bias[c] + b
+    after = calibration_samples(net, images, frames)
+    for c, name in enumerate(CLASSES):
+        record[name] = {"a": round(fitted[c][0], 6), "b": round(fitted[c][1], 6), "detections": int(len(before[c])),
+                        "true": int(before[c][:, 1].sum()) if len(before[c]) else 0,
+                        "share_true_by_confidence_before": reliability(before[c][:, 0], before[c][:, 1]),
+                        "share_true_by_confidence_after": reliability(after[c][:, 0], after[c][:, 1])}
+        log(f"calibration {name}: a {fitted[c][0]:.4f}, b {fitted[c][1]:.4f} on {len(before[c])} detections; share true by "
+            f"confidence after: {record[name]['share_true_by_confidence_after']}")
+    return record
+
+
 # -------------------------------------------------------------------------------------- export
 
 
@@ -662,14 +746,19 @@ def main():
     parser.add_argument("--max-minutes", type=float, default=60.0, help="stop training in time to evaluate and export within this wall time")
     parser.add_argument("--max-images", type=int, default=0, help="use the first N frames of each split only")
     parser.add_argument("--max-steps", type=int, default=0, help="at most N optimiser steps (the schedule spans them)")
+    parser.add_argument("--test-every", type=int, default=1, help="evaluate the card's figures on every K-th test frame")
+    parser.add_argument("--calibration-every", type=int, default=10,
+                        help="fit the confidence calibration on every K-th train frame (0: none)")
     parser.add_argument("--batch", type=int, default=16)
     parser.add_argument("--crop", type=int, default=384, help="training crop side, px (a multiple of 32)")
     parser.add_argument("--lr", type=float, default=2e-3, help="peak learning rate of the one-cycle schedule")
     parser.add_argument("--fixtures", default="", help="write fixture frames and PyTorch's outputs here")
     args = parser.parse_args()
-    for name in ("epochs", "batch", "threads"):
+    for name in ("epochs", "batch", "threads", "test_every"):
         if getattr(args, name) < 1:
-            fail(f"--{name} must be at least 1, got {getattr(args, name)}")
+            fail(f"--{name.replace('_', '-')} must be at least 1, got {getattr(args, name)}")
+    if args.calibration_every < 0:
+        fail(f"--calibration-every must be >= 0, got {args.calibration_every}")
     if args.crop % 32 or not 64 <= args.crop <= INPUT:
         fail(f"--crop must be a multiple of 32 between 64 and {INPUT}, got {args.crop}")
     wall_start = time.time()
@@ -686,6 +775,7 @@ def main():
         test_images, test_json = test if test else ([], None)
         if args.max_images:
             train_images, test_images = train_images[:args.max_images], test_images[:args.max_images]
+        test_images = test_images[::args.test_every]  # the card's figures on every K-th test frame
         if not train_images:
             raise BadInput(f"{train_json}: no images")
         train_frames = load_frames(train_images, train_json, log)
@@ -714,7 +804,8 @@ def main():
     probe = time.time()
     if len(test_frames):
         infer(net, test_frames[:4], batch=4)
-    reserve = 30.0 + (time.time() - probe) / 4 * (len(test_frames) + 3) * 1.2
+    calibration_frames = len(range(0, len(train_images), args.calibration_every)) if args.calibration_every else 0
+    reserve = 30.0 + (time.time() - probe) / 4 * (len(test_frames) + 2 * calibration_frames + 3) * 1.2
     deadline = wall_start + args.max_minutes * 60.0 - reserve
 
     net.train()
@@ -756,6 +847,13 @@ def main():
         log(f"stopped by --max-minutes after {step} of {total_steps} steps")
 
     net.eval()
+    calibration = None
+    if args.calibration_every:
+        calibration_start = time.time()
+        chosen = list(range(0, len(train_images), args.calibration_every))
+        calibration = calibrate(net, [train_images[k] for k in chosen], train_frames[chosen], log)
+        calibration["frames"] = len(chosen)
+        calibration["seconds"] = round(time.time() - calibration_start, 1)
     figures = {}
     if test_images:
         eval_start = time.time()
@@ -784,6 +882,7 @@ def main():
                          "load_s": round(load_s, 1),
                          "positives": f"visibility >= {TRAIN_MIN_VISIBILITY}, others ignored"},
             "contract": CONTRACT,
+            "calibration": calibration,
             "test_ap50": figures,
             "evaluation": f"numpy decoder on the test split's full frames; positives visibility >= {EVAL_MIN_VISIBILITY}, "
                           "detections matching a less visible person ignored; AP at IoU 0.5, 101-point interpolation",

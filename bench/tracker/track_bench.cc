@@ -3,8 +3,10 @@
 // (TGRMPT 50, DeepSORT 100) after a warm-up. Also the built-in descriptor on one crop, 12 crops
 // one after another (the baseline) and as one batch over OpenCV's threads, and the whole tracker
 // (simulated detector, crops, built-in descriptor, pairing, TGRMPT) on a rendered tour frame with 6
-// people, each with a wb and an hs box.
+// people, each with a wb and an hs box; the learned detector beside the simulated one.
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -12,10 +14,13 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "tracker/appearance.h"
 #include "tracker/byte_tracker.h"
 #include "tracker/deep_sort_tracker.h"
+#include "tracker/learned_detector.h"
+#include "tracker/simulated_detector.h"
 #include "tracker/onnx_embedder.h"
 #include "tracker/sequence_tracking.h"
 
@@ -123,13 +128,11 @@ void Builtin12CropsThreads(benchmark::State& state) {
   cv::setNumThreads(-1);
 }
 
-// The whole tracker per frame on tests/data/hog's rendered frame (1024 x 1024): the ground truth of
-// its 6 people with head-shoulder boxes (the top 30% of each body box), the default simulated
-// detector, crops and the built-in descriptor, pairing, fusion and TGRMPT.
-void WholeTgrmptBuiltin(benchmark::State& state) {
+// tests/data/hog's rendered tour frame (1024 x 1024) and the ground truth of its 6 people, with
+// head-shoulder boxes the top 30% of each body box.
+bool HogFixture(cv::Mat* frame, std::vector<tgrsim::tracker::TruthBox>* truth) {
   const std::string dir = std::string(TGRSIM_TEST_DATA_DIR) + "/hog/";
-  const cv::Mat frame = cv::imread(dir + "tour_default_frame100.jpg", cv::IMREAD_COLOR);
-  std::vector<tgrsim::tracker::TruthBox> truth;
+  *frame = cv::imread(dir + "tour_default_frame100.jpg", cv::IMREAD_COLOR);
   std::ifstream in(dir + "tour_default_frame100_gt.txt");
   std::string line;
   while (std::getline(in, line)) {
@@ -137,9 +140,59 @@ void WholeTgrmptBuiltin(benchmark::State& state) {
     std::istringstream f(line);
     double fr, id, x, y, w, h;
     f >> fr >> id >> x >> y >> w >> h;
-    truth.push_back({static_cast<int>(id), {x - 1, y - 1, w, h}, {x - 1 + 0.15 * w, y - 1, 0.7 * w, 0.3 * h}, 1.0, 1.0});
+    truth->push_back({static_cast<int>(id), {x - 1, y - 1, w, h}, {x - 1 + 0.15 * w, y - 1, 0.7 * w, 0.3 * h}, 1.0, 1.0});
   }
-  if (frame.empty() || truth.size() != 6) {
+  return !frame->empty() && truth->size() == 6;
+}
+
+// Detection sources side by side on one frame: the learned detector (models/detector.onnx, or
+// TGRSIM_DETECTOR_MODEL) on the frame at 512 x 512 (a dataset's size) and at 1024 x 1024 (the
+// tours': resized first), at 1 and 2 OpenCV threads; the simulated detector on the same people.
+void LearnedDetector(benchmark::State& state) {
+  cv::Mat frame;
+  std::vector<tgrsim::tracker::TruthBox> truth;
+  if (!HogFixture(&frame, &truth)) {
+    state.SkipWithError("tests/data/hog fixture missing");
+    return;
+  }
+  if (state.range(0) == 512) cv::resize(frame, frame, cv::Size(512, 512), 0, 0, cv::INTER_AREA);
+  tgrsim::tracker::LearnedDetectorConfig config;
+  if (const char* model = std::getenv("TGRSIM_DETECTOR_MODEL")) config.model = model;
+  if (!std::filesystem::is_regular_file(config.model)) {
+    state.SkipWithError("no detector model (models/detector.onnx or TGRSIM_DETECTOR_MODEL)");
+    return;
+  }
+  cv::setNumThreads(static_cast<int>(state.range(1)));
+  const tgrsim::tracker::LearnedDetector detector(config);
+  for (int k = 0; k < 3; ++k) detector.Detect(frame);  // warm-up
+  size_t boxes = 0;
+  for (auto _ : state) {
+    const tgrsim::tracker::FrameDetections d = detector.Detect(frame);
+    boxes = d.wb.size() + d.hs.size();
+    benchmark::DoNotOptimize(boxes);
+  }
+  state.counters["boxes"] = static_cast<double>(boxes);
+  cv::setNumThreads(-1);
+}
+
+void SimulatedDetector(benchmark::State& state) {
+  cv::Mat frame;
+  std::vector<tgrsim::tracker::TruthBox> truth;
+  if (!HogFixture(&frame, &truth)) {
+    state.SkipWithError("tests/data/hog fixture missing");
+    return;
+  }
+  tgrsim::tracker::SimulatedDetector detector(tgrsim::tracker::SimulatedDetectorConfig{}, frame.cols, frame.rows);
+  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(truth));
+}
+
+// The whole tracker per frame on tests/data/hog's rendered frame (1024 x 1024): the ground truth of
+// its 6 people with head-shoulder boxes (the top 30% of each body box), the default simulated
+// detector, crops and the built-in descriptor, pairing, fusion and TGRMPT.
+void WholeTgrmptBuiltin(benchmark::State& state) {
+  cv::Mat frame;
+  std::vector<tgrsim::tracker::TruthBox> truth;
+  if (!HogFixture(&frame, &truth)) {
     state.SkipWithError("tests/data/hog fixture missing");
     return;
   }
@@ -166,4 +219,12 @@ BENCHMARK(BuiltinDescriptor12CropsBatch)->Unit(benchmark::kMicrosecond)->UseReal
 BENCHMARK(Builtin12CropsThreads)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(Learned12Crops)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(WholeTgrmptBuiltin)->ArgName("opencv_threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(SimulatedDetector)->Unit(benchmark::kMicrosecond);
+BENCHMARK(LearnedDetector)
+    ->ArgNames({"frame_px", "opencv_threads"})
+    ->Args({512, 1})
+    ->Args({512, 2})
+    ->Args({1024, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

@@ -149,20 +149,23 @@ std::optional<ModelUnderTest> FindModel() {
   return std::nullopt;
 }
 
-double LargestDifference(const cv::Mat& ours, const dataset::NpyMatrix& theirs) {
+// The largest difference of ours and theirs over rows [first, last), absolute, or relative to
+// max(1, |theirs|) (box sizes are in pixels: float32 rounds them at their own scale).
+double LargestDifference(const cv::Mat& ours, const dataset::NpyMatrix& theirs, int first, int last, bool relative) {
   EXPECT_EQ(ours.rows, theirs.rows);
   EXPECT_EQ(ours.cols, theirs.cols);
   double worst = 0.0;
-  for (int r = 0; r < std::min<int>(ours.rows, static_cast<int>(theirs.rows)); ++r) {
+  for (int r = first; r < std::min<int>(last, static_cast<int>(theirs.rows)); ++r) {
     for (int c = 0; c < std::min<int>(ours.cols, static_cast<int>(theirs.cols)); ++c) {
-      worst = std::max(worst, std::abs(static_cast<double>(ours.at<float>(r, c)) - theirs.At(r, c)));
+      const double difference = std::abs(static_cast<double>(ours.at<float>(r, c)) - theirs.At(r, c));
+      worst = std::max(worst, relative ? difference / std::max(1.0, std::abs(theirs.At(r, c))) : difference);
     }
   }
   return worst;
 }
 
-// OpenCV DNN gives PyTorch's outputs on the fixture frames (the exact network inputs), within 1e-4,
-// and the outputs shape a wrong config refuses.
+// OpenCV DNN gives PyTorch's outputs on the fixture frames (the exact network inputs): heatmaps and
+// offsets within 1e-4, box sizes (pixels) within 1e-4 relative; a wrong config's shapes refused.
 TEST(LearnedDetectorModelTest, OpenCvGivesPyTorchsOutputsOnTheFixtureFrames) {
   const std::optional<ModelUnderTest> under_test = FindModel();
   if (!under_test) GTEST_SKIP() << "no detector model (models/detector.onnx) and no TGRSIM_DETECTOR_TEST_MODEL";
@@ -180,9 +183,11 @@ TEST(LearnedDetectorModelTest, OpenCvGivesPyTorchsOutputsOnTheFixtureFrames) {
     const DetectorOutputs outputs = detector.ForwardRgb(rgb);
     const dataset::NpyMatrix heatmap = dataset::ReadNpyFile(under_test->fixtures / ("heatmap_" + std::to_string(k) + ".npy"));
     const dataset::NpyMatrix boxes = dataset::ReadNpyFile(under_test->fixtures / ("boxes_" + std::to_string(k) + ".npy"));
-    EXPECT_LE(LargestDifference(outputs.heatmap, heatmap), 1e-4) << png;
-    // sizes are in pixels (up to 512): relative 1e-4 of a 512 px input
-    EXPECT_LE(LargestDifference(outputs.boxes, boxes), 1e-4 * config.input_px) << png;
+    EXPECT_LE(LargestDifference(outputs.heatmap, heatmap, 0, 2, false), 1e-4) << png;
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_LE(LargestDifference(outputs.boxes, boxes, 4 * c, 4 * c + 2, false), 1e-4) << png << " offsets of class " << c;
+      EXPECT_LE(LargestDifference(outputs.boxes, boxes, 4 * c + 2, 4 * c + 4, true), 1e-4) << png << " sizes of class " << c;
+    }
     // a BGR frame through Forward (the path Detect takes) is the same input
     const DetectorOutputs via_bgr = detector.Forward(bgr);
     EXPECT_EQ(cv::norm(via_bgr.heatmap, outputs.heatmap, cv::NORM_INF), 0.0);
