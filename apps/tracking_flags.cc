@@ -37,7 +37,8 @@ void TrackingFlags::AddTo(CLI::App* cmd, const std::string& config_help) {
   cmd->add_option("--features", features, "appearance parts: both ([f_wb, f_hs]), wb or hs");
   cmd->add_option("--detections", detections,
                   "sim (simulated from the ground truth), files (det/det_wb.txt, det/det_hs.txt), hog (OpenCV's "
-                  "HOG on the frames) or features:WB,HS (deep_sort files with features, .npy or text; relative "
+                  "HOG on the frames), learned (models/detector.onnx on the frames) or features:WB,HS (deep_sort files with "
+                  "features, .npy or text; relative "
                   "to the sequence folder)");
   cmd->add_option("--embedder", embedder_spec,
                   "learned (the default: the shipped wb and hs models), builtin (colour descriptor) or onnx:PATH (a re-id model; "

@@ -14,6 +14,7 @@
 #include "harness/tracking_config.h"
 #include "harness/tracking_fields.h"
 #include "sim/person.h"
+#include "tracker/learned_detector.h"
 
 namespace tgrsim::harness {
 
@@ -358,6 +359,9 @@ Scenario ParseScenarioYamlOfFile(std::string_view text, std::string_view file_la
   // a model named relative to the scenario file
   tracker::OnnxEmbedderConfig& onnx = scenario.tracking.onnx;
   if (!onnx.model.empty() && onnx.model.is_relative()) onnx.model = path.parent_path() / onnx.model;
+  if (auto* learned = tracker::ConfigAs<tracker::LearnedDetectorConfig>(*scenario.tracking.detector.config)) {
+    if (learned->model.is_relative()) learned->model = path.parent_path() / learned->model;
+  }
   return scenario;
 }
 
