@@ -112,6 +112,7 @@ tgrsim_add_test(tracker_test
     tracker/learned_detector_test.cc
     tracker/onnx_embedder_test.cc
     tracker/pairing_test.cc
+    tracker/sequence_tracking_test.cc
     tracker/simulated_detector_test.cc
   LIBS tgrsim::tracker opencv_imgproc opencv_imgcodecs)
 

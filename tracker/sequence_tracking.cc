@@ -77,7 +77,8 @@ bool SequenceTracker::NeedsImage(int frame_index) const {
 }
 
 std::vector<Detection> SequenceTracker::TrackerDetections(FrameDetections& detections, const cv::Mat& bgr) {
-  if (parts_->embedder != nullptr && !detections.wb.empty()) {
+  // a frame may hold head-shoulder boxes without whole-body ones (a learned detector's)
+  if (parts_->embedder != nullptr && (!detections.wb.empty() || !detections.hs.empty())) {
     const Embedder& hs_embedder = parts_->hs_embedder != nullptr ? *parts_->hs_embedder : *parts_->embedder;
     EmbedCrops(bgr, *parts_->embedder, hs_embedder, options_.parts, &detections);
   }
