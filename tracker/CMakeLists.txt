@@ -17,6 +17,7 @@ add_library(tgrsim_tracker
   oc_sort_tracker.cc
   mot_boxes.cc
   onnx_embedder.cc
+  onnx_model.cc
   pairing.cc
   registry.cc
   sequence_tracking.cc

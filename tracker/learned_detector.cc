@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "tracker/detection.h"
+#include "tracker/onnx_model.h"
 
 namespace tgrsim::tracker {
 
@@ -135,14 +136,7 @@ std::unique_ptr<DetectionSource> MakeDetectionSource(const LearnedDetectorConfig
 LearnedDetector::LearnedDetector(const LearnedDetectorConfig& config) : config_(config), network_(std::make_unique<Network>()) {
   config_.ValidateOrThrow();
   const std::string path = config_.model.string();
-  if (!std::filesystem::is_regular_file(config_.model)) throw InputError(path + ": no such model file (detector.learned.model)");
-  try {
-    network_->net = cv::dnn::readNetFromONNX(path);
-  } catch (const cv::Exception& error) {
-    throw InputError(path + ": OpenCV cannot load this ONNX model (" + std::string(TrimSpaces(error.err)) + ")");
-  }
-  if (network_->net.empty()) throw InputError(path + ": OpenCV cannot load this ONNX model");
-  network_->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  network_->net = ReadOnnxModel(config_.model, "detector.learned.model");
   const std::vector<std::string> names = network_->net.getUnconnectedOutLayersNames();
   for (const std::string& wanted : network_->output_names) {
     if (std::find(names.begin(), names.end(), wanted) == names.end()) {
@@ -182,7 +176,7 @@ DetectorOutputs LearnedDetector::Run(const cv::Mat& blob) const {
   DetectorOutputs out;
   out.rows = outputs[0].size[2];
   out.cols = outputs[0].size[3];
-  // [1, C, H, W] -> C x (H * W), sharing the data
+  // [1, C, H, W] -> C x (H * W), copied: the net reuses its output blobs on the next forward
   out.heatmap = outputs[0].reshape(1, {outputs[0].size[1], out.rows * out.cols}).clone();
   out.boxes = outputs[1].reshape(1, {outputs[1].size[1], out.rows * out.cols}).clone();
   return out;

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
+#include "tracker/onnx_model.h"
 
 namespace tgrsim::tracker {
 
@@ -19,8 +20,8 @@ struct OnnxEmbedder::Network {
 void OnnxEmbedderConfig::ValidateOrThrow() const {
   if (model.empty()) throw FieldError(model, "embedder.model must name an .onnx file");
   if (input_width_px < 8 || input_width_px > 2048 || input_height_px < 8 || input_height_px > 2048) {
-    throw FieldError(input_width_px, "embedder.input_width_px and input_height_px must lie in 8..2048, got " + std::to_string(input_width_px) +
-                     " x " + std::to_string(input_height_px));
+    throw FieldError(input_width_px, "embedder.input_width_px and input_height_px must lie in 8..2048, got " +
+                                         std::to_string(input_width_px) + " x " + std::to_string(input_height_px));
   }
   if (output_dim < 1 || output_dim > 65536) {
     throw FieldError(output_dim, "embedder.output_dim must lie in 1..65536, got " + std::to_string(output_dim));
@@ -52,14 +53,7 @@ OnnxEmbedderConfig ShippedHeadShoulderModel() {
 OnnxEmbedder::OnnxEmbedder(const OnnxEmbedderConfig& config) : config_(config), network_(std::make_unique<Network>()) {
   config_.ValidateOrThrow();
   const std::string path = config_.model.string();
-  if (!std::filesystem::is_regular_file(config_.model)) throw InputError(path + ": no such model file");
-  try {
-    network_->net = cv::dnn::readNetFromONNX(path);
-  } catch (const cv::Exception& error) {
-    throw InputError(path + ": OpenCV cannot load this ONNX model (" + std::string(TrimSpaces(error.err)) + ")");
-  }
-  if (network_->net.empty()) throw InputError(path + ": OpenCV cannot load this ONNX model");
-  network_->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  network_->net = ReadOnnxModel(config_.model);
   // one probe crop: the output size must be what the config says
   const cv::Mat probe(config_.input_height_px, config_.input_width_px, CV_8UC3, cv::Scalar(128, 128, 128));
   cv::Mat output;
