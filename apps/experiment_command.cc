@@ -19,6 +19,7 @@ struct ExperimentArguments {
   std::string file;
   std::string out;
   std::string scale;
+  std::string detections;
   std::string shard{"1/1"};
 };
 
@@ -26,6 +27,7 @@ void RunExperimentCommand(const ExperimentArguments& args) {
   const experiment::Experiment experiment = experiment::ReadExperimentFile(args.file);
   experiment::ExperimentOptions options;
   options.scale = args.scale;
+  options.detections = args.detections;
   options.out = args.out;
   ParseShard(args.shard, "experiment", &options.shard);
   options.progress = [](const std::string& line) { std::fprintf(stderr, "experiment %s\n", line.c_str()); };
@@ -64,6 +66,9 @@ void AddExperimentCommand(CLI::App& app) {
                   "results.json and plots/ (a rerun reuses what is there)")
       ->required();
   cmd->add_option("--scale", args->scale, "One of the file's scales (ci, medium, paper); default: the file's");
+  cmd->add_option("--detections", args->detections,
+                  "Detection source the variants track on: sim, hog or learned (models/detector.onnx); default: the "
+                  "scenario's. Features and tracks are kept per source beside the shared rendered sequences");
   cmd->add_option("--shard", args->shard,
                   "Do only the sequences k with k % N == i - 1 (i/N); the run that finds every "
                   "sequence done writes the tables");

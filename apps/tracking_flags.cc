@@ -35,6 +35,8 @@ void TrackingFlags::AddTo(CLI::App* cmd, const std::string& config_help) {
   cmd->add_option("--config", config, config_help);
   cmd->add_option("--tracker", tracker_name, JoinChoices(tracker::TrackerNames()) + " (sets that preset)");
   cmd->add_option("--features", features, "appearance parts: both ([f_wb, f_hs]), wb or hs");
+  cmd->add_option("--boxes", boxes,
+                  "boxes tracked and reported: wb (whole bodies) or hs (head-shoulders; score against gt_hs.txt)");
   cmd->add_option("--detections", detections,
                   "sim (simulated from the ground truth), files (det/det_wb.txt, det/det_hs.txt), hog (OpenCV's "
                   "HOG on the frames), learned (models/detector.onnx on the frames) or features:WB,HS (deep_sort files with "
@@ -64,6 +66,11 @@ tracker::TrackingOptions TrackingFlags::Apply(const tracker::TrackingOptions& ba
     const auto& names = NamesOf(tracker::FeatureParts{});
     CheckChoice("--features", *features, names.Names());
     options.parts = *names.Find(*features);
+  }
+  if (boxes) {
+    const auto& names = NamesOf(tracker::TrackedBoxes{});
+    CheckChoice("--boxes", *boxes, names.Names());
+    options.boxes = *names.Find(*boxes);
   }
   if (detections) {
     const std::string& d = *detections;
@@ -126,6 +133,7 @@ std::string TrackingFlags::Text() const {
   if (!config.empty()) add("--config", config);
   if (tracker_name) add("--tracker", *tracker_name);
   if (features) add("--features", *features);
+  if (boxes) add("--boxes", *boxes);
   if (detections) add("--detections", *detections);
   if (embedder_spec) add("--embedder", *embedder_spec);
   if (detector_model) add("--detector", *detector_model);

@@ -16,6 +16,7 @@ struct TrackingFlags {
   std::string config;  // --config FILE: the detector, embedder and tracker sections
   std::optional<std::string> tracker_name;
   std::optional<std::string> features;
+  std::optional<std::string> boxes;
   std::optional<std::string> detector_model;
   std::optional<uint64_t> detector_seed;
   std::optional<double> tau;

@@ -36,6 +36,7 @@ struct RawVariant {
   std::string table;
   std::string tracker;
   std::string embedder;
+  std::string boxes;
   std::vector<std::string> features;
   std::vector<double> tau;
   std::vector<int> max_age;
@@ -61,6 +62,7 @@ std::vector<ExperimentVariant> Expand(const RawVariant& raw) {
   out[0].tracker = raw.tracker;
   out[0].paper = raw.paper;
   if (!raw.embedder.empty()) out[0].embedder = raw.embedder;
+  if (!raw.boxes.empty()) out[0].boxes = raw.boxes;
   auto sweep = [&](const auto& values, const char* key, auto set) {
     if (values.empty()) return;
     std::vector<ExperimentVariant> next;
@@ -172,6 +174,7 @@ Experiment ParseExperimentYaml(std::string_view text, std::string_view file_labe
     r.Value("table", v.table);
     r.Value("tracker", v.tracker);
     r.Value("embedder", v.embedder);
+    r.Value("boxes", v.boxes);
     r.Sweep("features", v.features);
     r.Sweep("tau", v.tau);
     r.Sweep("max_age", v.max_age);
@@ -224,6 +227,8 @@ Experiment ParseExperimentYaml(std::string_view text, std::string_view file_labe
       CheckOneOf(label, raw.line, "variant " + raw.name + ": tracker", raw.tracker, tracker::TrackerNames());
     if (!raw.embedder.empty()) CheckOneOf(label, raw.line, "variant " + raw.name + ": embedder", raw.embedder, e.embedders);
     for (const std::string& f : raw.features) CheckOneOf(label, raw.line, "variant " + raw.name + ": features", f, parts);
+    if (!raw.boxes.empty())
+      CheckOneOf(label, raw.line, "variant " + raw.name + ": boxes", raw.boxes, NamesOf(tracker::TrackedBoxes{}).Names());
     for (const std::string& d : raw.distance)
       CheckOneOf(label, raw.line, "variant " + raw.name + ": distance", d, {"mean", "min"});
     for (ExperimentVariant& v : Expand(raw)) {
@@ -290,6 +295,7 @@ tracker::TrackingOptions VariantOptions(const tracker::TrackingOptions& base, co
   tracker::TrackingOptions options = base;
   if (!v.tracker.empty()) options.tracker = tracker::MakeTrackerSpec(v.tracker);
   if (v.features) options.parts = *NamesOf(tracker::FeatureParts{}).Find(*v.features);
+  if (v.boxes) options.boxes = *NamesOf(tracker::TrackedBoxes{}).Find(*v.boxes);
   tracker::TrackerConfig& t = *options.tracker.config;
   auto set = [&](const char* key, auto value) {
     FieldSetter<decltype(value)> setter(key, value);
@@ -345,6 +351,23 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   base.duration_s = scale.duration_s;
   base.output.video = false;
   base.output.overlay = false;
+  // the tracking the variants start from: the scenario's, on the detection source asked for (the
+  // rendered sequences do not depend on it)
+  tracker::TrackingOptions base_tracking = base.tracking;
+  if (!options.detections.empty()) {
+    const std::vector<std::string> sources = tracker::DetectionSourceNames();
+    if (std::find(sources.begin(), sources.end(), options.detections) == sources.end()) {
+      throw InputError("--detections must be one of " + JoinChoices(sources) + ", got '" + options.detections + "'");
+    }
+    base_tracking.detector = tracker::MakeDetectionSourceSpec(options.detections);
+  }
+  if (base_tracking.detector.config->ReadsSequenceFiles()) {
+    throw InputError("experiment: detection source " + base_tracking.detector.name +
+                     " reads a sequence's files; the experiment renders its sequences (use sim, hog or learned)");
+  }
+  // features and tracks are kept per detection source, so that runs on different detections share
+  // the rendered sequences and keep their own results
+  const std::string detections = base_tracking.detector.name;
   dataset_builder::DatasetConfig plan_config;
   plan_config.groups = scale.groups;
   plan_config.seed = experiment.seed;
@@ -369,13 +392,14 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   };
   std::vector<Job> jobs;
   for (const ExperimentVariant& v : experiment.variants) {
-    const tracker::TrackingOptions tracking = VariantOptions(base.tracking, v);
+    const tracker::TrackingOptions tracking = VariantOptions(base_tracking, v);
     for (const std::string& embedder : EmbeddersOf(v, experiment, tracking.UsesAppearance()))
       jobs.push_back({&v, embedder, tracking});
   }
 
   ExperimentResult result;
   result.scale = scale.name;
+  result.detections = detections;
   result.sequences = static_cast<int>(plan.size());
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
@@ -411,11 +435,12 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
     // 2. detections and features, once per embedder
     std::map<std::string, std::string> features_prints;  // embedder -> fingerprint of its feature set
     for (const std::string& embedder : experiment.embedders) {
-      const fs::path features = options.out / "features" / scale.name / embedder / name;
-      tracker::TrackingOptions embed = base.tracking;
+      const fs::path features = options.out / "features" / scale.name / detections / embedder / name;
+      tracker::TrackingOptions embed = base_tracking;
       embed.tracker = tracker::MakeTrackerSpec("tgrmpt");  // uses appearance: every box gets its features
       embed.embedder = *NamesOf(tracker::EmbedderKind{}).Find(embedder);
       embed.parts = tracker::FeatureParts::kBoth;
+      embed.boxes = tracker::TrackedBoxes::kWholeBody;
       const std::string features_print = Fingerprint(sequence_print + harness::FormatTrackingConfigYaml(embed));
       features_prints[embedder] = features_print;
       if (!StampMatches(features / "experiment.stamp", features_print)) {
@@ -429,7 +454,7 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
     }
     // 3. every variant on the cached features
     for (const Job& job : jobs) {
-      const fs::path features = options.out / "features" / scale.name / job.embedder / name;
+      const fs::path features = options.out / "features" / scale.name / detections / job.embedder / name;
       tracker::TrackingOptions run = job.tracking;
       run.detector = tracker::MakeDetectionSourceSpec("features");
       FieldSetter<std::string> wb("features_wb", (features / "det_wb.npy").string());
@@ -437,7 +462,8 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
       run.detector.config->Visit(wb);
       run.detector.config->Visit(hs);
       run.embedder = *NamesOf(tracker::EmbedderKind{}).Find(job.embedder);
-      const fs::path tracks = options.out / "tracks" / scale.name / job.variant->name / job.embedder / (name + ".txt");
+      const fs::path tracks =
+          options.out / "tracks" / scale.name / detections / job.variant->name / job.embedder / (name + ".txt");
       const std::string tracks_print = Fingerprint(features_prints.at(job.embedder) + harness::FormatTrackingConfigYaml(run));
       const fs::path stamp = tracks.parent_path() / (name + ".stamp");
       if (StampMatches(stamp, tracks_print) && fs::exists(tracks)) continue;
@@ -462,7 +488,8 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   result.complete = true;
   for (const PlannedSequence& p : plan) {
     for (const Job& job : jobs) {
-      const fs::path tracks = options.out / "tracks" / scale.name / job.variant->name / job.embedder / (p.entry.name + ".txt");
+      const fs::path tracks =
+          options.out / "tracks" / scale.name / detections / job.variant->name / job.embedder / (p.entry.name + ".txt");
       std::error_code error;
       if (!fs::exists(tracks, error)) result.complete = false;
     }
@@ -473,16 +500,18 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   }
   const metrics::MetricSelection metrics = metrics::MetricSelection::Parse("HOTA,CLEAR,Identity,TGR_HOTA");
   struct GroundTruth {
-    fs::path file;
     int seq_length{0};
-    std::vector<dataset::MotRow> rows;
+    fs::path file[2];  // by TrackedBoxes: gt.txt, gt_hs.txt
+    std::vector<dataset::MotRow> rows[2];
   };
   std::vector<GroundTruth> truths;  // per planned sequence, read once for every variant
   for (const PlannedSequence& p : plan) {
     GroundTruth truth;
-    truth.file = p.dir / "gt" / "gt.txt";
     truth.seq_length = dataset::ReadSeqInfo(p.dir / "seqinfo.ini").seq_length;
-    truth.rows = dataset::ReadMotFile(truth.file, dataset::MotFileKind::kGroundTruth, truth.seq_length);
+    truth.file[0] = p.dir / "gt" / "gt.txt";
+    truth.file[1] = p.dir / "gt" / "gt_hs.txt";
+    for (int k = 0; k < 2; ++k)
+      truth.rows[k] = dataset::ReadMotFile(truth.file[k], dataset::MotFileKind::kGroundTruth, truth.seq_length);
     truths.push_back(std::move(truth));
   }
   for (const std::string subset : {"casual", "same_cloth"}) {
@@ -493,10 +522,14 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
         const PlannedSequence& p = plan[k];
         if (p.subset != subset) continue;
         const GroundTruth& truth = truths[k];
-        const fs::path tracks = options.out / "tracks" / scale.name / job.variant->name / job.embedder / (p.entry.name + ".txt");
+        const fs::path tracks =
+            options.out / "tracks" / scale.name / detections / job.variant->name / job.embedder / (p.entry.name + ".txt");
         const std::vector<dataset::MotRow> rows = dataset::ReadMotFile(tracks, dataset::MotFileKind::kTracker, truth.seq_length);
+        // a variant is scored against the truth of the boxes it tracks
+        const int part = job.tracking.boxes == tracker::TrackedBoxes::kWholeBody ? 0 : 1;
         per_sequence.push_back(metrics::ScoreSequence(
-            metrics::PrepareSequence(truth.rows, rows, truth.seq_length, {}, truth.file.string(), tracks.string()), metrics));
+            metrics::PrepareSequence(truth.rows[part], rows, truth.seq_length, {}, truth.file[part].string(), tracks.string()),
+            metrics));
         for (const metrics::FieldGroup& group : metrics::SummaryFields(per_sequence.back())) {
           for (const metrics::NamedValue& field : group.fields) scores.sequences[p.entry.name][field.name] = field.value;
         }

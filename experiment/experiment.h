@@ -39,6 +39,7 @@ struct ExperimentVariant {
   std::string table;                               // which table or figure it belongs to ("II", "fig4", ...)
   std::string tracker;                             // a registered tracker name; empty: the scenario's
   std::optional<std::string> features;             // both, wb or hs
+  std::optional<std::string> boxes;                // wb or hs: the boxes tracked and scored (hs: against gt_hs.txt)
   std::optional<std::string> embedder;             // one of the experiment's embedders; unset: each of them
   std::optional<double> tau;                       // max_cosine_distance
   std::optional<int> max_age;                      // alpha; 0: never deleted (the paper's infinity)
@@ -83,6 +84,7 @@ Experiment ParseExperimentYaml(std::string_view text, std::string_view file_labe
 
 struct ExperimentOptions {
   std::string scale;                                 // empty: the file's default
+  std::string detections;                            // a detection source (sim, hog, learned); empty: the scenario's
   std::filesystem::path out;                         // the experiment folder (cache and results)
   dataset_builder::DatasetConfig shard;              // shard_index / shard_count (groups and seed come from the file)
   std::function<void(const std::string&)> progress;  // one line per step, with a time estimate
@@ -104,7 +106,8 @@ struct CheckOutcome {
 
 struct ExperimentResult {
   std::string scale;
-  bool complete{false};  // every sequence of the plan is done (false for a shard's partial run)
+  std::string detections;  // the detection source the features were computed on
+  bool complete{false};    // every sequence of the plan is done (false for a shard's partial run)
   int sequences{0};
   int sequences_rendered{0};  // this run (the rest came from the cache)
   int feature_sets_computed{0};

@@ -211,7 +211,8 @@ void WriteSweepPlot(const Experiment& e, const ExperimentResult& r, const std::s
 
 std::string FormatExperimentTables(const Experiment& e, const ExperimentResult& r) {
   std::string md = "# " + (e.name.empty() ? std::string("experiment") : e.name) + " at scale " + r.scale + "\n\n";
-  md += std::to_string(r.sequences) + " test sequences. Each cell: ours (paper), in percent; IDSW is a count. ";
+  md += std::to_string(r.sequences) + " test sequences, detections from the " + r.detections +
+        " source. Each cell: ours (paper), in percent; IDSW is a count. ";
   md += "The paper's figures are TGRDB's 40 test videos with its detector and ResNet-18 re-id.\n";
   for (const std::string& table : TablesOf(e)) {
     for (const char* subset : kSubsets) {
@@ -263,6 +264,7 @@ std::string FormatExperimentJson(const Experiment& e, const ExperimentResult& r)
   nlohmann::ordered_json j;
   j["experiment"] = e.name;
   j["scale"] = r.scale;
+  j["detections"] = r.detections;
   j["sequences"] = r.sequences;
   j["passed"] = r.Passed();
   nlohmann::ordered_json scores = nlohmann::ordered_json::object();

@@ -61,7 +61,8 @@ variants:
     max_age: 0
     tau: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9]
     distance: [mean, min]
-  # Tables III and IV: whole body, head-shoulder, both (TGRMPT's defaults otherwise: alpha = inf, mean distance and
+  # Tables III and IV: whole body, head-shoulder (its boxes tracked and scored against gt_hs.txt, as
+  # the paper's hs-only row), both (TGRMPT's defaults otherwise: alpha = inf, mean distance and
   # the tau our Fig. 4-style sweep on train groups chose for the shipped models, 0.7; the paper's was 0.85)
   - name: parts_wb
     table: III
@@ -74,6 +75,7 @@ variants:
     table: III
     tracker: tgrmpt
     features: hs
+    boxes: hs
     paper:
       casual: {HOTA: 53.0, MOTA: 54.1, IDF1: 58.8, TGR_HOTA: 55.5}
       same_cloth: {HOTA: 51.9, MOTA: 56.2, IDF1: 56.3, TGR_HOTA: 54.9}

@@ -222,6 +222,11 @@ void CheckScenarioRunnable(const Scenario& scenario) {
     throw InputError("run: detector.source " + scenario.tracking.detector.name +
                      " reads a sequence's files; a generated tour has none (use a source that detects, such as sim or hog)");
   }
+  if (scenario.tracking.boxes != tracker::TrackedBoxes::kWholeBody) {
+    throw InputError(std::string("run: tracker.boxes ") + NamesOf(scenario.tracking.boxes).Name(scenario.tracking.boxes) +
+                     ": a scenario's criteria score whole-body tracks; track head-shoulders with tgrsim track or an "
+                     "experiment (scored against gt_hs.txt)");
+  }
 }
 
 }  // namespace

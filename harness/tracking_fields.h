@@ -49,6 +49,7 @@ void VisitTracking(V& v, tracker::TrackingOptions& t) {
     v.Choice("type", type, tracker::TrackerNames());
     v.OnRead([&] { t.tracker = tracker::MakeTrackerSpec(type); });
     v.Choice("features", t.parts);
+    v.Choice("boxes", t.boxes);
     v.Value("normalise_parts", t.normalise_parts);
     t.tracker.config->Visit(fields);
   });

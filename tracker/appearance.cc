@@ -16,6 +16,11 @@ const NameTable<FeatureParts>& NamesOf(FeatureParts) {
   return kNames;
 }
 
+const NameTable<TrackedBoxes>& NamesOf(TrackedBoxes) {
+  static const NameTable<TrackedBoxes> kNames = {{TrackedBoxes::kWholeBody, "wb"}, {TrackedBoxes::kHeadShoulder, "hs"}};
+  return kNames;
+}
+
 namespace {
 
 constexpr int kStripes = 8;
@@ -148,23 +153,40 @@ void EmbedCrops(const cv::Mat& bgr, const Embedder& wb_embedder, const Embedder&
   }
 }
 
-std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts) {
+std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts,
+                                      TrackedBoxes tracked) {
   if (frame.wb_feature.size() != frame.wb.size() || frame.hs_feature.size() != frame.hs.size()) {
     throw std::invalid_argument("FuseDetections: every box needs a feature");
   }
-  const std::vector<int> partner = PairWholeBodyHeadShoulder(frame.wb, frame.hs);
-  std::vector<Detection> out;
-  out.reserve(frame.wb.size());
-  for (size_t i = 0; i < frame.wb.size(); ++i) {
-    Detection det;
-    det.box = frame.wb[i];
-    det.confidence = frame.wb_confidence[i];
-    Eigen::VectorXf wb = frame.wb_feature[i];
-    Eigen::VectorXf hs = partner[i] >= 0 ? frame.hs_feature[static_cast<size_t>(partner[i])] : Eigen::VectorXf::Zero(wb.size());
-    if (hs.size() != wb.size()) {
-      throw std::invalid_argument("FuseDetections: wb features of dimension " + std::to_string(wb.size()) +
-                                  ", hs features of dimension " + std::to_string(hs.size()));
+  const bool track_wb = tracked == TrackedBoxes::kWholeBody;
+  // per tracked box, the index of its partner of the other class or -1
+  const std::vector<int> wb_partner = PairWholeBodyHeadShoulder(frame.wb, frame.hs);
+  std::vector<int> partner = wb_partner;
+  if (!track_wb) {
+    partner.assign(frame.hs.size(), -1);
+    for (size_t i = 0; i < wb_partner.size(); ++i) {
+      if (wb_partner[i] >= 0) partner[static_cast<size_t>(wb_partner[i])] = static_cast<int>(i);
     }
+  }
+  const std::vector<Tlwh>& boxes = track_wb ? frame.wb : frame.hs;
+  const std::vector<double>& confidences = track_wb ? frame.wb_confidence : frame.hs_confidence;
+  const std::vector<Eigen::VectorXf>& own_features = track_wb ? frame.wb_feature : frame.hs_feature;
+  const std::vector<Eigen::VectorXf>& partner_features = track_wb ? frame.hs_feature : frame.wb_feature;
+  std::vector<Detection> out;
+  out.reserve(boxes.size());
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    Detection det;
+    det.box = boxes[i];
+    det.confidence = confidences[i];
+    const Eigen::VectorXf& own = own_features[i];
+    Eigen::VectorXf other =
+        partner[i] >= 0 ? partner_features[static_cast<size_t>(partner[i])] : Eigen::VectorXf::Zero(own.size());
+    if (other.size() != own.size()) {
+      throw std::invalid_argument("FuseDetections: wb features of dimension " + std::to_string((track_wb ? own : other).size()) +
+                                  ", hs features of dimension " + std::to_string((track_wb ? other : own).size()));
+    }
+    Eigen::VectorXf wb = track_wb ? own : other;
+    Eigen::VectorXf hs = track_wb ? other : own;
     if (normalise_parts) {
       if (wb.norm() > 0.0f) wb.normalize();
       if (hs.norm() > 0.0f) hs.normalize();
@@ -182,18 +204,22 @@ std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts
   return out;
 }
 
-FrameDetections KeepConfidentWholeBodies(const FrameDetections& frame, double min_wb_confidence) {
+FrameDetections KeepConfidentBoxes(const FrameDetections& frame, double min_confidence, TrackedBoxes tracked) {
   FrameDetections out;
-  out.hs = frame.hs;
-  out.hs_confidence = frame.hs_confidence;
-  out.hs_feature = frame.hs_feature;
-  const bool features = frame.wb_feature.size() == frame.wb.size();
-  for (size_t k = 0; k < frame.wb.size(); ++k) {
-    if (!(frame.wb_confidence[k] >= min_wb_confidence)) continue;
-    out.wb.push_back(frame.wb[k]);
-    out.wb_confidence.push_back(frame.wb_confidence[k]);
-    if (features) out.wb_feature.push_back(frame.wb_feature[k]);
-  }
+  auto keep = [min_confidence](const std::vector<Tlwh>& boxes, const std::vector<double>& confidences,
+                               const std::vector<Eigen::VectorXf>& features, bool filter, std::vector<Tlwh>* out_boxes,
+                               std::vector<double>* out_confidences, std::vector<Eigen::VectorXf>* out_features) {
+    const bool with_features = features.size() == boxes.size();
+    for (size_t k = 0; k < boxes.size(); ++k) {
+      if (filter && !(confidences[k] >= min_confidence)) continue;
+      out_boxes->push_back(boxes[k]);
+      out_confidences->push_back(confidences[k]);
+      if (with_features) out_features->push_back(features[k]);
+    }
+  };
+  keep(frame.wb, frame.wb_confidence, frame.wb_feature, true, &out.wb, &out.wb_confidence, &out.wb_feature);
+  keep(frame.hs, frame.hs_confidence, frame.hs_feature, tracked == TrackedBoxes::kHeadShoulder, &out.hs, &out.hs_confidence,
+       &out.hs_feature);
   return out;
 }
 

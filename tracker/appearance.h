@@ -39,6 +39,13 @@ enum class FeatureParts { kWholeBody, kHeadShoulder, kBoth };
 // "wb", "hs", "both".
 const NameTable<FeatureParts>& NamesOf(FeatureParts);
 
+// Which boxes the tracker follows and reports: whole bodies (TGRMPT's, the default) or
+// head-shoulders (the paper's hs-only row; its tracks are scored against gt_hs.txt).
+enum class TrackedBoxes { kWholeBody, kHeadShoulder };
+
+// "wb", "hs".
+const NameTable<TrackedBoxes>& NamesOf(TrackedBoxes);
+
 // Fills frame->wb_feature and frame->hs_feature with the embeddings of every box's crop from the
 // frame image, for the parts the tracker uses (the other part's features are zero vectors, so that
 // exported files keep one dimension).
@@ -50,15 +57,19 @@ void EmbedCrops(const cv::Mat& bgr, const Embedder& wb_embedder, const Embedder&
 // TGRMPT's detections for one frame from boxes that carry features: whole-body / head-shoulder
 // pairing (PairWholeBodyHeadShoulder), features fused as [f_wb, f_hs], [f_wb, 0] for a wb box with
 // no hs partner; with parts kWholeBody only f_wb, with kHeadShoulder only f_hs (0 without a
-// partner). normalise_parts L2-normalises each part first (the authors' deploy code). Throws
-// std::invalid_argument when a feature is missing or the dimensions differ.
-std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts);
+// partner). normalise_parts L2-normalises each part first (the authors' deploy code). One
+// detection per box of the `tracked` class (its box and confidence; the other class only lends its
+// partner's feature). Throws std::invalid_argument when a feature is missing or the dimensions differ.
+std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts parts, bool normalise_parts,
+                                      TrackedBoxes tracked = TrackedBoxes::kWholeBody);
 
-// The frame without the whole-body boxes (and their features) below min_wb_confidence: the authors'
+// The frame without the whole-body boxes (and their features) below min_confidence: the authors'
 // pipeline drops them before pairing (deep_sort_app's create_detections filters each file by its
 // own threshold, wb 0.8, hs 0), so that a weak wb box cannot take a head-shoulder box from a
-// confident one.
-FrameDetections KeepConfidentWholeBodies(const FrameDetections& frame, double min_wb_confidence);
+// confident one. When the tracker follows head-shoulders, their boxes below min_confidence go too
+// (the tracked class is held to the tracker's threshold).
+FrameDetections KeepConfidentBoxes(const FrameDetections& frame, double min_confidence,
+                                   TrackedBoxes tracked = TrackedBoxes::kWholeBody);
 
 // EmbedCrops then FuseDetections.
 std::vector<Detection> MakeDetections(FrameDetections frame, const cv::Mat& bgr, const Embedder& embedder, FeatureParts parts,

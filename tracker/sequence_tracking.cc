@@ -82,14 +82,19 @@ std::vector<Detection> SequenceTracker::TrackerDetections(FrameDetections& detec
     const Embedder& hs_embedder = parts_->hs_embedder != nullptr ? *parts_->hs_embedder : *parts_->embedder;
     EmbedCrops(bgr, *parts_->embedder, hs_embedder, options_.parts, &detections);
   }
-  std::vector<Detection> dets;
   if (options_.UsesAppearance()) {
-    const bool has_features = detections.wb_feature.size() == detections.wb.size();
-    if (!detections.wb.empty() && !has_features) throw std::logic_error("SequenceTracker: appearance without features");
+    const bool has_features =
+        detections.wb_feature.size() == detections.wb.size() && detections.hs_feature.size() == detections.hs.size();
+    if (!has_features) throw std::logic_error("SequenceTracker: appearance without features");
     const double min_confidence = options_.tracker.config->AppearanceMinConfidence();
-    return FuseDetections(KeepConfidentWholeBodies(detections, min_confidence), options_.parts, options_.normalise_parts);
+    return FuseDetections(KeepConfidentBoxes(detections, min_confidence, options_.boxes), options_.parts,
+                          options_.normalise_parts, options_.boxes);
   }
-  for (size_t k = 0; k < detections.wb.size(); ++k) dets.push_back({detections.wb[k], detections.wb_confidence[k], {}});
+  const bool track_wb = options_.boxes == TrackedBoxes::kWholeBody;
+  const std::vector<Tlwh>& boxes = track_wb ? detections.wb : detections.hs;
+  const std::vector<double>& confidences = track_wb ? detections.wb_confidence : detections.hs_confidence;
+  std::vector<Detection> dets;
+  for (size_t k = 0; k < boxes.size(); ++k) dets.push_back({boxes[k], confidences[k], {}});
   return dets;
 }
 

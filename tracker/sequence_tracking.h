@@ -33,6 +33,7 @@ struct TrackingOptions {
   OnnxEmbedderConfig learned_wb{ShippedWholeBodyModel()};     // kLearned: whole-body crops
   OnnxEmbedderConfig learned_hs{ShippedHeadShoulderModel()};  // kLearned: head-shoulder crops
   FeatureParts parts{FeatureParts::kBoth};
+  TrackedBoxes boxes{TrackedBoxes::kWholeBody};  // which boxes are tracked and reported
   bool normalise_parts{true};
   TrackerSpec tracker{MakeTrackerSpec("tgrmpt")};
   std::filesystem::path export_detections;  // non-empty: write the boxes used (det_wb.txt, det_hs.txt) here

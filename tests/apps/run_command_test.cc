@@ -165,6 +165,10 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndLeavesNoReport) {
   EXPECT_THAT(err, HasSubstr("none.txt: no such tracker output file"));
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --detections files", &err), 2);
   EXPECT_THAT(err, HasSubstr("reads a sequence's files; a generated tour has none"));
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --boxes feet", &err), 2);
+  EXPECT_THAT(err, HasSubstr("--boxes must be wb or hs, got 'feet'"));
+  EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --boxes hs", &err), 2);
+  EXPECT_THAT(err, HasSubstr("tracker.boxes hs: a scenario's criteria score whole-body tracks"));
   std::ofstream(root_ / "garbage.txt") << "1,1,10,10,20,40,1,-1,-1,-1\n2,1,ten,10,20,40,1,-1,-1,-1\n";
   EXPECT_EQ(Run("run " + good.string() + " --out " + report.string() + " --no-video --duration 1 --tracker-output " +
                     (root_ / "garbage.txt").string(),

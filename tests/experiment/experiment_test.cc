@@ -1,5 +1,6 @@
 #include "experiment/experiment.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -74,9 +75,42 @@ TEST(ExperimentTest, BadFilesNameFileAndLine) {
               MatchesRegex("e\\.yaml:7: check 'a\\.HOTA > b\\.HOTA' names variant 'b', which no variant is"));
   EXPECT_THAT(ParseError(kHead + "variants:\n  - {name: a, table: x}\nchecks:\n  - {check: a.SPEED > a.HOTA}\n"),
               MatchesRegex("e\\.yaml:7: check .* names metric 'SPEED'.*"));
+  EXPECT_THAT(ParseError(kHead + "variants:\n  - {name: a, table: x, boxes: feet}\n"),
+              MatchesRegex("e\\.yaml:5: variant a: boxes must be one of wb or hs, got 'feet'"));
   EXPECT_THAT(ParseError("scales: []\nvariants: []\n"), MatchesRegex("e\\.yaml:1: missing key 'scenario'"));
   EXPECT_THAT(ParseError("scenario: s.yaml\nscales:\n  - {name: ci, groups: 0}\nvariants: []\n"),
               MatchesRegex("e\\.yaml:3: scale ci: groups must be at least 1, got 0"));
+}
+
+TEST(ExperimentTest, TheHeadShoulderRowTracksHeadShoulders) {
+  const Experiment e = ReadExperimentFile(fs::path(TGRSIM_SOURCE_DIR) / "experiments" / "paper.yaml");
+  const auto hs =
+      std::find_if(e.variants.begin(), e.variants.end(), [](const ExperimentVariant& v) { return v.name == "parts_hs"; });
+  ASSERT_NE(hs, e.variants.end());
+  EXPECT_EQ(hs->boxes.value_or(""), "hs");
+  EXPECT_EQ(hs->features.value_or(""), "hs");
+}
+
+// A detection source that reads a sequence's files, or one that is not registered: refused before
+// anything is written.
+TEST(ExperimentTest, DetectionsThatCannotRunWriteNothing) {
+  const Experiment e = ParseExperimentYaml(kHead + "variants: []\n", "e.yaml", fs::path(TGRSIM_SOURCE_DIR) / "experiments");
+  const fs::path out = fs::temp_directory_path() / "tgrsim_experiment_bad_detections";
+  fs::remove_all(out);
+  ExperimentOptions options;
+  options.out = out;
+  auto error_of = [&](const std::string& detections) {
+    options.detections = detections;
+    try {
+      RunExperiment(e, options);
+      return std::string("no error");
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+  };
+  EXPECT_THAT(error_of("yolo"), MatchesRegex("--detections must be one of .*learned.*, got 'yolo'"));
+  EXPECT_THAT(error_of("files"), MatchesRegex("experiment: detection source files reads a sequence's files; .*"));
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(ExperimentTest, UnknownScaleWritesNothing) {

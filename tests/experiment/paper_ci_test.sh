@@ -4,7 +4,9 @@
 #   2. a rerun computes nothing and writes the same tables.md and results.json;
 #   3. changing one variant's tracker setting reruns only that variant's tracking;
 #   4. a run killed (SIGKILL) while rendering its second sequence resumes without rendering the
-#      first again, and ends with the same results as the fresh run.
+#      first again, and ends with the same results as the fresh run;
+#   5. --detections learned reuses the rendered sequences, computes its own features and tracks,
+#      and leaves the simulated detector's results as they were.
 #   paper_ci_test.sh TGRSIM SOURCE_DIR OUT_DIR
 set -euo pipefail
 tgrsim="$1"
@@ -24,6 +26,18 @@ grep -q "(0 rendered, 0 feature sets and 0 tracker runs computed" "${out}/run2.t
 cp "${out}/fresh/tables.md" "${out}/tables_fresh.md"
 cp "${out}/fresh/results.json" "${out}/results_fresh.json"
 cmp "${out}/fresh/tables.md" "${out}/tables_fresh.md"
+
+echo "== 5. on learned detections"
+"${tgrsim}" experiment "${paper}" --scale ci --detections learned --out "${out}/fresh" > "${out}/run6.txt" || true
+cat "${out}/run6.txt"
+grep -q "2 sequences (0 rendered, 4 feature sets" "${out}/run6.txt"
+grep -q "detections from the learned source" "${out}/fresh/tables.md"
+grep -q '"detections": "learned"' "${out}/fresh/results.json"
+[[ -f "${out}/fresh/features/ci/learned/learned/G02_original/det_wb.npy" ]]
+"${tgrsim}" experiment "${paper}" --scale ci --out "${out}/fresh" | tee "${out}/run7.txt"
+grep -q "(0 rendered, 0 feature sets and 0 tracker runs computed" "${out}/run7.txt"
+cmp "${out}/fresh/tables.md" "${out}/tables_fresh.md"
+cmp "${out}/fresh/results.json" "${out}/results_fresh.json"
 
 echo "== 3. one tracker setting changed"
 # alpha_30's tau 0.5 -> 0.45; the scenario path made absolute for the copy
@@ -56,4 +70,4 @@ compgen -G "${second}*tmp-tgrsim-*/img1/*" > /dev/null
 grep -q "2 sequences (1 rendered," "${out}/run5.txt"
 cmp "${out}/killed/tables.md" "${out}/tables_fresh.md"
 cmp "${out}/killed/results.json" "${out}/results_fresh.json"
-echo "experiment cache: all four hold"
+echo "experiment cache: all five hold"

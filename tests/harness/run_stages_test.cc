@@ -140,6 +140,15 @@ TEST(RunStagesTest, CheckRunInputRefusesWhatCannotRun) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("detector.source files reads a sequence's files"));
   }
+  // head-shoulder tracks: a scenario's criteria score whole bodies
+  scenario.tracking.detector = tracker::MakeDetectionSourceSpec("sim");
+  scenario.tracking.boxes = tracker::TrackedBoxes::kHeadShoulder;
+  try {
+    CheckRunInput(scenario, options);
+    ADD_FAILURE() << "head-shoulder tracks were accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("run: tracker.boxes hs: a scenario's criteria score whole-body tracks"));
+  }
   std::filesystem::remove_all(root);
 }
 

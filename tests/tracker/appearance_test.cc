@@ -99,10 +99,45 @@ TEST(FuseDetectionsTest, WeakWholeBodiesLeaveBeforePairing) {
   d.hs_feature = {Eigen::Vector2f(1, 1)};
   const std::vector<Detection> paired_first = FuseDetections(d, FeatureParts::kBoth, false);
   EXPECT_EQ(paired_first[0].feature.tail(2).norm(), 0.0f);  // the smaller wb box took the hs box
-  const std::vector<Detection> dets = FuseDetections(KeepConfidentWholeBodies(d, 0.8), FeatureParts::kBoth, false);
+  const std::vector<Detection> dets = FuseDetections(KeepConfidentBoxes(d, 0.8), FeatureParts::kBoth, false);
   ASSERT_EQ(dets.size(), 1u);
   EXPECT_EQ(dets[0].confidence, 0.876);
   EXPECT_TRUE(dets[0].feature.isApprox(Eigen::Vector4f(1, 0, 1, 1)));
+}
+
+// Head-shoulders tracked (the paper's hs-only row): one detection per hs box, with its own box and
+// confidence; the whole-body partner lends its feature, [f_wb, f_hs] in the same order as for wb.
+TEST(FuseDetectionsTest, HeadShouldersTrackedGiveOneDetectionPerHeadShoulderBox) {
+  FrameDetections d;
+  d.wb = {{0, 0, 40, 120}, {100, 0, 40, 120}};
+  d.wb_confidence = {0.9, 0.85};
+  // the first inside the second wb box, the second inside none, the third inside the first wb box
+  d.hs = {{105, 2, 30, 30}, {300, 0, 30, 30}, {5, 0, 30, 30}};
+  d.hs_confidence = {0.7, 0.95, 0.6};
+  d.wb_feature = {Eigen::Vector2f(3, 4), Eigen::Vector2f(0, 2)};
+  d.hs_feature = {Eigen::Vector2f(1, 0), Eigen::Vector2f(0, 5), Eigen::Vector2f(2, 0)};
+  const std::vector<Detection> both = FuseDetections(d, FeatureParts::kBoth, true, TrackedBoxes::kHeadShoulder);
+  ASSERT_EQ(both.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(both[k].box.left, d.hs[k].left) << k;
+    EXPECT_EQ(both[k].confidence, d.hs_confidence[k]) << k;
+  }
+  EXPECT_TRUE(both[0].feature.isApprox(Eigen::Vector4f(0.0f, 1.0f, 1.0f, 0.0f)));  // partner: wb 2
+  EXPECT_TRUE(both[1].feature.isApprox(Eigen::Vector4f(0.0f, 0.0f, 0.0f, 1.0f)));  // no partner: [0, f_hs]
+  EXPECT_TRUE(both[2].feature.isApprox(Eigen::Vector4f(0.6f, 0.8f, 1.0f, 0.0f)));  // partner: wb 1
+  const std::vector<Detection> hs = FuseDetections(d, FeatureParts::kHeadShoulder, false, TrackedBoxes::kHeadShoulder);
+  EXPECT_TRUE(hs[1].feature.isApprox(Eigen::Vector2f(0.0f, 5.0f)));
+  const std::vector<Detection> wb = FuseDetections(d, FeatureParts::kWholeBody, false, TrackedBoxes::kHeadShoulder);
+  EXPECT_TRUE(wb[2].feature.isApprox(Eigen::Vector2f(3.0f, 4.0f)));
+  EXPECT_EQ(wb[1].feature.norm(), 0.0f);
+  // the tracked class is held to the threshold; with wb tracked, hs boxes are not (the authors' 0)
+  const FrameDetections kept = KeepConfidentBoxes(d, 0.65, TrackedBoxes::kHeadShoulder);
+  ASSERT_EQ(kept.hs.size(), 2u);
+  EXPECT_EQ(kept.hs_confidence[1], 0.95);
+  EXPECT_EQ(kept.hs_feature[1], d.hs_feature[1]);
+  EXPECT_EQ(kept.wb.size(), 2u);
+  EXPECT_EQ(KeepConfidentBoxes(d, 0.65).hs.size(), 3u);
+  EXPECT_EQ(KeepConfidentBoxes(d, 0.88).wb.size(), 1u);
 }
 
 TEST(BuiltinEmbedderTest, ABatchGivesWhatOneCropAtATimeGives) {
