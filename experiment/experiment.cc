@@ -368,6 +368,12 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   // features and tracks are kept per detection source, so that runs on different detections share
   // the rendered sequences and keep their own results
   const std::string detections = base_tracking.detector.name;
+  auto features_folder = [&](const std::string& embedder, const std::string& sequence) {
+    return options.out / "features" / scale.name / detections / embedder / sequence;
+  };
+  auto tracks_file = [&](const std::string& variant, const std::string& embedder, const std::string& sequence) {
+    return options.out / "tracks" / scale.name / detections / variant / embedder / (sequence + ".txt");
+  };
   dataset_builder::DatasetConfig plan_config;
   plan_config.groups = scale.groups;
   plan_config.seed = experiment.seed;
@@ -435,7 +441,7 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
     // 2. detections and features, once per embedder
     std::map<std::string, std::string> features_prints;  // embedder -> fingerprint of its feature set
     for (const std::string& embedder : experiment.embedders) {
-      const fs::path features = options.out / "features" / scale.name / detections / embedder / name;
+      const fs::path features = features_folder(embedder, name);
       tracker::TrackingOptions embed = base_tracking;
       embed.tracker = tracker::MakeTrackerSpec("tgrmpt");  // uses appearance: every box gets its features
       embed.embedder = *NamesOf(tracker::EmbedderKind{}).Find(embedder);
@@ -454,7 +460,7 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
     }
     // 3. every variant on the cached features
     for (const Job& job : jobs) {
-      const fs::path features = options.out / "features" / scale.name / detections / job.embedder / name;
+      const fs::path features = features_folder(job.embedder, name);
       tracker::TrackingOptions run = job.tracking;
       run.detector = tracker::MakeDetectionSourceSpec("features");
       FieldSetter<std::string> wb("features_wb", (features / "det_wb.npy").string());
@@ -462,8 +468,7 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
       run.detector.config->Visit(wb);
       run.detector.config->Visit(hs);
       run.embedder = *NamesOf(tracker::EmbedderKind{}).Find(job.embedder);
-      const fs::path tracks =
-          options.out / "tracks" / scale.name / detections / job.variant->name / job.embedder / (name + ".txt");
+      const fs::path tracks = tracks_file(job.variant->name, job.embedder, name);
       const std::string tracks_print = Fingerprint(features_prints.at(job.embedder) + harness::FormatTrackingConfigYaml(run));
       const fs::path stamp = tracks.parent_path() / (name + ".stamp");
       if (StampMatches(stamp, tracks_print) && fs::exists(tracks)) continue;
@@ -488,8 +493,7 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
   result.complete = true;
   for (const PlannedSequence& p : plan) {
     for (const Job& job : jobs) {
-      const fs::path tracks =
-          options.out / "tracks" / scale.name / detections / job.variant->name / job.embedder / (p.entry.name + ".txt");
+      const fs::path tracks = tracks_file(job.variant->name, job.embedder, p.entry.name);
       std::error_code error;
       if (!fs::exists(tracks, error)) result.complete = false;
     }
@@ -522,8 +526,7 @@ ExperimentResult RunExperiment(const Experiment& experiment, const ExperimentOpt
         const PlannedSequence& p = plan[k];
         if (p.subset != subset) continue;
         const GroundTruth& truth = truths[k];
-        const fs::path tracks =
-            options.out / "tracks" / scale.name / detections / job.variant->name / job.embedder / (p.entry.name + ".txt");
+        const fs::path tracks = tracks_file(job.variant->name, job.embedder, p.entry.name);
         const std::vector<dataset::MotRow> rows = dataset::ReadMotFile(tracks, dataset::MotFileKind::kTracker, truth.seq_length);
         // a variant is scored against the truth of the boxes it tracks
         const int part = job.tracking.boxes == tracker::TrackedBoxes::kWholeBody ? 0 : 1;
