@@ -179,14 +179,14 @@ std::vector<Detection> FuseDetections(const FrameDetections& frame, FeatureParts
     det.box = boxes[i];
     det.confidence = confidences[i];
     const Eigen::VectorXf& own = own_features[i];
-    Eigen::VectorXf other =
+    const Eigen::VectorXf other =
         partner[i] >= 0 ? partner_features[static_cast<size_t>(partner[i])] : Eigen::VectorXf::Zero(own.size());
-    if (other.size() != own.size()) {
-      throw std::invalid_argument("FuseDetections: wb features of dimension " + std::to_string((track_wb ? own : other).size()) +
-                                  ", hs features of dimension " + std::to_string((track_wb ? other : own).size()));
-    }
     Eigen::VectorXf wb = track_wb ? own : other;
     Eigen::VectorXf hs = track_wb ? other : own;
+    if (hs.size() != wb.size()) {
+      throw std::invalid_argument("FuseDetections: wb features of dimension " + std::to_string(wb.size()) +
+                                  ", hs features of dimension " + std::to_string(hs.size()));
+    }
     if (normalise_parts) {
       if (wb.norm() > 0.0f) wb.normalize();
       if (hs.norm() > 0.0f) hs.normalize();
