@@ -19,6 +19,7 @@ add_library(tgrsim_sim
   render_images.cc
   robot.cc
   script.cc
+  segment_draw.cc
   social_force.cc
   tour.cc
   visitors.cc

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <future>
 #include <numbers>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "sim/frames.h"
 #include "sim/mujoco_guard.h"
 #include "sim/osmesa_context.h"
+#include "sim/segment_draw.h"
 
 namespace tgrsim::sim {
 namespace {
@@ -81,6 +84,75 @@ bool SphereOutside(const FaceFrustum& f, const Eigen::Vector3d& p_F, double r) {
 constexpr double kCullMarginM = 1e-3;
 constexpr double kCullMarginRelative = 1e-3;
 
+double CullRadius(const mjvGeom& geom) { return geom.modelrbound * (1.0 + kCullMarginRelative) + kCullMarginM; }
+
+// A sphere's image is grown by this many pixels on every side: a pixel whose centre its surface
+// covers lies within half a pixel of the exact bound, and float rounding stays far below that.
+constexpr int kRegionMarginPx = 2;
+
+// Half-open pixel ranges of a face viewport: columns from its left, rows from its bottom (GL's order).
+struct PixelBox {
+  int col_begin{0};
+  int col_end{0};
+  int row_begin{0};
+  int row_end{0};
+
+  bool Empty() const { return col_begin >= col_end || row_begin >= row_end; }
+  void Add(const PixelBox& other) {
+    if (other.Empty()) return;
+    if (Empty()) {
+      *this = other;
+      return;
+    }
+    col_begin = std::min(col_begin, other.col_begin);
+    col_end = std::max(col_end, other.col_end);
+    row_begin = std::min(row_begin, other.row_begin);
+    row_end = std::max(row_end, other.row_end);
+  }
+};
+
+int ClampedIndex(double value, int lo, int hi) {
+  return static_cast<int>(std::clamp(value, static_cast<double>(lo), static_cast<double>(hi)));
+}
+
+// The least and greatest x / z over a ball of radius r centred at (x, z) with z > r: the slopes of
+// its two tangents through the eye.
+std::pair<double, double> TangentSlopes(double x, double z, double r) {
+  const double root = r * std::sqrt(x * x + z * z - r * r);
+  const double denominator = z * z - r * r;
+  return {(x * z - root) / denominator, (x * z + root) / denominator};
+}
+
+// The pixels of a viewport (frustum `f`, width x height) that a sphere (centre p_F in the face frame,
+// radius r) can cover, grown by kRegionMarginPx; the whole viewport when the sphere reaches the near
+// plane. Pixel column i's centre looks along a = a_min + (i + 0.5) da, row j's (from the bottom)
+// along b = b_max - (j + 0.5) db: GL's +y is -b.
+PixelBox SphereImage(const FaceFrustum& f, int width_px, int height_px, const Eigen::Vector3d& p_F, double r) {
+  if (p_F.z() - r <= f.near_m) return {0, width_px, 0, height_px};
+  const auto [a_lo, a_hi] = TangentSlopes(p_F.x(), p_F.z(), r);
+  const auto [b_lo, b_hi] = TangentSlopes(p_F.y(), p_F.z(), r);
+  const double da = (f.a_max - f.a_min) / width_px;
+  const double db = (f.b_max - f.b_min) / height_px;
+  PixelBox box;
+  box.col_begin = ClampedIndex(std::floor((a_lo - f.a_min) / da - 0.5) - kRegionMarginPx, 0, width_px);
+  box.col_end = ClampedIndex(std::ceil((a_hi - f.a_min) / da - 0.5) + 1 + kRegionMarginPx, 0, width_px);
+  box.row_begin = ClampedIndex(std::floor((f.b_max - b_hi) / db - 0.5) - kRegionMarginPx, 0, height_px);
+  box.row_end = ClampedIndex(std::ceil((f.b_max - b_lo) / db - 0.5) + 1 + kRegionMarginPx, 0, height_px);
+  return box;
+}
+
+// The frustum of a part of a viewport.
+FaceFrustum SubFrustum(const FaceFrustum& f, int width_px, int height_px, const PixelBox& box) {
+  const double da = (f.a_max - f.a_min) / width_px;
+  const double db = (f.b_max - f.b_min) / height_px;
+  return {f.a_min + box.col_begin * da,
+          f.a_min + box.col_end * da,
+          f.b_max - box.row_end * db,
+          f.b_max - box.row_begin * db,
+          f.near_m,
+          f.far_m};
+}
+
 // Milliseconds since `start`; with `finish`, after the GL work queued so far is done.
 double MsSince(std::chrono::steady_clock::time_point start, bool finish) {
   if (finish) mjr_finish();
@@ -109,6 +181,14 @@ void RendererConfig::ValidateOrThrow() const {
   }
 }
 
+// The output pixels whose nearest texel lies in one atlas viewport, ordered by that texel's
+// bottom-up atlas row: row r's are pixels[row_start[r - bottom] .. row_start[r - bottom + 1]).
+struct FacePixels {
+  int bottom{0};  // the viewport's first row in the atlas
+  std::vector<int> row_start;
+  std::vector<int> pixels;
+};
+
 // One rendering pass's GL state: an OSMesa context, current on the thread that made it (and the
 // only thread that may use it), MuJoCo's scene and render context, each face's share of the
 // scene's geoms and the atlas read back from the off-screen buffer.
@@ -124,7 +204,8 @@ struct PassContext {
       });
       if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
       face_geoms.resize(num_faces);
-      face_drawn.assign(num_faces, 1);
+      face_region.assign(num_faces, mjrRect{0, 0, 0, 0});
+      face_own_draw.assign(num_faces, 0);
       for (std::vector<mjvGeom>& kept : face_geoms) kept.reserve(static_cast<size_t>(scene.maxgeom));
     } catch (...) {
       // the destructor does not run for a constructor that throws
@@ -145,9 +226,12 @@ struct PassContext {
   mjrContext context{};
   std::vector<std::vector<mjvGeom>> face_geoms;  // per viewport: its share of scene.geoms (CullFaces)
   bool culled{false};                            // whether this frame's faces draw their shares
-  std::vector<char> face_drawn;                  // per viewport: whether this pass draws it (RenderFaces)
-  FisheyeRenderer::DrawCounts draw_counts;       // this pass's draws in the last frame
-  std::vector<unsigned char> atlas_rgb;          // read-back buffers, sized on first use
+  // per viewport: the part of it this pass draws, in the atlas's bottom-up pixels (width 0: none;
+  // ChooseRegions), and whether DrawSegmentIds draws it (else mjr_render, the whole viewport)
+  std::vector<mjrRect> face_region;
+  std::vector<char> face_own_draw;
+  FisheyeRenderer::DrawCounts draw_counts;  // this pass's draws in the last frame
+  std::vector<unsigned char> atlas_rgb;     // read-back buffers, sized on first use
   std::vector<float> atlas_depth;
   std::vector<unsigned char> atlas_ids;
 };
@@ -237,6 +321,7 @@ struct FisheyeRenderer::Impl {
     cv::Mat map_x(lut.height_px, lut.width_px, CV_32FC1);
     cv::Mat map_y(lut.height_px, lut.width_px, CV_32FC1);
     nearest.resize(lut.nearest.size());
+    texel_column.assign(lut.nearest.size(), 0);
     for (size_t p = 0; p < lut.nearest.size(); ++p) {
       const bool valid = lut.viewport[p] >= 0;
       map_x.ptr<float>()[p] = valid ? lut.map_x[p] : kOutsideMap;
@@ -245,11 +330,43 @@ struct FisheyeRenderer::Impl {
         const int x = lut.nearest[p] % atlas_width;
         const int y = lut.nearest[p] / atlas_width;
         nearest[p] = (atlas_height - 1 - y) * atlas_width + x;  // < 2^31: the atlas is at most 6144 x 4096
+        texel_column[p] = static_cast<uint16_t>(x);
       } else {
         nearest[p] = -1;
       }
     }
     cv::convertMaps(map_x, map_y, remap_xy, remap_fraction, CV_16SC2);
+
+    // each viewport's output pixels by their texel's row (a counting sort)
+    face_pixels.resize(lut.layout.viewports.size());
+    for (size_t v = 0; v < face_pixels.size(); ++v) {
+      const mjrRect rect = ViewportRect(lut.layout.viewports[v]);
+      face_pixels[v].bottom = rect.bottom;
+      face_pixels[v].row_start.assign(static_cast<size_t>(rect.height) + 1, 0);
+    }
+    const auto texel_row = [&](size_t p) { return nearest[p] / atlas_width; };
+    for (size_t p = 0; p < nearest.size(); ++p) {
+      if (nearest[p] < 0) continue;
+      FacePixels& face = face_pixels[static_cast<size_t>(lut.viewport[p])];
+      const int row = texel_row(p) - face.bottom;
+      if (row < 0 || row + 1 >= static_cast<int>(face.row_start.size())) {
+        throw std::logic_error("renderer: an output pixel's nearest texel lies outside its cube-face viewport");
+      }
+      ++face.row_start[static_cast<size_t>(row) + 1];
+    }
+    std::vector<std::vector<int>> next(face_pixels.size());
+    for (size_t v = 0; v < face_pixels.size(); ++v) {
+      FacePixels& face = face_pixels[v];
+      for (size_t r = 1; r < face.row_start.size(); ++r) face.row_start[r] += face.row_start[r - 1];
+      face.pixels.resize(static_cast<size_t>(face.row_start.back()));
+      next[v].assign(face.row_start.begin(), face.row_start.end() - 1);
+    }
+    for (size_t p = 0; p < nearest.size(); ++p) {
+      if (nearest[p] < 0) continue;
+      const auto v = static_cast<size_t>(lut.viewport[p]);
+      face_pixels[v].pixels[static_cast<size_t>(next[v][static_cast<size_t>(texel_row(p) - face_pixels[v].bottom)]++)] =
+          static_cast<int>(p);
+    }
   }
 
   // The segmentation pass's worker, started on first use.
@@ -278,8 +395,7 @@ struct FisheyeRenderer::Impl {
         const mjvGeom& geom = pass.scene.geoms[k];
         if (geom.modelrbound > 0.0f) {  // 0: a plane or a decor geom, drawn everywhere
           const Eigen::Vector3d p_WG(geom.pos[0], geom.pos[1], geom.pos[2]);
-          const double r = geom.modelrbound * (1.0 + kCullMarginRelative) + kCullMarginM;
-          if (SphereOutside(frustum, R_FW * (p_WG - X_WC.translation()), r)) continue;
+          if (SphereOutside(frustum, R_FW * (p_WG - X_WC.translation()), CullRadius(geom))) continue;
         }
         kept.push_back(geom);
       }
@@ -301,8 +417,8 @@ struct FisheyeRenderer::Impl {
       // face coordinates (a, b) at the near plane; GL's +y is -b
       SetGlCamera(scene, X_WC.translation(), R_WF, near_m, far_m, 0.5 * (vp.a_min + vp.a_max) * near_m, -vp.b_max * near_m,
                   -vp.b_min * near_m);
-      const mjrRect rect{vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
-      if (!pass.face_drawn[f]) continue;
+      const mjrRect rect = ViewportRect(vp);
+      if (pass.face_region[f].width == 0) continue;
       if (pass.culled) {
         scene.geoms = pass.face_geoms[f].data();
         scene.ngeom = static_cast<int>(pass.face_geoms[f].size());
@@ -311,7 +427,11 @@ struct FisheyeRenderer::Impl {
       pass.draw_counts.drawn += scene.ngeom;
       try {
         const auto start = std::chrono::steady_clock::now();
-        GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &pass.context); });
+        if (pass.face_own_draw[f] != 0) {
+          DrawSegmentIds(rect, pass.face_region[f], scene, pass.face_geoms[f], pass.context);
+        } else {
+          GuardMujoco("mjr_render", [&] { mjr_render(rect, &scene, &pass.context); });
+        }
         if (profiling) face_ms.push_back(MsSince(start, true));
       } catch (...) {
         scene.geoms = all_geoms;
@@ -353,29 +473,55 @@ struct FisheyeRenderer::Impl {
     return pass.atlas_depth.data();
   }
 
-  // The faces a pass draws: every face, or with culling and a geom mask only the faces whose
-  // share holds a wanted geom.
-  void ChooseFaces(PassContext& pass, const std::vector<char>* wanted_geoms) const {
+  // A viewport of the atlas in GL's bottom-up pixels.
+  mjrRect ViewportRect(const FaceViewport& vp) const {
+    return {vp.x_px, atlas_height - vp.y_px - vp.height_px, vp.width_px, vp.height_px};
+  }
+
+  // What a pass draws of each face: every face whole; or, with culling and a geom mask, only the
+  // pixels a wanted geom's bounding sphere can cover in each face (none where no wanted geom
+  // reaches the face), and of its share only the geoms whose spheres reach those pixels (planes
+  // always). Those pixels are drawn by DrawSegmentIds: the same ids and depths as mjr_render's.
+  void ChooseRegions(PassContext& pass, const Eigen::Isometry3d& X_WC, const std::vector<char>* wanted_geoms) const {
     const bool choose = wanted_geoms != nullptr && pass.culled;
+    const Eigen::Matrix3d R_WC = X_WC.rotation();
     for (size_t f = 0; f < pass.face_geoms.size(); ++f) {
-      char drawn = 1;
-      if (choose) {
-        drawn = 0;
-        for (const mjvGeom& geom : pass.face_geoms[f]) {
-          if (geom.objtype == mjOBJ_GEOM && (*wanted_geoms)[static_cast<size_t>(geom.objid)] != 0) {
-            drawn = 1;
-            break;
-          }
+      const FaceViewport& vp = lut.layout.viewports[f];
+      const mjrRect whole = ViewportRect(vp);
+      pass.face_region[f] = whole;
+      pass.face_own_draw[f] = 0;
+      if (!choose) continue;
+      const FaceFrustum frustum = FrustumOf(vp, near_m, far_m);
+      const Eigen::Matrix3d R_FW = (R_WC * camera_model::FaceRotation(vp.face)).transpose();
+      const auto in_face = [&](const mjvGeom& geom) {
+        return Eigen::Vector3d(R_FW * (Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]) - X_WC.translation()));
+      };
+      std::vector<mjvGeom>& kept = pass.face_geoms[f];
+      PixelBox box;
+      for (const mjvGeom& geom : kept) {
+        if (geom.objtype == mjOBJ_GEOM && (*wanted_geoms)[static_cast<size_t>(geom.objid)] != 0) {
+          box.Add(SphereImage(frustum, vp.width_px, vp.height_px, in_face(geom), CullRadius(geom)));
         }
       }
-      pass.face_drawn[f] = drawn;
+      if (box.Empty()) {
+        pass.face_region[f].width = 0;
+        continue;
+      }
+      if (!CanDrawSegmentIds(pass.scene, kept)) continue;  // mjr_render draws the whole face
+      const FaceFrustum part = SubFrustum(frustum, vp.width_px, vp.height_px, box);
+      std::erase_if(kept, [&](const mjvGeom& geom) {
+        return geom.modelrbound > 0.0f && SphereOutside(part, in_face(geom), CullRadius(geom));
+      });
+      pass.face_region[f] = {whole.left + box.col_begin, whole.bottom + box.row_begin, box.col_end - box.col_begin,
+                             box.row_end - box.row_begin};
+      pass.face_own_draw[f] = 1;
     }
   }
 
   // The colour pass: colour (and depth, for a range without ids) read back; the colour remapped.
   void ColourPass(PassContext& pass, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, bool depth,
                   FisheyeImages& images) {
-    ChooseFaces(pass, nullptr);
+    ChooseRegions(pass, X_WC, nullptr);
     SetSegmentation(pass.scene, false);
     RenderFaces(pass, X_WC, profile.colour_draw_ms);
     auto clock = std::chrono::steady_clock::now();
@@ -396,11 +542,17 @@ struct FisheyeRenderer::Impl {
 
   // The segmentation pass: id colours (and depth, for the range) read back and decoded.
   void SegmentPass(PassContext& pass, const Eigen::Isometry3d& X_WC, const RenderOutputs& outputs, FisheyeImages& images) {
-    ChooseFaces(pass, outputs.ids_near_geoms);
+    ChooseRegions(pass, X_WC, outputs.ids_near_geoms);
     SetSegmentation(pass.scene, true);
+    GuardMujoco("mjr_setBuffer", [&] { mjr_setBuffer(mjFB_OFFSCREEN, &pass.context); });
     RenderFaces(pass, X_WC, profile.segment_draw_ms);
     auto clock = std::chrono::steady_clock::now();
-    ReadAtlas(pass, RgbBuffer(pass.atlas_ids), outputs.range ? DepthBuffer(pass) : nullptr);
+    // only the drawn regions: Decode reads no other texel
+    unsigned char* const ids_rgb = RgbBuffer(pass.atlas_ids);
+    float* const depth = outputs.range ? DepthBuffer(pass) : nullptr;
+    for (const mjrRect& region : pass.face_region) {
+      GuardMujoco("mjr_readPixels", [&] { ReadRect(region, atlas_width, ids_rgb, depth, pass.context); });
+    }
     SetSegmentation(pass.scene, false);
     if (profiling) profile.segment_read_ms = MsSince(clock, true);
     clock = std::chrono::steady_clock::now();
@@ -430,39 +582,47 @@ struct FisheyeRenderer::Impl {
     const float f_minus_n = static_cast<float>(far_m - near_m);
     const bool range = outputs.range;
     const bool body = ids && outputs.body_ids;
-    const int width = lut.width_px;
     const float* const depth = pass.atlas_depth.data();
     const unsigned char* const id_rgb = pass.atlas_ids.data();
     const int* const geom_table = geom_of_segment.data();
     const int* const body_table = body_of_segment.data();
-    const signed char* const viewport_of = lut.viewport.data();
-    const char* const face_drawn = pass.face_drawn.data();
-    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& rows) {
-      const size_t begin = static_cast<size_t>(rows.start) * width;
-      const size_t end = static_cast<size_t>(rows.end) * width;
+    const uint16_t* const column_of = texel_column.data();
+    // nothing seen where this pass drew nothing: outside the field of view, and in texels it did not
+    // draw (they hold an older frame); then each drawn region's output pixels, row by texel row
+    if (range) images.range_m.setTo(0.0f);
+    if (ids) images.geom_id.setTo(-1);
+    if (body) images.body_id.setTo(-1);
+    std::vector<std::pair<int, int>> rows;  // (viewport, bottom-up atlas row)
+    for (size_t v = 0; v < pass.face_region.size(); ++v) {
+      const mjrRect& region = pass.face_region[v];
+      if (region.width <= 0) continue;
+      for (int row = region.bottom; row < region.bottom + region.height; ++row) rows.emplace_back(static_cast<int>(v), row);
+    }
+    cv::parallel_for_(cv::Range(0, static_cast<int>(rows.size())), [&](const cv::Range& chunk) {
       float* const range_out = range ? images.range_m.ptr<float>() : nullptr;
       int* const geom_out = ids ? images.geom_id.ptr<int>() : nullptr;
       int* const body_out = body ? images.body_id.ptr<int>() : nullptr;
-      for (size_t p = begin; p < end; ++p) {
-        // a texel of a face this pass did not draw holds an older frame: nothing seen
-        const int texel = nearest[p] >= 0 && face_drawn[viewport_of[p]] != 0 ? nearest[p] : -1;
-        if (range) {
-          float r = 0.0f;
-          if (texel >= 0) {
+      for (int k = chunk.start; k < chunk.end; ++k) {
+        const auto [v, row] = rows[static_cast<size_t>(k)];
+        const mjrRect& region = pass.face_region[static_cast<size_t>(v)];
+        const FacePixels& face = face_pixels[static_cast<size_t>(v)];
+        const int begin = face.row_start[static_cast<size_t>(row - face.bottom)];
+        const int end = face.row_start[static_cast<size_t>(row - face.bottom) + 1];
+        for (int i = begin; i < end; ++i) {
+          const int p = face.pixels[static_cast<size_t>(i)];
+          if (static_cast<unsigned>(column_of[p] - region.left) >= static_cast<unsigned>(region.width)) continue;
+          const int texel = nearest[static_cast<size_t>(p)];
+          if (range) {
             const float d = depth[texel];
-            if (d < kFarDepth) r = nf / (f - d * f_minus_n) * lut.inv_cos[p];
+            range_out[p] = d < kFarDepth ? nf / (f - d * f_minus_n) * lut.inv_cos[static_cast<size_t>(p)] : 0.0f;
           }
-          range_out[p] = r;
-        }
-        if (ids) {
-          int segment = 0;
-          if (texel >= 0) {
+          if (ids) {
             const unsigned char* rgb = id_rgb + static_cast<size_t>(texel) * 3;
-            segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
+            int segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
             if (segment > num_scene_geoms) segment = 0;
+            geom_out[p] = geom_table[segment];
+            if (body) body_out[p] = body_table[segment];
           }
-          geom_out[p] = geom_table[segment];
-          if (body) body_out[p] = body_table[segment];
         }
       }
     });
@@ -483,9 +643,11 @@ struct FisheyeRenderer::Impl {
   std::unique_ptr<PassWorker> worker;      // the segmentation pass beside the colour pass (parallel_passes)
   cv::Mat remap_xy;                        // colour look-up table, fixed point (cv::convertMaps)
   cv::Mat remap_fraction;
-  std::vector<int> nearest;          // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
-  std::vector<int> geom_of_segment;  // per id colour: model geom id, -1 for none (this frame)
-  std::vector<int> body_of_segment;  // per id colour: model body id, -1 for none
+  std::vector<int> nearest;             // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
+  std::vector<uint16_t> texel_column;   // per output pixel: that texel's column
+  std::vector<FacePixels> face_pixels;  // per atlas viewport
+  std::vector<int> geom_of_segment;     // per id colour: model geom id, -1 for none (this frame)
+  std::vector<int> body_of_segment;     // per id colour: model body id, -1 for none
   DrawCounts draw_counts;
   bool profiling{false};
   RenderProfile profile;

@@ -37,9 +37,11 @@ struct RenderOutputs {
   bool instance{true};
   bool body_ids{true};  // with instance: also the body-id image
   // With instance and per-face culling: draw the segmentation pass (ids, and the range it gives)
-  // only into the cube faces that a geom of this mask reaches (one entry per model geom, non-zero:
-  // wanted); the other faces' pixels are -1 and range 0. For the ground truth of people: a face
-  // none of them reaches cannot show them, and nothing seen in it can hide them. Null: every face.
+  // only where a geom of this mask can be seen (one entry per model geom, non-zero: wanted): in each
+  // cube face, the pixels the wanted geoms' bounding spheres can cover (none in a face they do not
+  // reach), the same ids and depths as a full render's; every other pixel is -1 and range 0. For
+  // the ground truth of people: a person's pixels are all kept, and a pixel whose ray cannot meet a
+  // person cannot hide one. Null: every pixel.
   const std::vector<char>* ids_near_geoms{nullptr};
 };
 

@@ -3,7 +3,8 @@
 //   SimulateOnly:        the world alone (tour, crowd, gait, kinematics), no rendering
 //   RenderOnly/*:        the renderer alone on the world's frames as the generator asks (colour + ids +
 //                        range, or ids + range; ids only into the faces people reach), group in view
-//                        (2 s into the greeting) or out of view (4 s into the first transit)
+//                        (2 s into the greeting) or out of view (4 s into the first transit); colour:
+//                        the colour pass alone (what the frame costs with a free segmentation pass)
 //   Generate/images:     the whole pipeline writing a sequence folder with JPEG frames (20 s of tour:
 //                        the greeting; images_60s: also the first transit and stop)
 //   Generate/gt_only:    the same without images (ids and range rendered, no colour)
@@ -50,7 +51,7 @@ void SimulateOnly(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 
-void RenderOnly(benchmark::State& state, bool colour, bool group_in_view) {
+void RenderOnly(benchmark::State& state, bool colour, bool ids, bool group_in_view) {
   const Scenario scenario = DefaultTour(20.0);
   tgrsim::sim::World world(scenario.world);
   tgrsim::sim::FisheyeRenderer renderer(world.model(), scenario.camera, scenario.renderer);
@@ -65,9 +66,10 @@ void RenderOnly(benchmark::State& state, bool colour, bool group_in_view) {
     if (s.phase == tgrsim::sim::TourPhase::kTransit && s.stop == 1 && !s.leaving) ++transit_frames;
   }
   // the first frame starts the segmentation pass's thread and compiles its shaders: not timed
-  renderer.RenderInto(world.data(), world.CameraPose(), {colour, true, true, false, &people}, images);
+  const tgrsim::sim::RenderOutputs outputs{colour, ids, ids, false, &people};
+  renderer.RenderInto(world.data(), world.CameraPose(), outputs, images);
   for (auto _ : state) {
-    renderer.RenderInto(world.data(), world.CameraPose(), {colour, true, true, false, &people}, images);
+    renderer.RenderInto(world.data(), world.CameraPose(), outputs, images);
     benchmark::DoNotOptimize(images);
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -101,10 +103,13 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("SimulateOnly", SimulateOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
   for (const bool in_view : {true, false}) {
     const std::string where = in_view ? "" : "_out_of_view";
-    benchmark::RegisterBenchmark(("RenderOnly/colour_ids_range" + where).c_str(), RenderOnly, true, in_view)
+    benchmark::RegisterBenchmark(("RenderOnly/colour_ids_range" + where).c_str(), RenderOnly, true, true, in_view)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
-    benchmark::RegisterBenchmark(("RenderOnly/ids_range" + where).c_str(), RenderOnly, false, in_view)
+    benchmark::RegisterBenchmark(("RenderOnly/ids_range" + where).c_str(), RenderOnly, false, true, in_view)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("RenderOnly/colour" + where).c_str(), RenderOnly, true, false, in_view)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

@@ -169,15 +169,16 @@ BENCHMARK_CAPTURE(Tour, TourGroupOutOfView_everyGeom, false, TourMode::kEveryGeo
 
 // The tour frame's render split into its stages (RenderProfile: each stage waits for the GL work it
 // queued), mean milliseconds per frame as counters; both passes on one thread, so that the stages
-// do not overlap and add up to the frame.
-void TourProfile(benchmark::State& state, bool group_in_view) {
+// do not overlap and add up to the frame. _generator: the outputs the sequence generator asks for.
+void TourProfile(benchmark::State& state, bool group_in_view, bool generator) {
   TourFixture& f = SharedTour(group_in_view);
   f.renderer->SetParallelPasses(false);
   f.renderer->SetProfiling(true);
   tgrsim::sim::FisheyeImages images;
   std::map<std::string, double> sum_ms;
+  const RenderOutputs outputs = generator ? RenderOutputs{true, true, true, false, &f.person_geoms} : RenderOutputs{};
   for (auto _ : state) {
-    f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), RenderOutputs{}, images);
+    f.renderer->RenderInto(f.world.data(), f.world.CameraPose(), outputs, images);
     benchmark::DoNotOptimize(images);
     const tgrsim::sim::RenderProfile& p = f.renderer->last_profile();
     sum_ms["update_scene"] += p.update_scene_ms;
@@ -195,8 +196,10 @@ void TourProfile(benchmark::State& state, bool group_in_view) {
   for (const auto& [stage, ms] : sum_ms) state.counters[stage] = ms / static_cast<double>(state.iterations());
 }
 
-BENCHMARK_CAPTURE(TourProfile, TourGroupInView_stages, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(TourProfile, TourGroupOutOfView_stages, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(TourProfile, TourGroupInView_stages, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(TourProfile, TourGroupOutOfView_stages, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(TourProfile, TourGroupInView_generator_stages, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(TourProfile, TourGroupOutOfView_generator_stages, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
