@@ -91,14 +91,14 @@ double CullRadius(const mjvGeom& geom) { return geom.modelrbound * (1.0 + kCullM
 constexpr int kRegionMarginPx = 2;
 
 // Half-open pixel ranges of a face viewport: columns from its left, rows from its bottom (GL's order).
-struct PixelBox {
+struct ViewportPixels {
   int col_begin{0};
   int col_end{0};
   int row_begin{0};
   int row_end{0};
 
   bool Empty() const { return col_begin >= col_end || row_begin >= row_end; }
-  void Add(const PixelBox& other) {
+  void Add(const ViewportPixels& other) {
     if (other.Empty()) return;
     if (Empty()) {
       *this = other;
@@ -127,13 +127,13 @@ std::pair<double, double> TangentSlopes(double x, double z, double r) {
 // radius r) can cover, grown by kRegionMarginPx; the whole viewport when the sphere reaches the near
 // plane. Pixel column i's centre looks along a = a_min + (i + 0.5) da, row j's (from the bottom)
 // along b = b_max - (j + 0.5) db: GL's +y is -b.
-PixelBox SphereImage(const FaceFrustum& f, int width_px, int height_px, const Eigen::Vector3d& p_F, double r) {
+ViewportPixels SphereImage(const FaceFrustum& f, int width_px, int height_px, const Eigen::Vector3d& p_F, double r) {
   if (p_F.z() - r <= f.near_m) return {0, width_px, 0, height_px};
   const auto [a_lo, a_hi] = TangentSlopes(p_F.x(), p_F.z(), r);
   const auto [b_lo, b_hi] = TangentSlopes(p_F.y(), p_F.z(), r);
   const double da = (f.a_max - f.a_min) / width_px;
   const double db = (f.b_max - f.b_min) / height_px;
-  PixelBox box;
+  ViewportPixels box;
   box.col_begin = ClampedIndex(std::floor((a_lo - f.a_min) / da - 0.5) - kRegionMarginPx, 0, width_px);
   box.col_end = ClampedIndex(std::ceil((a_hi - f.a_min) / da - 0.5) + 1 + kRegionMarginPx, 0, width_px);
   box.row_begin = ClampedIndex(std::floor((f.b_max - b_hi) / db - 0.5) - kRegionMarginPx, 0, height_px);
@@ -142,7 +142,7 @@ PixelBox SphereImage(const FaceFrustum& f, int width_px, int height_px, const Ei
 }
 
 // The frustum of a part of a viewport.
-FaceFrustum SubFrustum(const FaceFrustum& f, int width_px, int height_px, const PixelBox& box) {
+FaceFrustum SubFrustum(const FaceFrustum& f, int width_px, int height_px, const ViewportPixels& box) {
   const double da = (f.a_max - f.a_min) / width_px;
   const double db = (f.b_max - f.b_min) / height_px;
   return {f.a_min + box.col_begin * da,
@@ -458,12 +458,6 @@ struct FisheyeRenderer::Impl {
     scene.flags[mjRND_SHADOW] = !on && config.shadows ? 1 : 0;
   }
 
-  // Reads the whole atlas: colour bytes into `rgb` and depth into `depth` where they are not null.
-  void ReadAtlas(PassContext& pass, unsigned char* rgb, float* depth) const {
-    const mjrRect atlas{0, 0, atlas_width, atlas_height};
-    GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(rgb, depth, atlas, &pass.context); });
-  }
-
   unsigned char* RgbBuffer(std::vector<unsigned char>& buffer) const {
     buffer.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
     return buffer.data();
@@ -497,7 +491,7 @@ struct FisheyeRenderer::Impl {
         return Eigen::Vector3d(R_FW * (Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]) - X_WC.translation()));
       };
       std::vector<mjvGeom>& kept = pass.face_geoms[f];
-      PixelBox box;
+      ViewportPixels box;
       for (const mjvGeom& geom : kept) {
         if (geom.objtype == mjOBJ_GEOM && (*wanted_geoms)[static_cast<size_t>(geom.objid)] != 0) {
           box.Add(SphereImage(frustum, vp.width_px, vp.height_px, in_face(geom), CullRadius(geom)));
@@ -525,7 +519,18 @@ struct FisheyeRenderer::Impl {
     SetSegmentation(pass.scene, false);
     RenderFaces(pass, X_WC, profile.colour_draw_ms);
     auto clock = std::chrono::steady_clock::now();
-    ReadAtlas(pass, outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr, depth ? DepthBuffer(pass) : nullptr);
+    // each viewport and the texels around it (the remap's bilinear samples reach one texel beyond
+    // a viewport's edge), not the atlas's unused rest
+    unsigned char* const rgb = outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr;
+    float* const depth_texels = depth ? DepthBuffer(pass) : nullptr;
+    for (const FaceViewport& vp : lut.layout.viewports) {
+      const mjrRect rect = ViewportRect(vp);
+      const int left = std::max(0, rect.left - 1);
+      const int bottom = std::max(0, rect.bottom - 1);
+      const mjrRect around{left, bottom, std::min(atlas_width, rect.left + rect.width + 1) - left,
+                           std::min(atlas_height, rect.bottom + rect.height + 1) - bottom};
+      GuardMujoco("mjr_readPixels", [&] { ReadRect(around, atlas_width, rgb, depth_texels, pass.context); });
+    }
     if (profiling) profile.colour_read_ms = MsSince(clock, true);
     if (outputs.color) {
       clock = std::chrono::steady_clock::now();
@@ -589,9 +594,12 @@ struct FisheyeRenderer::Impl {
     const uint16_t* const column_of = texel_column.data();
     // nothing seen where this pass drew nothing: outside the field of view, and in texels it did not
     // draw (they hold an older frame); then each drawn region's output pixels, row by texel row
-    if (range) images.range_m.setTo(0.0f);
-    if (ids) images.geom_id.setTo(-1);
-    if (body) images.body_id.setTo(-1);
+    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& image_rows) {
+      const cv::Range all = cv::Range::all();
+      if (range) images.range_m(image_rows, all).setTo(0.0f);
+      if (ids) images.geom_id(image_rows, all).setTo(-1);
+      if (body) images.body_id(image_rows, all).setTo(-1);
+    });
     std::vector<std::pair<int, int>> rows;  // (viewport, bottom-up atlas row)
     for (size_t v = 0; v < pass.face_region.size(); ++v) {
       const mjrRect& region = pass.face_region[v];

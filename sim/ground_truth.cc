@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include <opencv2/core/utility.hpp>
+
 #include "common/input_error.h"
 #include "sim/person.h"
 
@@ -30,6 +32,12 @@ struct BoxAccumulator {
     right = std::max(right, static_cast<double>(i + 1));
     top = std::min(top, static_cast<double>(j));
     bottom = std::max(bottom, static_cast<double>(j + 1));
+  }
+  void Add(const BoxAccumulator& other) {
+    left = std::min(left, other.left);
+    right = std::max(right, other.right);
+    top = std::min(top, other.top);
+    bottom = std::max(bottom, other.bottom);
   }
   void AddBox(const PixelBox& box) {
     if (box.Empty()) return;
@@ -313,122 +321,168 @@ std::vector<PersonTruth> GroundTruthExtractor::Extract(const mjData& data, const
   Frame f(people_.size());
   ProjectSamples(data, X_WC.inverse(), f);
   CountPixels(geom_id, f);
-  for (size_t k = 0; k < people_.size(); ++k) {
-    PersonTruth& truth = f.truths[k];
-    truth.wb_tight = f.wb_tight[k].Clipped(width, height);
-    truth.hs_tight = f.hs_tight[k].Clipped(width, height);
-    if (config_.amodal_includes_tight) {
-      f.wb_amodal[k].AddBox(truth.wb_tight);
-      f.hs_amodal[k].AddBox(truth.hs_tight);
+  // each person's boxes, occluded and truncated pixels on its own (in parallel)
+  cv::parallel_for_(cv::Range(0, static_cast<int>(people_.size())), [&](const cv::Range& people) {
+    for (auto k = static_cast<size_t>(people.start); k < static_cast<size_t>(people.end); ++k) {
+      FinishPerson(data, k, geom_id, range_m, p_WC, R_WC, width, height, f);
     }
-    truth.wb_amodal = f.wb_amodal[k].Clipped(width, height);
-    truth.hs_amodal = f.hs_amodal[k].Clipped(width, height);
-    truth.in_view = !truth.wb_amodal.Empty();
-    if (!truth.in_view) continue;
-    const auto [wb_occluded, hs_occluded] = CountOccluded(data, k, geom_id, range_m, p_WC, R_WC, f);
-    const auto [wb_truncated, hs_truncated] = CountTruncated(data, k, p_WC, R_WC, f);
-    const double wb_total = f.wb_grid_visible[k] + wb_occluded + wb_truncated;
-    const double hs_total = f.hs_grid_visible[k] + hs_occluded + hs_truncated;
-    truth.visibility = wb_total > 0.0 ? f.wb_grid_visible[k] / wb_total : 0.0;
-    truth.hs_visibility = hs_total > 0.0 ? f.hs_grid_visible[k] / hs_total : 0.0;
-    truth.in_field = wb_total > 0.0 ? (f.wb_grid_visible[k] + wb_occluded) / wb_total : 0.0;
-  }
+  });
   return f.truths;
+}
+
+void GroundTruthExtractor::FinishPerson(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m,
+                                        const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC, double width, double height,
+                                        Frame& f) const {
+  PersonTruth& truth = f.truths[k];
+  truth.wb_tight = f.wb_tight[k].Clipped(width, height);
+  truth.hs_tight = f.hs_tight[k].Clipped(width, height);
+  if (config_.amodal_includes_tight) {
+    f.wb_amodal[k].AddBox(truth.wb_tight);
+    f.hs_amodal[k].AddBox(truth.hs_tight);
+  }
+  truth.wb_amodal = f.wb_amodal[k].Clipped(width, height);
+  truth.hs_amodal = f.hs_amodal[k].Clipped(width, height);
+  truth.in_view = !truth.wb_amodal.Empty();
+  if (!truth.in_view) return;
+  const auto [wb_occluded, hs_occluded] = CountOccluded(data, k, geom_id, range_m, p_WC, R_WC, f);
+  const auto [wb_truncated, hs_truncated] = CountTruncated(data, k, p_WC, R_WC, f);
+  const double wb_total = f.wb_grid_visible[k] + wb_occluded + wb_truncated;
+  const double hs_total = f.hs_grid_visible[k] + hs_occluded + hs_truncated;
+  truth.visibility = wb_total > 0.0 ? f.wb_grid_visible[k] / wb_total : 0.0;
+  truth.hs_visibility = hs_total > 0.0 ? f.hs_grid_visible[k] / hs_total : 0.0;
+  truth.in_field = wb_total > 0.0 ? (f.wb_grid_visible[k] + wb_occluded) / wb_total : 0.0;
 }
 
 void GroundTruthExtractor::ProjectSamples(const mjData& data, const Eigen::Isometry3d& X_CW, Frame& f) const {
   const camera_model::CameraIntrinsics& in = camera_.intrinsics();
-  // amodal boxes: every surface sample through the camera model
-  std::vector<char> valid;
-  const size_t n = people_.size();
+  // amodal boxes: every surface sample through the camera model; each person on its own (in parallel)
   const double width = in.width_px;
   const double height = in.height_px;
-  for (size_t k = 0; k < n; ++k) {
-    const PersonGeoms& person = people_[k];
-    PersonTruth& truth = f.truths[k];
-    truth.id = person.id;
-    if (person.root_body >= 0) {
-      truth.p_W = Vec3(data.xpos + 3 * person.root_body);
-      truth.p_C = X_CW * truth.p_W;
+  cv::parallel_for_(cv::Range(0, static_cast<int>(people_.size())), [&](const cv::Range& people) {
+    std::vector<char> valid;
+    for (auto k = static_cast<size_t>(people.start); k < static_cast<size_t>(people.end); ++k) {
+      ProjectPerson(data, X_CW, k, width, height, valid, f);
     }
-    if (person.head_geom >= 0) truth.head_W = Vec3(data.geom_xpos + 3 * person.head_geom);
-    for (const BodyGeom& geom : person.geoms) {
-      const Eigen::Vector3d p_WG = Vec3(data.geom_xpos + 3 * geom.geom);
-      const Eigen::Matrix3d R_CG = X_CW.linear() * Mat3(data.geom_xmat + 9 * geom.geom);
-      const Eigen::Vector3d p_CG = X_CW * p_WG;
-      f.far_m[k] = std::max(f.far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
-      // returns whether the projection lies inside the image
-      auto add = [&](const camera_model::Projection& projection) {
-        // pixel centre i is at u = i: edge coordinates are u + 0.5
-        const double x = projection.uv_px.x() + 0.5;
-        const double y = projection.uv_px.y() + 0.5;
-        if (x < 0.0 || y < 0.0 || x > width || y > height) return false;
-        f.wb_amodal[k].AddPoint(x, y);
-        if (geom.head_shoulder) f.hs_amodal[k].AddPoint(x, y);
-        return true;
-      };
-      valid.assign(geom.samples_G.size(), 0);
-      size_t valid_count = 0;
-      for (size_t i = 0; i < geom.samples_G.size(); ++i) {
-        const Eigen::Vector3d p_CQ = p_CG + R_CG * geom.samples_G[i];
-        const camera_model::Projection projection = camera_.Project(p_CQ);
-        const camera_model::Projection wide = projection.valid ? projection : extended_camera_.Project(p_CQ);
-        if (wide.valid) f.extended[k].AddPoint(wide.uv_px.x() + 0.5, wide.uv_px.y() + 0.5);
-        if (!projection.valid) {
-          f.cut_off[k] = 1;
-          continue;
-        }
-        valid[i] = 1;
-        ++valid_count;
-        if (!add(projection)) f.cut_off[k] = 1;
+  });
+}
+
+void GroundTruthExtractor::ProjectPerson(const mjData& data, const Eigen::Isometry3d& X_CW, size_t k, double width, double height,
+                                         std::vector<char>& valid, Frame& f) const {
+  const PersonGeoms& person = people_[k];
+  PersonTruth& truth = f.truths[k];
+  truth.id = person.id;
+  if (person.root_body >= 0) {
+    truth.p_W = Vec3(data.xpos + 3 * person.root_body);
+    truth.p_C = X_CW * truth.p_W;
+  }
+  if (person.head_geom >= 0) truth.head_W = Vec3(data.geom_xpos + 3 * person.head_geom);
+  for (const BodyGeom& geom : person.geoms) {
+    const Eigen::Vector3d p_WG = Vec3(data.geom_xpos + 3 * geom.geom);
+    const Eigen::Matrix3d R_CG = X_CW.linear() * Mat3(data.geom_xmat + 9 * geom.geom);
+    const Eigen::Vector3d p_CG = X_CW * p_WG;
+    f.far_m[k] = std::max(f.far_m[k], p_CG.norm() + model_.geom_rbound[geom.geom]);
+    // returns whether the projection lies inside the image
+    auto add = [&](const camera_model::Projection& projection) {
+      // pixel centre i is at u = i: edge coordinates are u + 0.5
+      const double x = projection.uv_px.x() + 0.5;
+      const double y = projection.uv_px.y() + 0.5;
+      if (x < 0.0 || y < 0.0 || x > width || y > height) return false;
+      f.wb_amodal[k].AddPoint(x, y);
+      if (geom.head_shoulder) f.hs_amodal[k].AddPoint(x, y);
+      return true;
+    };
+    valid.assign(geom.samples_G.size(), 0);
+    size_t valid_count = 0;
+    for (size_t i = 0; i < geom.samples_G.size(); ++i) {
+      const Eigen::Vector3d p_CQ = p_CG + R_CG * geom.samples_G[i];
+      const camera_model::Projection projection = camera_.Project(p_CQ);
+      const camera_model::Projection wide = projection.valid ? projection : extended_camera_.Project(p_CQ);
+      if (wide.valid) f.extended[k].AddPoint(wide.uv_px.x() + 0.5, wide.uv_px.y() + 0.5);
+      if (!projection.valid) {
+        f.cut_off[k] = 1;
+        continue;
       }
-      if (valid_count == 0 || valid_count == geom.samples_G.size()) continue;
-      // the geom crosses the border of the field of view: add the border points between
-      // neighbouring samples on either side (bisection), so the box reaches the image circle
-      for (const auto& [i, j] : geom.edges) {
-        if (valid[static_cast<size_t>(i)] == valid[static_cast<size_t>(j)]) continue;
-        Eigen::Vector3d inside = p_CG + R_CG * geom.samples_G[static_cast<size_t>(valid[static_cast<size_t>(i)] ? i : j)];
-        Eigen::Vector3d outside = p_CG + R_CG * geom.samples_G[static_cast<size_t>(valid[static_cast<size_t>(i)] ? j : i)];
-        camera_model::Projection border = camera_.Project(inside);
-        for (int step = 0; step < 12; ++step) {
-          const Eigen::Vector3d middle = 0.5 * (inside + outside);
-          const camera_model::Projection projection = camera_.Project(middle);
-          if (projection.valid) {
-            inside = middle;
-            border = projection;
-          } else {
-            outside = middle;
-          }
+      valid[i] = 1;
+      ++valid_count;
+      if (!add(projection)) f.cut_off[k] = 1;
+    }
+    if (valid_count == 0 || valid_count == geom.samples_G.size()) continue;
+    // the geom crosses the border of the field of view: add the border points between
+    // neighbouring samples on either side (bisection), so the box reaches the image circle
+    for (const auto& [i, j] : geom.edges) {
+      if (valid[static_cast<size_t>(i)] == valid[static_cast<size_t>(j)]) continue;
+      Eigen::Vector3d inside = p_CG + R_CG * geom.samples_G[static_cast<size_t>(valid[static_cast<size_t>(i)] ? i : j)];
+      Eigen::Vector3d outside = p_CG + R_CG * geom.samples_G[static_cast<size_t>(valid[static_cast<size_t>(i)] ? j : i)];
+      camera_model::Projection border = camera_.Project(inside);
+      for (int step = 0; step < 12; ++step) {
+        const Eigen::Vector3d middle = 0.5 * (inside + outside);
+        const camera_model::Projection projection = camera_.Project(middle);
+        if (projection.valid) {
+          inside = middle;
+          border = projection;
+        } else {
+          outside = middle;
         }
-        add(border);
       }
+      add(border);
     }
   }
 }
 
 void GroundTruthExtractor::CountPixels(const cv::Mat& geom_id, Frame& f) const {
   const int s = config_.visibility_stride_px;
-  // tight boxes and visible pixels from the instance image
-  for (int j = 0; j < geom_id.rows; ++j) {
-    const int* row = geom_id.ptr<int>(j);
-    const bool grid_row = (j % s) == s / 2;
-    for (int i = 0; i < geom_id.cols; ++i) {
-      const int g = row[i];
-      if (g < 0) continue;
-      const int k = person_of_geom_[static_cast<size_t>(g)];
-      if (k < 0) continue;
-      const bool hs = hs_of_geom_[static_cast<size_t>(g)] != 0;
-      const auto uk = static_cast<size_t>(k);
-      f.wb_tight[uk].AddPixel(i, j);
-      ++f.truths[uk].wb_pixels;
-      if (hs) {
-        f.hs_tight[uk].AddPixel(i, j);
-        ++f.truths[uk].hs_pixels;
+  const size_t n = people_.size();
+  // tight boxes and visible pixels from the instance image, in bands of rows (in parallel), each
+  // with its own counts, then added up: minima, maxima and integer counts, the same in any order
+  struct Band {
+    std::vector<BoxAccumulator> wb_tight, hs_tight;
+    std::vector<int> wb_pixels, hs_pixels, wb_grid, hs_grid;
+  };
+  std::vector<Band> bands(kPixelBands);
+  for (Band& band : bands) {
+    band.wb_tight.resize(n);
+    band.hs_tight.resize(n);
+    band.wb_pixels.assign(n, 0);
+    band.hs_pixels.assign(n, 0);
+    band.wb_grid.assign(n, 0);
+    band.hs_grid.assign(n, 0);
+  }
+  const int rows_per_band = (geom_id.rows + kPixelBands - 1) / kPixelBands;
+  cv::parallel_for_(cv::Range(0, kPixelBands), [&](const cv::Range& chunk) {
+    for (int b = chunk.start; b < chunk.end; ++b) {
+      Band& band = bands[static_cast<size_t>(b)];
+      for (int j = b * rows_per_band; j < std::min(geom_id.rows, (b + 1) * rows_per_band); ++j) {
+        const int* row = geom_id.ptr<int>(j);
+        const bool grid_row = (j % s) == s / 2;
+        for (int i = 0; i < geom_id.cols; ++i) {
+          const int g = row[i];
+          if (g < 0) continue;
+          const int k = person_of_geom_[static_cast<size_t>(g)];
+          if (k < 0) continue;
+          const bool hs = hs_of_geom_[static_cast<size_t>(g)] != 0;
+          const auto uk = static_cast<size_t>(k);
+          band.wb_tight[uk].AddPixel(i, j);
+          ++band.wb_pixels[uk];
+          if (hs) {
+            band.hs_tight[uk].AddPixel(i, j);
+            ++band.hs_pixels[uk];
+          }
+          if (grid_row && (i % s) == s / 2) {
+            ++band.wb_grid[uk];
+            if (hs) ++band.hs_grid[uk];
+          }
+        }
       }
-      if (grid_row && (i % s) == s / 2) {
-        ++f.wb_grid_visible[uk];
-        if (hs) ++f.hs_grid_visible[uk];
-      }
+    }
+  });
+  for (const Band& band : bands) {
+    for (size_t k = 0; k < n; ++k) {
+      f.wb_tight[k].Add(band.wb_tight[k]);
+      f.hs_tight[k].Add(band.hs_tight[k]);
+      f.truths[k].wb_pixels += band.wb_pixels[k];
+      f.truths[k].hs_pixels += band.hs_pixels[k];
+      f.wb_grid_visible[k] += band.wb_grid[k];
+      f.hs_grid_visible[k] += band.hs_grid[k];
     }
   }
 }

@@ -120,11 +120,18 @@ class GroundTruthExtractor {
   // pixels something nearer hides and those the image or the field of view cuts off (ray casts).
   struct Frame;
   void ProjectSamples(const mjData& data, const Eigen::Isometry3d& X_CW, Frame& f) const;
+  void ProjectPerson(const mjData& data, const Eigen::Isometry3d& X_CW, size_t k, double width, double height,
+                     std::vector<char>& valid, Frame& f) const;  // `valid`: scratch
   void CountPixels(const cv::Mat& geom_id, Frame& f) const;
   std::pair<int, int> CountOccluded(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m,
                                     const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC, const Frame& f) const;
+  // Person k's clipped boxes, then its visibility from the occluded and truncated grid pixels.
+  void FinishPerson(const mjData& data, size_t k, const cv::Mat& geom_id, const cv::Mat& range_m, const Eigen::Vector3d& p_WC,
+                    const Eigen::Matrix3d& R_WC, double width, double height, Frame& f) const;
   std::pair<double, double> CountTruncated(const mjData& data, size_t k, const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC,
                                            const Frame& f) const;
+
+  static constexpr int kPixelBands = 8;  // CountPixels' bands of rows
 
   const mjModel& model_;
   const camera_model::CameraModel& camera_;
