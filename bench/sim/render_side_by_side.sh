@@ -3,8 +3,9 @@
 # render_bench's tour rows, generate_bench's render and generate rows, and `tgrsim generate` on 10 s
 # of the default tour (the figure the renderer-speed issue was measured with), each build in turn,
 # ROUNDS times.
-#   BASELINE=OTHER_BUILD bench/sim/render_side_by_side.sh [ROUNDS]
-# OTHER_BUILD: the bench preset's build folder of another commit (build/bench of a worktree).
+#   BASELINE="OTHER_BUILD [MORE_BUILDS]" bench/sim/render_side_by_side.sh [ROUNDS]
+# OTHER_BUILD: the bench preset's build folder of another commit (build/bench of a worktree);
+# several, separated by spaces, run in the order given after this build.
 # BUILD: this build's (default build/bench). Without BASELINE only this build is measured.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -14,7 +15,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 
 builds=("${build}")
-[[ -n "${BASELINE:-}" ]] && builds+=("${BASELINE}")
+read -r -a baselines <<< "${BASELINE:-}"
+builds+=("${baselines[@]}")
 
 for round in $(seq "${rounds}"); do
   for b in "${builds[@]}"; do
