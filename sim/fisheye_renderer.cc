@@ -8,7 +8,6 @@
 #include <functional>
 #include <future>
 #include <numbers>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -181,14 +180,6 @@ void RendererConfig::ValidateOrThrow() const {
   }
 }
 
-// The output pixels whose nearest texel lies in one atlas viewport, ordered by that texel's
-// bottom-up atlas row: row r's are pixels[row_start[r - bottom] .. row_start[r - bottom + 1]).
-struct FacePixels {
-  int bottom{0};  // the viewport's first row in the atlas
-  std::vector<int> row_start;
-  std::vector<int> pixels;
-};
-
 // One rendering pass's GL state: an OSMesa context, current on the thread that made it (and the
 // only thread that may use it), MuJoCo's scene and render context, each face's share of the
 // scene's geoms and the atlas read back from the off-screen buffer.
@@ -322,6 +313,7 @@ struct FisheyeRenderer::Impl {
     cv::Mat map_y(lut.height_px, lut.width_px, CV_32FC1);
     nearest.resize(lut.nearest.size());
     texel_column.assign(lut.nearest.size(), 0);
+    texel_row.assign(lut.nearest.size(), 0);
     for (size_t p = 0; p < lut.nearest.size(); ++p) {
       const bool valid = lut.viewport[p] >= 0;
       map_x.ptr<float>()[p] = valid ? lut.map_x[p] : kOutsideMap;
@@ -331,42 +323,12 @@ struct FisheyeRenderer::Impl {
         const int y = lut.nearest[p] / atlas_width;
         nearest[p] = (atlas_height - 1 - y) * atlas_width + x;  // < 2^31: the atlas is at most 6144 x 4096
         texel_column[p] = static_cast<uint16_t>(x);
+        texel_row[p] = static_cast<uint16_t>(atlas_height - 1 - y);
       } else {
         nearest[p] = -1;
       }
     }
     cv::convertMaps(map_x, map_y, remap_xy, remap_fraction, CV_16SC2);
-
-    // each viewport's output pixels by their texel's row (a counting sort)
-    face_pixels.resize(lut.layout.viewports.size());
-    for (size_t v = 0; v < face_pixels.size(); ++v) {
-      const mjrRect rect = ViewportRect(lut.layout.viewports[v]);
-      face_pixels[v].bottom = rect.bottom;
-      face_pixels[v].row_start.assign(static_cast<size_t>(rect.height) + 1, 0);
-    }
-    const auto texel_row = [&](size_t p) { return nearest[p] / atlas_width; };
-    for (size_t p = 0; p < nearest.size(); ++p) {
-      if (nearest[p] < 0) continue;
-      FacePixels& face = face_pixels[static_cast<size_t>(lut.viewport[p])];
-      const int row = texel_row(p) - face.bottom;
-      if (row < 0 || row + 1 >= static_cast<int>(face.row_start.size())) {
-        throw std::logic_error("renderer: an output pixel's nearest texel lies outside its cube-face viewport");
-      }
-      ++face.row_start[static_cast<size_t>(row) + 1];
-    }
-    std::vector<std::vector<int>> next(face_pixels.size());
-    for (size_t v = 0; v < face_pixels.size(); ++v) {
-      FacePixels& face = face_pixels[v];
-      for (size_t r = 1; r < face.row_start.size(); ++r) face.row_start[r] += face.row_start[r - 1];
-      face.pixels.resize(static_cast<size_t>(face.row_start.back()));
-      next[v].assign(face.row_start.begin(), face.row_start.end() - 1);
-    }
-    for (size_t p = 0; p < nearest.size(); ++p) {
-      if (nearest[p] < 0) continue;
-      const auto v = static_cast<size_t>(lut.viewport[p]);
-      face_pixels[v].pixels[static_cast<size_t>(next[v][static_cast<size_t>(texel_row(p) - face_pixels[v].bottom)]++)] =
-          static_cast<int>(p);
-    }
   }
 
   // The segmentation pass's worker, started on first use.
@@ -458,6 +420,12 @@ struct FisheyeRenderer::Impl {
     scene.flags[mjRND_SHADOW] = !on && config.shadows ? 1 : 0;
   }
 
+  // Reads the whole atlas: colour bytes into `rgb` and depth into `depth` where they are not null.
+  void ReadAtlas(PassContext& pass, unsigned char* rgb, float* depth) const {
+    const mjrRect atlas{0, 0, atlas_width, atlas_height};
+    GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(rgb, depth, atlas, &pass.context); });
+  }
+
   unsigned char* RgbBuffer(std::vector<unsigned char>& buffer) const {
     buffer.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
     return buffer.data();
@@ -519,18 +487,7 @@ struct FisheyeRenderer::Impl {
     SetSegmentation(pass.scene, false);
     RenderFaces(pass, X_WC, profile.colour_draw_ms);
     auto clock = std::chrono::steady_clock::now();
-    // each viewport and the texels around it (the remap's bilinear samples reach one texel beyond
-    // a viewport's edge), not the atlas's unused rest
-    unsigned char* const rgb = outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr;
-    float* const depth_texels = depth ? DepthBuffer(pass) : nullptr;
-    for (const FaceViewport& vp : lut.layout.viewports) {
-      const mjrRect rect = ViewportRect(vp);
-      const int left = std::max(0, rect.left - 1);
-      const int bottom = std::max(0, rect.bottom - 1);
-      const mjrRect around{left, bottom, std::min(atlas_width, rect.left + rect.width + 1) - left,
-                           std::min(atlas_height, rect.bottom + rect.height + 1) - bottom};
-      GuardMujoco("mjr_readPixels", [&] { ReadRect(around, atlas_width, rgb, depth_texels, pass.context); });
-    }
+    ReadAtlas(pass, outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr, depth ? DepthBuffer(pass) : nullptr);
     if (profiling) profile.colour_read_ms = MsSince(clock, true);
     if (outputs.color) {
       clock = std::chrono::steady_clock::now();
@@ -552,12 +509,8 @@ struct FisheyeRenderer::Impl {
     GuardMujoco("mjr_setBuffer", [&] { mjr_setBuffer(mjFB_OFFSCREEN, &pass.context); });
     RenderFaces(pass, X_WC, profile.segment_draw_ms);
     auto clock = std::chrono::steady_clock::now();
-    // only the drawn regions: Decode reads no other texel
-    unsigned char* const ids_rgb = RgbBuffer(pass.atlas_ids);
-    float* const depth = outputs.range ? DepthBuffer(pass) : nullptr;
-    for (const mjrRect& region : pass.face_region) {
-      GuardMujoco("mjr_readPixels", [&] { ReadRect(region, atlas_width, ids_rgb, depth, pass.context); });
-    }
+    // the whole atlas in one read: reading each region alone costs more (docs/benchmarks.md)
+    ReadAtlas(pass, RgbBuffer(pass.atlas_ids), outputs.range ? DepthBuffer(pass) : nullptr);
     SetSegmentation(pass.scene, false);
     if (profiling) profile.segment_read_ms = MsSince(clock, true);
     clock = std::chrono::steady_clock::now();
@@ -591,46 +544,56 @@ struct FisheyeRenderer::Impl {
     const unsigned char* const id_rgb = pass.atlas_ids.data();
     const int* const geom_table = geom_of_segment.data();
     const int* const body_table = body_of_segment.data();
+    const int width = lut.width_px;
+    const signed char* const viewport_of = lut.viewport.data();
+    const mjrRect* const region = pass.face_region.data();
     const uint16_t* const column_of = texel_column.data();
-    // nothing seen where this pass drew nothing: outside the field of view, and in texels it did not
-    // draw (they hold an older frame); then each drawn region's output pixels, row by texel row
-    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& image_rows) {
-      const cv::Range all = cv::Range::all();
-      if (range) images.range_m(image_rows, all).setTo(0.0f);
-      if (ids) images.geom_id(image_rows, all).setTo(-1);
-      if (body) images.body_id(image_rows, all).setTo(-1);
-    });
-    std::vector<std::pair<int, int>> rows;  // (viewport, bottom-up atlas row)
+    const uint16_t* const row_of = texel_row.data();
+    // per viewport: 0 not drawn, 1 drawn whole, 2 drawn in part (then each texel is checked)
+    std::vector<char> coverage(pass.face_region.size(), 0);
     for (size_t v = 0; v < pass.face_region.size(); ++v) {
-      const mjrRect& region = pass.face_region[v];
-      if (region.width <= 0) continue;
-      for (int row = region.bottom; row < region.bottom + region.height; ++row) rows.emplace_back(static_cast<int>(v), row);
+      const mjrRect& drawn = pass.face_region[v];
+      const FaceViewport& vp = lut.layout.viewports[v];
+      coverage[v] = drawn.width <= 0 ? 0 : (drawn.width == vp.width_px && drawn.height == vp.height_px ? 1 : 2);
     }
-    cv::parallel_for_(cv::Range(0, static_cast<int>(rows.size())), [&](const cv::Range& chunk) {
+    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& rows) {
+      const size_t begin = static_cast<size_t>(rows.start) * width;
+      const size_t end = static_cast<size_t>(rows.end) * width;
       float* const range_out = range ? images.range_m.ptr<float>() : nullptr;
       int* const geom_out = ids ? images.geom_id.ptr<int>() : nullptr;
       int* const body_out = body ? images.body_id.ptr<int>() : nullptr;
-      for (int k = chunk.start; k < chunk.end; ++k) {
-        const auto [v, row] = rows[static_cast<size_t>(k)];
-        const mjrRect& region = pass.face_region[static_cast<size_t>(v)];
-        const FacePixels& face = face_pixels[static_cast<size_t>(v)];
-        const int begin = face.row_start[static_cast<size_t>(row - face.bottom)];
-        const int end = face.row_start[static_cast<size_t>(row - face.bottom) + 1];
-        for (int i = begin; i < end; ++i) {
-          const int p = face.pixels[static_cast<size_t>(i)];
-          if (static_cast<unsigned>(column_of[p] - region.left) >= static_cast<unsigned>(region.width)) continue;
-          const int texel = nearest[static_cast<size_t>(p)];
-          if (range) {
+      for (size_t p = begin; p < end; ++p) {
+        // a texel this pass did not draw holds an older frame: nothing seen
+        int texel = nearest[p];
+        if (texel >= 0) {
+          const char covered = coverage[static_cast<size_t>(viewport_of[p])];
+          if (covered == 0) {
+            texel = -1;
+          } else if (covered == 2) {
+            const mjrRect& drawn = region[viewport_of[p]];
+            if (static_cast<unsigned>(column_of[p] - drawn.left) >= static_cast<unsigned>(drawn.width) ||
+                static_cast<unsigned>(row_of[p] - drawn.bottom) >= static_cast<unsigned>(drawn.height)) {
+              texel = -1;
+            }
+          }
+        }
+        if (range) {
+          float r = 0.0f;
+          if (texel >= 0) {
             const float d = depth[texel];
-            range_out[p] = d < kFarDepth ? nf / (f - d * f_minus_n) * lut.inv_cos[static_cast<size_t>(p)] : 0.0f;
+            if (d < kFarDepth) r = nf / (f - d * f_minus_n) * lut.inv_cos[p];
           }
-          if (ids) {
+          range_out[p] = r;
+        }
+        if (ids) {
+          int segment = 0;
+          if (texel >= 0) {
             const unsigned char* rgb = id_rgb + static_cast<size_t>(texel) * 3;
-            int segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
+            segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
             if (segment > num_scene_geoms) segment = 0;
-            geom_out[p] = geom_table[segment];
-            if (body) body_out[p] = body_table[segment];
           }
+          geom_out[p] = geom_table[segment];
+          if (body) body_out[p] = body_table[segment];
         }
       }
     });
@@ -651,11 +614,11 @@ struct FisheyeRenderer::Impl {
   std::unique_ptr<PassWorker> worker;      // the segmentation pass beside the colour pass (parallel_passes)
   cv::Mat remap_xy;                        // colour look-up table, fixed point (cv::convertMaps)
   cv::Mat remap_fraction;
-  std::vector<int> nearest;             // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
-  std::vector<uint16_t> texel_column;   // per output pixel: that texel's column
-  std::vector<FacePixels> face_pixels;  // per atlas viewport
-  std::vector<int> geom_of_segment;     // per id colour: model geom id, -1 for none (this frame)
-  std::vector<int> body_of_segment;     // per id colour: model body id, -1 for none
+  std::vector<int> nearest;            // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
+  std::vector<uint16_t> texel_column;  // per output pixel: that texel's column and bottom-up row
+  std::vector<uint16_t> texel_row;
+  std::vector<int> geom_of_segment;  // per id colour: model geom id, -1 for none (this frame)
+  std::vector<int> body_of_segment;  // per id colour: model body id, -1 for none
   DrawCounts draw_counts;
   bool profiling{false};
   RenderProfile profile;

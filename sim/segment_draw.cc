@@ -139,14 +139,6 @@ void DrawGeom(const mjvGeom& geom, const float eye[3], const mjrContext& context
 
 }  // namespace
 
-void ReadRect(const mjrRect& rect, int row_px, unsigned char* rgb, float* depth, const mjrContext& context) {
-  if (rect.width <= 0 || rect.height <= 0) return;
-  const size_t first = static_cast<size_t>(rect.bottom) * static_cast<size_t>(row_px) + static_cast<size_t>(rect.left);
-  glPixelStorei(GL_PACK_ROW_LENGTH, row_px);
-  mjr_readPixels(rgb != nullptr ? rgb + 3 * first : nullptr, depth != nullptr ? depth + first : nullptr, rect, &context);
-  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-}
-
 bool CanDrawSegmentIds(const mjvScene& scene, std::span<const mjvGeom> geoms) {
   if (scene.enabletransform != 0) return false;
   for (const mjvGeom& geom : geoms) {

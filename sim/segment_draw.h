@@ -16,11 +16,6 @@ namespace tgrsim::sim {
 void DrawSegmentIds(const mjrRect& viewport, const mjrRect& scissor, const mjvScene& scene, std::span<const mjvGeom> geoms,
                     const mjrContext& context);
 
-// Reads the colour bytes (GL_RGB, may be null) and depths (may be null) of `rect` of MuJoCo's
-// off-screen buffer as mjr_readPixels does, into whole-buffer images `row_px` pixels wide (bottom-up
-// rows), each pixel at its own place; the rest of the images is left as it was.
-void ReadRect(const mjrRect& rect, int row_px, unsigned char* rgb, float* depth, const mjrContext& context);
-
 // Whether DrawSegmentIds draws these geoms of this scene: not when one is of a type it does not
 // draw (height fields, skins, lines, arrows) or the scene has a model transform; then use mjr_render.
 bool CanDrawSegmentIds(const mjvScene& scene, std::span<const mjvGeom> geoms);

@@ -317,9 +317,11 @@ TEST(FaceCullingTest, ImagesAreByteIdenticalToDrawingEveryGeomInEveryFace) {
   }
 }
 
-// With a geom mask the segmentation pass draws only the faces a wanted geom reaches: every pixel is
-// the full render's or nothing (-1, range 0), a wanted geom's pixels are all kept, faces are left
-// out while the group stands outside the view, and a mask of the wrong size is refused.
+// With a geom mask the segmentation pass draws only where a wanted geom can be seen: every pixel is
+// the full render's or nothing (-1, range 0), a wanted geom's pixels are all kept, pixels are left
+// out while the group stands outside the view, and a mask of the wrong size is refused. Both passes
+// on one thread (the segmentation drawn by DrawSegmentIds, then the next frame's colour pass by
+// mjr_render in the same GL context) give the very same images.
 TEST(FaceCullingTest, SegmentationOnlyWhereWantedGeomsCanBeSeen) {
   WorldConfig config;
   config.group_size = 6;
@@ -342,6 +344,13 @@ TEST(FaceCullingTest, SegmentationOnlyWhereWantedGeomsCanBeSeen) {
     const FisheyeImages full = renderer.Render(world.data(), world.CameraPose());
     const FisheyeImages part = renderer.Render(world.data(), world.CameraPose(), masked);
     EXPECT_EQ(cv::norm(full.color_rgb, part.color_rgb, cv::NORM_INF), 0.0) << "frame " << frame;
+    renderer.SetParallelPasses(false);
+    const FisheyeImages serial = renderer.Render(world.data(), world.CameraPose(), masked);
+    renderer.SetParallelPasses(true);
+    EXPECT_EQ(cv::norm(serial.color_rgb, part.color_rgb, cv::NORM_INF), 0.0) << "frame " << frame;
+    EXPECT_EQ(cv::countNonZero(serial.range_m != part.range_m), 0) << "frame " << frame;
+    EXPECT_EQ(cv::countNonZero(serial.geom_id != part.geom_id), 0) << "frame " << frame;
+    EXPECT_EQ(cv::countNonZero(serial.body_id != part.body_id), 0) << "frame " << frame;
     for (int v = 0; v < full.geom_id.rows; ++v) {
       for (int u = 0; u < full.geom_id.cols; ++u) {
         const int g_full = full.geom_id.at<int>(v, u);
