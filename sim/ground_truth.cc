@@ -434,23 +434,15 @@ void GroundTruthExtractor::CountPixels(const cv::Mat& geom_id, Frame& f) const {
   const size_t n = people_.size();
   // tight boxes and visible pixels from the instance image, in bands of rows (in parallel), each
   // with its own counts, then added up: minima, maxima and integer counts, the same in any order
-  struct Band {
-    std::vector<BoxAccumulator> wb_tight, hs_tight;
-    std::vector<int> wb_pixels, hs_pixels, wb_grid, hs_grid;
+  struct Counts {
+    BoxAccumulator wb_tight, hs_tight;
+    int wb_pixels{0}, hs_pixels{0}, wb_grid{0}, hs_grid{0};
   };
-  std::vector<Band> bands(kPixelBands);
-  for (Band& band : bands) {
-    band.wb_tight.resize(n);
-    band.hs_tight.resize(n);
-    band.wb_pixels.assign(n, 0);
-    band.hs_pixels.assign(n, 0);
-    band.wb_grid.assign(n, 0);
-    band.hs_grid.assign(n, 0);
-  }
+  std::vector<std::vector<Counts>> bands(kPixelBands, std::vector<Counts>(n));
   const int rows_per_band = (geom_id.rows + kPixelBands - 1) / kPixelBands;
   cv::parallel_for_(cv::Range(0, kPixelBands), [&](const cv::Range& chunk) {
     for (int b = chunk.start; b < chunk.end; ++b) {
-      Band& band = bands[static_cast<size_t>(b)];
+      std::vector<Counts>& band = bands[static_cast<size_t>(b)];
       for (int j = b * rows_per_band; j < std::min(geom_id.rows, (b + 1) * rows_per_band); ++j) {
         const int* row = geom_id.ptr<int>(j);
         const bool grid_row = (j % s) == s / 2;
@@ -460,29 +452,30 @@ void GroundTruthExtractor::CountPixels(const cv::Mat& geom_id, Frame& f) const {
           const int k = person_of_geom_[static_cast<size_t>(g)];
           if (k < 0) continue;
           const bool hs = hs_of_geom_[static_cast<size_t>(g)] != 0;
-          const auto uk = static_cast<size_t>(k);
-          band.wb_tight[uk].AddPixel(i, j);
-          ++band.wb_pixels[uk];
+          Counts& c = band[static_cast<size_t>(k)];
+          c.wb_tight.AddPixel(i, j);
+          ++c.wb_pixels;
           if (hs) {
-            band.hs_tight[uk].AddPixel(i, j);
-            ++band.hs_pixels[uk];
+            c.hs_tight.AddPixel(i, j);
+            ++c.hs_pixels;
           }
           if (grid_row && (i % s) == s / 2) {
-            ++band.wb_grid[uk];
-            if (hs) ++band.hs_grid[uk];
+            ++c.wb_grid;
+            if (hs) ++c.hs_grid;
           }
         }
       }
     }
   });
-  for (const Band& band : bands) {
+  for (const std::vector<Counts>& band : bands) {
     for (size_t k = 0; k < n; ++k) {
-      f.wb_tight[k].Add(band.wb_tight[k]);
-      f.hs_tight[k].Add(band.hs_tight[k]);
-      f.truths[k].wb_pixels += band.wb_pixels[k];
-      f.truths[k].hs_pixels += band.hs_pixels[k];
-      f.wb_grid_visible[k] += band.wb_grid[k];
-      f.hs_grid_visible[k] += band.hs_grid[k];
+      const Counts& c = band[k];
+      f.wb_tight[k].Add(c.wb_tight);
+      f.hs_tight[k].Add(c.hs_tight);
+      f.truths[k].wb_pixels += c.wb_pixels;
+      f.truths[k].hs_pixels += c.hs_pixels;
+      f.wb_grid_visible[k] += c.wb_grid;
+      f.hs_grid_visible[k] += c.hs_grid;
     }
   }
 }
