@@ -9,4 +9,4 @@ add_library(tgrsim::camera_model ALIAS tgrsim_camera_model)
 target_include_directories(tgrsim_camera_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tgrsim_camera_model
   PUBLIC tgrsim::common Eigen3::Eigen
-  PRIVATE tgrsim::yaml tgrsim::options)
+  PRIVATE tgrsim::yaml tgrsim::options Threads::Threads)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "common/input_error.h"
 
@@ -15,6 +17,22 @@ int ViewportFor(const CubeAtlasLayout& layout, CubeFace face) {
     if (layout.viewports[k].face == face) return static_cast<int>(k);
   }
   return -1;
+}
+
+// Calls row(v) for every v in [0, rows), the rows shared out over the machine's cores. Each row of
+// the table depends on nothing but its own pixels: the same table on any number of threads.
+template <typename Row>
+void ForEachRow(int rows, const Row& row) {
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::max(rows, 1));
+  std::vector<std::thread> helpers;
+  helpers.reserve(static_cast<size_t>(threads - 1));
+  for (int t = 1; t < threads; ++t) {
+    helpers.emplace_back([&row, rows, threads, t] {
+      for (int v = t; v < rows; v += threads) row(v);
+    });
+  }
+  for (int v = 0; v < rows; v += threads) row(v);
+  for (std::thread& helper : helpers) helper.join();
 }
 
 }  // namespace
@@ -100,7 +118,7 @@ CubeMapLut BuildCubeMapLut(const CameraModel& camera, int face_size_px) {
     viewport_of[static_cast<size_t>(f)] = ViewportFor(lut.layout, static_cast<CubeFace>(f));
     R_FC[static_cast<size_t>(f)] = FaceRotation(static_cast<CubeFace>(f)).transpose();
   }
-  for (int v = 0; v < in.height_px; ++v) {
+  ForEachRow(in.height_px, [&](int v) {
     for (int u = 0; u < in.width_px; ++u) {
       const auto ray = camera.Unproject(Eigen::Vector2d(u, v));
       if (!ray) continue;
@@ -132,7 +150,7 @@ CubeMapLut BuildCubeMapLut(const CameraModel& camera, int face_size_px) {
       lut.inv_cos[pixel] = static_cast<float>(1.0 / r_F.z());
       lut.viewport[pixel] = static_cast<signed char>(index);
     }
-  }
+  });
   return lut;
 }
 

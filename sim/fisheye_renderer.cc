@@ -184,13 +184,17 @@ void RendererConfig::ValidateOrThrow() const {
 // only thread that may use it), MuJoCo's scene and render context, each face's share of the
 // scene's geoms and the atlas read back from the off-screen buffer.
 struct PassContext {
-  PassContext(const mjModel& model, int max_geoms, size_t num_faces) {
+  // Without shadows the context gets no shadow map: MuJoCo allocates and clears one of
+  // <quality shadowsize>^2 depths (64 MiB at the default 4096) that no pass without shadows reads.
+  PassContext(const mjModel& model, int max_geoms, size_t num_faces, bool shadows) {
     mjv_defaultScene(&scene);
     mjr_defaultContext(&context);
     try {
       GuardMujoco("mjv_makeScene", [&] { mjv_makeScene(&model, &scene, max_geoms); });
       GuardMujoco("mjr_makeContext", [&] {
-        mjr_makeContext(&model, &context, mjFONTSCALE_100);
+        mjModel sized = model;  // a shallow copy: mjr_makeContext only reads the model
+        if (!shadows) sized.vis.quality.shadowsize = 0;
+        mjr_makeContext(&sized, &context, mjFONTSCALE_100);
         mjr_setBuffer(mjFB_OFFSCREEN, &context);
       });
       if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
@@ -233,9 +237,10 @@ struct PassContext {
 // thread that made it, so the pass is made, used and freed by tasks on the worker's thread.
 class PassWorker {
  public:
-  explicit PassWorker(const std::function<std::unique_ptr<PassContext>()>& make_pass) {
-    Launch([&] { pass_ = make_pass(); });
-    Wait();
+  // Starts making the pass on the worker's thread and returns: the caller goes on with its own work
+  // meanwhile; the first pass() or Start() waits for it (and rethrows what making it threw).
+  explicit PassWorker(std::function<std::unique_ptr<PassContext>()> make_pass) {
+    Launch([this, make_pass = std::move(make_pass)] { pass_ = make_pass(); });
   }
   ~PassWorker() {
     thread_.Push([this] { pass_.reset(); });
@@ -245,16 +250,26 @@ class PassWorker {
   PassWorker& operator=(const PassWorker&) = delete;
 
   // The worker's pass, for the caller to prepare while no job runs (scene update, culling).
-  PassContext& pass() { return *pass_; }
+  PassContext& pass() {
+    WaitUntilMade();
+    return *pass_;
+  }
 
   // Starts a job on the worker's pass; Wait() for it before the next.
   void Start(std::function<void(PassContext&)> job) {
+    WaitUntilMade();
     Launch([this, job = std::move(job)] { job(*pass_); });
   }
   // Waits for the job; rethrows what it threw.
   void Wait() { finished_.get(); }
 
  private:
+  void WaitUntilMade() {
+    if (made_) return;
+    Wait();
+    made_ = true;
+  }
+
   void Launch(std::function<void()> task) {
     done_ = std::promise<void>();
     finished_ = done_.get_future();
@@ -269,6 +284,7 @@ class PassWorker {
   }
 
   std::unique_ptr<PassContext> pass_;
+  bool made_{false};  // whether the caller has waited for the pass to be made
   std::promise<void> done_;
   std::future<void> finished_;
   OrderedWorker thread_{1};  // last: its thread stops before what its tasks use goes
@@ -278,9 +294,10 @@ struct FisheyeRenderer::Impl {
   Impl(mjModel& m, const camera_model::CameraIntrinsics& intrinsics, const RendererConfig& c)
       : model(&m), config(c), camera(intrinsics) {
     config.ValidateOrThrow();
-    lut = camera_model::BuildCubeMapLut(camera, config.face_size_px);
-    atlas_width = lut.layout.width_px;
-    atlas_height = lut.layout.height_px;
+    const camera_model::CubeAtlasLayout layout = camera_model::MakeCubeAtlasLayout(intrinsics.fov_deg, config.face_size_px);
+    atlas_width = layout.width_px;
+    atlas_height = layout.height_px;
+    num_faces = layout.viewports.size();
 
     // the off-screen buffer holds the atlas, or a pinhole image as large as the fisheye output
     m.vis.global.offwidth = std::max(atlas_width, intrinsics.width_px);
@@ -305,7 +322,10 @@ struct FisheyeRenderer::Impl {
     mjv_defaultOption(&option);
     mjv_defaultCamera(&free_camera);
     max_geoms = std::max(kMinSceneGeoms, 2 * m.ngeom + kMinSceneGeoms);
-    main_pass = std::make_unique<PassContext>(m, max_geoms, lut.layout.viewports.size());
+    // the model is set up: the segmentation pass's context is made on its thread meanwhile
+    if (config.parallel_passes) Worker();
+    lut = camera_model::BuildCubeMapLut(camera, config.face_size_px);
+    main_pass = std::make_unique<PassContext>(m, max_geoms, num_faces, config.shadows);
 
     // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip; the colour
     // maps in OpenCV's fixed-point form, which cv::remap computes from float maps on every call
@@ -331,11 +351,14 @@ struct FisheyeRenderer::Impl {
     cv::convertMaps(map_x, map_y, remap_xy, remap_fraction, CV_16SC2);
   }
 
-  // The segmentation pass's worker, started on first use.
+  // The segmentation pass's worker, started by the constructor with parallel passes (else on first
+  // use); its pass is made from the model alone, while this thread goes on.
   PassWorker& Worker() {
     if (!worker) {
-      worker = std::make_unique<PassWorker>(
-          [this] { return std::make_unique<PassContext>(*model, max_geoms, lut.layout.viewports.size()); });
+      worker =
+          std::make_unique<PassWorker>([model = model, max_geoms = max_geoms, num_faces = num_faces, shadows = config.shadows] {
+            return std::make_unique<PassContext>(*model, max_geoms, num_faces, shadows);
+          });
     }
     return *worker;
   }
@@ -605,9 +628,10 @@ struct FisheyeRenderer::Impl {
   camera_model::CubeMapLut lut;
   int atlas_width{0};
   int atlas_height{0};
-  double near_m{0.0};  // near clip plane (m)
-  double far_m{0.0};   // far clip plane (m)
-  int max_geoms{0};    // scene capacity
+  double near_m{0.0};   // near clip plane (m)
+  double far_m{0.0};    // far clip plane (m)
+  int max_geoms{0};     // scene capacity
+  size_t num_faces{0};  // atlas viewports
   mjvOption option{};
   mjvCamera free_camera{};
   std::unique_ptr<PassContext> main_pass;  // on the constructing thread: every pass, or the colour pass

@@ -208,28 +208,42 @@ GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_mo
   config_.ValidateOrThrow();
   person_of_geom_.assign(static_cast<size_t>(model.ngeom), -1);
   hs_of_geom_.assign(static_cast<size_t>(model.ngeom), 0);
+  struct PersonPart {
+    int geom;
+    int person_id;
+    BodyPart part;
+  };
+  std::vector<PersonPart> parts;
   for (int g = 0; g < model.ngeom; ++g) {
     const char* name = mj_id2name(&model, mjOBJ_GEOM, g);
     if (name == nullptr) continue;
     const auto parsed = ParsePersonGeomName(name);
-    if (!parsed) continue;
-    const auto [person_id, part] = *parsed;
-    const int id = person_id;  // a structured binding cannot be captured before C++20's P1091 (clang 14)
+    if (parsed) parts.push_back({g, parsed->first, parsed->second});
+  }
+  // each geom's surface samples and their neighbour edges on their own (the same in any order)
+  std::vector<BodyGeom> geoms(parts.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(parts.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) {
+      const PersonPart& p = parts[static_cast<size_t>(k)];
+      BodyGeom& geom = geoms[static_cast<size_t>(k)];
+      geom.geom = p.geom;
+      geom.head_shoulder = IsHeadShoulderPart(p.part);
+      geom.samples_G = GeomSamples(model.geom_type[p.geom], model.geom_size + 3 * p.geom, config_.samples_per_circle);
+      geom.edges = NeighbourEdges(geom.samples_G);
+    }
+  });
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const int id = parts[k].person_id;
     auto it = std::find_if(people_.begin(), people_.end(), [id](const PersonGeoms& p) { return p.id == id; });
     if (it == people_.end()) {
       PersonGeoms person;
-      person.id = person_id;
-      person.root_body = mj_name2id(&model, mjOBJ_BODY, ("person" + std::to_string(person_id)).c_str());
+      person.id = id;
+      person.root_body = mj_name2id(&model, mjOBJ_BODY, ("person" + std::to_string(id)).c_str());
       people_.push_back(person);
       it = people_.end() - 1;
     }
-    BodyGeom geom;
-    geom.geom = g;
-    geom.head_shoulder = IsHeadShoulderPart(part);
-    geom.samples_G = GeomSamples(model.geom_type[g], model.geom_size + 3 * g, config_.samples_per_circle);
-    geom.edges = NeighbourEdges(geom.samples_G);
-    if (part == BodyPart::kHead) it->head_geom = g;
-    it->geoms.push_back(std::move(geom));
+    if (parts[k].part == BodyPart::kHead) it->head_geom = parts[k].geom;
+    it->geoms.push_back(std::move(geoms[k]));
   }
   std::sort(people_.begin(), people_.end(), [](const PersonGeoms& a, const PersonGeoms& b) { return a.id < b.id; });
   for (size_t k = 0; k < people_.size(); ++k) {
@@ -245,13 +259,15 @@ GroundTruthExtractor::GroundTruthExtractor(const mjModel& model, const camera_mo
   grid_cols_ = (in.width_px - s / 2 + s - 1) / s;
   grid_rows_ = (in.height_px - s / 2 + s - 1) / s;
   grid_rays_C_.assign(static_cast<size_t>(grid_cols_) * static_cast<size_t>(grid_rows_), Eigen::Vector3f::Zero());
-  for (int r = 0; r < grid_rows_; ++r) {
-    for (int c = 0; c < grid_cols_; ++c) {
-      const auto ray = camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
-      if (ray)
-        grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)] = ray->cast<float>();
+  cv::parallel_for_(cv::Range(0, grid_rows_), [&](const cv::Range& rows) {
+    for (int r = rows.start; r < rows.end; ++r) {
+      for (int c = 0; c < grid_cols_; ++c) {
+        const auto ray = camera_.Unproject(Eigen::Vector2d(c * s + s / 2, r * s + s / 2));
+        if (ray)
+          grid_rays_C_[static_cast<size_t>(r) * static_cast<size_t>(grid_cols_) + static_cast<size_t>(c)] = ray->cast<float>();
+      }
     }
-  }
+  });
 }
 
 GroundTruthExtractor::RayHit GroundTruthExtractor::CastRay(const mjData& data, const PersonGeoms& person,

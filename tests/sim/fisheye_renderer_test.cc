@@ -163,6 +163,50 @@ TEST_F(FisheyeRendererTest, PinholeSeesWhatTheFisheyeCentreSees) {
   cv::imwrite((out / "pinhole_rgb.png").string(), bgr);
 }
 
+// With shadows on, a shadow-casting light darkens the floor under a slab; with them off the pass
+// has no shadow map (none is allocated: MuJoCo's default costs 64 MiB per context) and the floor
+// there is as bright as in the open.
+TEST(FisheyeRendererShadowTest, ShadowsOnlyWithShadowsOn) {
+  ModelPtr model = LoadModelFromXml(R"(<mujoco>
+  <statistic extent="4" center="0 0 1"/>
+  <visual><quality shadowsize="1024"/></visual>
+  <worldbody>
+    <light directional="true" pos="0 0 5" dir="0 0 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
+    <geom name="floor" type="plane" size="5 5 0.1" rgba="0.8 0.8 0.8 1"/>
+    <geom name="slab" type="box" pos="0 0 1" size="0.4 0.4 0.05" rgba="0.2 0.4 0.8 1"/>
+  </worldbody>
+</mujoco>)",
+                                    "shadow test");
+  DataPtr data = MakeData(*model);
+  mj_forward(model.get(), data.get());
+  // looking straight down from 2 m beside the slab (C: x along W's +y, y along +x, z down)
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+  X_WC.translation() = Eigen::Vector3d(1.5, 0.0, 2.0);
+  const auto floor_pixel = [&](const FisheyeRenderer& renderer, const cv::Mat& rgb, const Eigen::Vector3d& p_W) {
+    const Eigen::Vector2d uv = renderer.camera().Project(X_WC.inverse() * p_W).uv_px;
+    const cv::Vec3b c = rgb.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())), static_cast<int>(std::lround(uv.x())));
+    return static_cast<int>(c[0]) + c[1] + c[2];
+  };
+  const Eigen::Vector3d shaded_W(-0.1, 0.1, 0.0);  // under the slab; the ray from the camera passes beside it
+  const Eigen::Vector3d open_W(1.5, 1.5, 0.0);
+  RendererConfig with;
+  with.shadows = true;
+  RendererConfig without;
+  for (const bool shadows : {true, false}) {
+    SCOPED_TRACE(shadows ? "shadows on" : "shadows off");
+    FisheyeRenderer renderer(*model, camera_model::DefaultFisheye(512, 512, 180.0), shadows ? with : without);
+    const cv::Mat rgb = renderer.Render(*data, X_WC, {true, false, false, false}).color_rgb;
+    const int shaded = floor_pixel(renderer, rgb, shaded_W);
+    const int open = floor_pixel(renderer, rgb, open_W);
+    if (shadows) {
+      EXPECT_LT(shaded, open - 60) << shaded << " vs " << open;
+    } else {
+      EXPECT_NEAR(shaded, open, 12) << shaded << " vs " << open;
+    }
+  }
+}
+
 TEST_F(FisheyeRendererTest, WritesImagesToLookAt) {
   const fs::path out = fs::path(TGRSIM_RENDER_OUTPUT_DIR);
   fs::create_directories(out);
