@@ -14,6 +14,7 @@ add_library(tgrsim_sim
   keyframes.cc
   mujoco_guard.cc
   mujoco_model.cc
+  offscreen_read.cc
   osmesa_context.cc
   person.cc
   render_images.cc

@@ -18,6 +18,7 @@
 #include "common/ordered_worker.h"
 #include "sim/frames.h"
 #include "sim/mujoco_guard.h"
+#include "sim/offscreen_read.h"
 #include "sim/osmesa_context.h"
 #include "sim/segment_draw.h"
 
@@ -226,8 +227,11 @@ struct PassContext {
   std::vector<mjrRect> face_region;
   std::vector<char> face_own_draw;
   FisheyeRenderer::DrawCounts draw_counts;  // this pass's draws in the last frame
-  std::vector<unsigned char> atlas_rgb;     // read-back buffers, sized on first use
-  std::vector<float> atlas_depth;
+  // read-back buffers, sized on first use: RGBA bytes and packed 24-bit depths as GL copies them
+  // (sim/offscreen_read.h), the colour also as RGB for the remap
+  std::vector<unsigned char> atlas_rgba;
+  std::vector<unsigned char> atlas_rgb;
+  std::vector<uint32_t> atlas_depth;
   std::vector<unsigned char> atlas_ids;
 };
 
@@ -443,17 +447,19 @@ struct FisheyeRenderer::Impl {
     scene.flags[mjRND_SHADOW] = !on && config.shadows ? 1 : 0;
   }
 
-  // Reads the whole atlas: colour bytes into `rgb` and depth into `depth` where they are not null.
-  void ReadAtlas(PassContext& pass, unsigned char* rgb, float* depth) const {
+  // Reads the whole atlas: RGBA bytes into `rgba` and packed depths into `depth` where they are not
+  // null (one read each: reading each viewport or region alone costs more, docs/benchmarks.md).
+  void ReadAtlas(PassContext& pass, unsigned char* rgba, uint32_t* depth) const {
     const mjrRect atlas{0, 0, atlas_width, atlas_height};
-    GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(rgb, depth, atlas, &pass.context); });
+    if (rgba != nullptr) ReadOffscreenRgba(atlas, pass.context, rgba);
+    if (depth != nullptr) ReadOffscreenDepthStencil(atlas, pass.context, depth);
   }
 
-  unsigned char* RgbBuffer(std::vector<unsigned char>& buffer) const {
-    buffer.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
+  unsigned char* RgbaBuffer(std::vector<unsigned char>& buffer) const {
+    buffer.resize(static_cast<size_t>(atlas_width) * atlas_height * 4);
     return buffer.data();
   }
-  float* DepthBuffer(PassContext& pass) const {
+  uint32_t* DepthBuffer(PassContext& pass) const {
     pass.atlas_depth.resize(static_cast<size_t>(atlas_width) * atlas_height);
     return pass.atlas_depth.data();
   }
@@ -510,11 +516,13 @@ struct FisheyeRenderer::Impl {
     SetSegmentation(pass.scene, false);
     RenderFaces(pass, X_WC, profile.colour_draw_ms);
     auto clock = std::chrono::steady_clock::now();
-    ReadAtlas(pass, outputs.color ? RgbBuffer(pass.atlas_rgb) : nullptr, depth ? DepthBuffer(pass) : nullptr);
+    ReadAtlas(pass, outputs.color ? RgbaBuffer(pass.atlas_rgba) : nullptr, depth ? DepthBuffer(pass) : nullptr);
     if (profiling) profile.colour_read_ms = MsSince(clock, true);
     if (outputs.color) {
       clock = std::chrono::steady_clock::now();
-      const cv::Mat atlas_rgb(atlas_height, atlas_width, CV_8UC3, pass.atlas_rgb.data());
+      pass.atlas_rgb.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
+      cv::Mat atlas_rgb(atlas_height, atlas_width, CV_8UC3, pass.atlas_rgb.data());
+      cv::cvtColor(cv::Mat(atlas_height, atlas_width, CV_8UC4, pass.atlas_rgba.data()), atlas_rgb, cv::COLOR_RGBA2RGB);
       cv::remap(atlas_rgb, images.color_rgb, remap_xy, remap_fraction, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
       if (profiling) profile.remap_ms = MsSince(clock, false);
     }
@@ -533,7 +541,7 @@ struct FisheyeRenderer::Impl {
     RenderFaces(pass, X_WC, profile.segment_draw_ms);
     auto clock = std::chrono::steady_clock::now();
     // the whole atlas in one read: reading each region alone costs more (docs/benchmarks.md)
-    ReadAtlas(pass, RgbBuffer(pass.atlas_ids), outputs.range ? DepthBuffer(pass) : nullptr);
+    ReadAtlas(pass, RgbaBuffer(pass.atlas_ids), outputs.range ? DepthBuffer(pass) : nullptr);
     SetSegmentation(pass.scene, false);
     if (profiling) profile.segment_read_ms = MsSince(clock, true);
     clock = std::chrono::steady_clock::now();
@@ -563,8 +571,8 @@ struct FisheyeRenderer::Impl {
     const float f_minus_n = static_cast<float>(far_m - near_m);
     const bool range = outputs.range;
     const bool body = ids && outputs.body_ids;
-    const float* const depth = pass.atlas_depth.data();
-    const unsigned char* const id_rgb = pass.atlas_ids.data();
+    const uint32_t* const depth = pass.atlas_depth.data();
+    const unsigned char* const id_rgba = pass.atlas_ids.data();
     const int* const geom_table = geom_of_segment.data();
     const int* const body_table = body_of_segment.data();
     const int width = lut.width_px;
@@ -603,7 +611,7 @@ struct FisheyeRenderer::Impl {
         if (range) {
           float r = 0.0f;
           if (texel >= 0) {
-            const float d = depth[texel];
+            const float d = DepthOfPacked(depth[texel]);  // what a float read gives, to the bit
             if (d < kFarDepth) r = nf / (f - d * f_minus_n) * lut.inv_cos[p];
           }
           range_out[p] = r;
@@ -611,7 +619,7 @@ struct FisheyeRenderer::Impl {
         if (ids) {
           int segment = 0;
           if (texel >= 0) {
-            const unsigned char* rgb = id_rgb + static_cast<size_t>(texel) * 3;
+            const unsigned char* rgb = id_rgba + static_cast<size_t>(texel) * 4;
             segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
             if (segment > num_scene_geoms) segment = 0;
           }
