@@ -352,6 +352,19 @@ struct FisheyeRenderer::Impl {
         nearest[p] = -1;
       }
     }
+    // each output row's runs of pixels that take their texels from one viewport
+    span_begin.assign(static_cast<size_t>(lut.height_px) + 1, 0);
+    for (int v = 0; v < lut.height_px; ++v) {
+      const size_t row = static_cast<size_t>(v) * static_cast<size_t>(lut.width_px);
+      for (int u = 0; u < lut.width_px;) {
+        const signed char viewport = lut.viewport[row + static_cast<size_t>(u)];
+        int end = u + 1;
+        while (end < lut.width_px && lut.viewport[row + static_cast<size_t>(end)] == viewport) ++end;
+        if (viewport >= 0) spans.push_back({u, end, viewport});
+        u = end;
+      }
+      span_begin[static_cast<size_t>(v) + 1] = spans.size();
+    }
     cv::convertMaps(map_x, map_y, remap_xy, remap_fraction, CV_16SC2);
   }
 
@@ -576,10 +589,11 @@ struct FisheyeRenderer::Impl {
     const int* const geom_table = geom_of_segment.data();
     const int* const body_table = body_of_segment.data();
     const int width = lut.width_px;
-    const signed char* const viewport_of = lut.viewport.data();
     const mjrRect* const region = pass.face_region.data();
     const uint16_t* const column_of = texel_column.data();
     const uint16_t* const row_of = texel_row.data();
+    const int* const texel_of = nearest.data();
+    const float* const inv_cos = lut.inv_cos.data();
     // per viewport: 0 not drawn, 1 drawn whole, 2 drawn in part (then each texel is checked)
     std::vector<char> coverage(pass.face_region.size(), 0);
     for (size_t v = 0; v < pass.face_region.size(); ++v) {
@@ -587,45 +601,62 @@ struct FisheyeRenderer::Impl {
       const FaceViewport& vp = lut.layout.viewports[v];
       coverage[v] = drawn.width <= 0 ? 0 : (drawn.width == vp.width_px && drawn.height == vp.height_px ? 1 : 2);
     }
-    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& rows) {
-      const size_t begin = static_cast<size_t>(rows.start) * width;
-      const size_t end = static_cast<size_t>(rows.end) * width;
-      float* const range_out = range ? images.range_m.ptr<float>() : nullptr;
-      int* const geom_out = ids ? images.geom_id.ptr<int>() : nullptr;
-      int* const body_out = body ? images.body_id.ptr<int>() : nullptr;
-      for (size_t p = begin; p < end; ++p) {
-        // a texel this pass did not draw holds an older frame: nothing seen
-        int texel = nearest[p];
+    float* const range_out = range ? images.range_m.ptr<float>() : nullptr;
+    int* const geom_out = ids ? images.geom_id.ptr<int>() : nullptr;
+    int* const body_out = body ? images.body_id.ptr<int>() : nullptr;
+    // pixels [begin, end) see nothing: outside the field of view, or in a viewport (or the part of
+    // one) this pass did not draw, whose texels hold an older frame
+    const auto nothing = [&](size_t begin, size_t end) {
+      if (range) std::fill(range_out + begin, range_out + end, 0.0f);
+      if (ids) std::fill(geom_out + begin, geom_out + end, -1);
+      if (body) std::fill(body_out + begin, body_out + end, -1);
+    };
+    // pixel p takes texel `texel` (-1: nothing seen)
+    const auto decode = [&](size_t p, int texel) {
+      if (range) {
+        float r = 0.0f;
         if (texel >= 0) {
-          const char covered = coverage[static_cast<size_t>(viewport_of[p])];
+          const float d = DepthOfPacked(depth[texel]);  // what a float read gives, to the bit
+          if (d < kFarDepth) r = nf / (f - d * f_minus_n) * inv_cos[p];
+        }
+        range_out[p] = r;
+      }
+      if (ids) {
+        int segment = 0;
+        if (texel >= 0) {
+          const unsigned char* rgb = id_rgba + static_cast<size_t>(texel) * 4;
+          segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
+          if (segment > num_scene_geoms) segment = 0;
+        }
+        geom_out[p] = geom_table[segment];
+        if (body) body_out[p] = body_table[segment];
+      }
+    };
+    cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& rows) {
+      for (int v = rows.start; v < rows.end; ++v) {
+        const size_t row = static_cast<size_t>(v) * static_cast<size_t>(width);
+        size_t done = row;  // pixels before this one are decoded
+        for (size_t k = span_begin[static_cast<size_t>(v)]; k < span_begin[static_cast<size_t>(v) + 1]; ++k) {
+          const Span& span = spans[k];
+          const size_t begin = row + static_cast<size_t>(span.begin);
+          const size_t end = row + static_cast<size_t>(span.end);
+          nothing(done, begin);
+          done = end;
+          const char covered = coverage[static_cast<size_t>(span.viewport)];
           if (covered == 0) {
-            texel = -1;
-          } else if (covered == 2) {
-            const mjrRect& drawn = region[viewport_of[p]];
-            if (static_cast<unsigned>(column_of[p] - drawn.left) >= static_cast<unsigned>(drawn.width) ||
-                static_cast<unsigned>(row_of[p] - drawn.bottom) >= static_cast<unsigned>(drawn.height)) {
-              texel = -1;
+            nothing(begin, end);
+          } else if (covered == 1) {
+            for (size_t p = begin; p < end; ++p) decode(p, texel_of[p]);
+          } else {
+            const mjrRect& drawn = region[span.viewport];
+            for (size_t p = begin; p < end; ++p) {
+              const bool inside = static_cast<unsigned>(column_of[p] - drawn.left) < static_cast<unsigned>(drawn.width) &&
+                                  static_cast<unsigned>(row_of[p] - drawn.bottom) < static_cast<unsigned>(drawn.height);
+              decode(p, inside ? texel_of[p] : -1);
             }
           }
         }
-        if (range) {
-          float r = 0.0f;
-          if (texel >= 0) {
-            const float d = DepthOfPacked(depth[texel]);  // what a float read gives, to the bit
-            if (d < kFarDepth) r = nf / (f - d * f_minus_n) * lut.inv_cos[p];
-          }
-          range_out[p] = r;
-        }
-        if (ids) {
-          int segment = 0;
-          if (texel >= 0) {
-            const unsigned char* rgb = id_rgba + static_cast<size_t>(texel) * 4;
-            segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
-            if (segment > num_scene_geoms) segment = 0;
-          }
-          geom_out[p] = geom_table[segment];
-          if (body) body_out[p] = body_table[segment];
-        }
+        nothing(done, row + static_cast<size_t>(width));
       }
     });
   }
@@ -649,6 +680,13 @@ struct FisheyeRenderer::Impl {
   std::vector<int> nearest;            // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
   std::vector<uint16_t> texel_column;  // per output pixel: that texel's column and bottom-up row
   std::vector<uint16_t> texel_row;
+  struct Span {
+    int begin;  // output columns [begin, end) of one row
+    int end;
+    signed char viewport;  // whose texels they take
+  };
+  std::vector<Span> spans;           // row by row, left to right; pixels outside the field of view are in none
+  std::vector<size_t> span_begin;    // per output row: its first span; one more entry at the end
   std::vector<int> geom_of_segment;  // per id colour: model geom id, -1 for none (this frame)
   std::vector<int> body_of_segment;  // per id colour: model body id, -1 for none
   DrawCounts draw_counts;
