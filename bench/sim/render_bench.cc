@@ -8,6 +8,11 @@
 //                        colour + range + instance as `tgrsim generate` renders them, with the group in
 //                        view (greeting, 6 s in) and out of view (following the robot, transit to E1),
 //                        each with per-face culling (the default) and with every geom drawn in every face
+//   TourProfile*:        the tour frame's render split into its stages (RenderProfile)
+//   AtlasRead*:          one 1024 x 768 read of the off-screen buffer: MuJoCo's (RGB bytes, float
+//                        depth) against the renderer's (RGBA bytes, packed depth; sim/offscreen_read.h)
+//   Startup:             what a generating process pays before its frames: the tour renderer and
+//                        the ground-truth extractor made, and the first frame rendered
 #include <map>
 #include <memory>
 #include <string>
@@ -19,6 +24,8 @@
 #include "sim/frames.h"
 #include "sim/ground_truth.h"
 #include "sim/mujoco_model.h"
+#include "sim/offscreen_read.h"
+#include "sim/osmesa_context.h"
 #include "sim/world.h"
 
 namespace {
@@ -71,15 +78,51 @@ struct TourFixture {
   std::vector<char> person_geoms;  // the generator's geom mask (RenderOutputs::ids_near_geoms)
 };
 
+// A MuJoCo context of its own on the test room, one colour frame drawn into a 1024 x 768 buffer.
+struct ReadFixture {
+  ReadFixture() : model(tgrsim::sim::LoadModelFromFile(TGRSIM_SCENES_DIR "/test_room.xml")) {
+    model->vis.global.offwidth = kWidthPx;
+    model->vis.global.offheight = kHeightPx;
+    model->vis.quality.offsamples = 0;
+    data = tgrsim::sim::MakeData(*model);
+    mj_forward(model.get(), data.get());
+    mjv_defaultOption(&option);
+    mjv_defaultCamera(&camera);
+    mjv_defaultScene(&scene);
+    mjr_defaultContext(&context);
+    mjv_makeScene(model.get(), &scene, 200);
+    mjr_makeContext(model.get(), &context, mjFONTSCALE_100);
+    mjr_setBuffer(mjFB_OFFSCREEN, &context);
+    mjv_updateScene(model.get(), data.get(), &option, nullptr, &camera, mjCAT_ALL, &scene);
+    mjr_render(kRect, &scene, &context);
+  }
+  ~ReadFixture() {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+  }
+  static constexpr int kWidthPx = 1024;
+  static constexpr int kHeightPx = 768;
+  static constexpr mjrRect kRect{0, 0, kWidthPx, kHeightPx};
+  tgrsim::sim::OsMesaContext gl;  // current before MuJoCo's context is made
+  tgrsim::sim::ModelPtr model;
+  tgrsim::sim::DataPtr data;
+  mjvOption option{};
+  mjvCamera camera{};
+  mjvScene scene{};
+  mjrContext context{};
+};
+
 // OSMesa makes one context current per thread, so one renderer is alive at a time: asking for
 // another fixture releases the one before.
 std::unique_ptr<Fixture> room_fixture;
 std::unique_ptr<TourFixture> tour_fixture;
+std::unique_ptr<ReadFixture> read_fixture;
 int room_face_size_px = 0;
 bool tour_in_view = false;
 
 Fixture& Shared(int face_size_px) {
   if (!room_fixture || room_face_size_px != face_size_px) {
+    read_fixture.reset();
     tour_fixture.reset();
     room_fixture.reset();
     room_fixture = std::make_unique<Fixture>(face_size_px);
@@ -121,6 +164,7 @@ BENCHMARK_CAPTURE(Fisheye, FisheyeRgb_face256, RenderOutputs{true, false, false}
 
 TourFixture& SharedTour(bool group_in_view) {
   if (!tour_fixture || tour_in_view != group_in_view) {
+    read_fixture.reset();
     room_fixture.reset();
     tour_fixture.reset();
     tour_fixture = std::make_unique<TourFixture>(group_in_view);
@@ -200,6 +244,53 @@ BENCHMARK_CAPTURE(TourProfile, TourGroupInView_stages, true, false)->Unit(benchm
 BENCHMARK_CAPTURE(TourProfile, TourGroupOutOfView_stages, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(TourProfile, TourGroupInView_generator_stages, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(TourProfile, TourGroupOutOfView_generator_stages, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One whole-buffer read, MuJoCo's way (mjr_readPixels: RGB bytes and float depth, which Mesa
+// converts pixel by pixel) or the renderer's (RGBA bytes and packed 24-bit depth, which it copies).
+void AtlasRead(benchmark::State& state, bool mujocos) {
+  if (!read_fixture) {
+    room_fixture.reset();
+    tour_fixture.reset();
+    read_fixture = std::make_unique<ReadFixture>();
+  }
+  ReadFixture& f = *read_fixture;
+  const size_t n = static_cast<size_t>(ReadFixture::kWidthPx) * ReadFixture::kHeightPx;
+  std::vector<unsigned char> colour(4 * n);
+  std::vector<float> depth(n);
+  std::vector<uint32_t> packed(n);
+  for (auto _ : state) {
+    if (mujocos) {
+      mjr_readPixels(colour.data(), depth.data(), ReadFixture::kRect, &f.context);
+    } else {
+      tgrsim::sim::ReadOffscreenRgba(ReadFixture::kRect, f.context, colour.data());
+      tgrsim::sim::ReadOffscreenDepthStencil(ReadFixture::kRect, f.context, packed.data());
+    }
+    benchmark::DoNotOptimize(colour.data());
+  }
+}
+
+BENCHMARK_CAPTURE(AtlasRead, AtlasRead_mujoco_rgb_float, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(AtlasRead, AtlasRead_rgba_packed, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A generating process's start: the tour renderer (both GL contexts, the tables) and the extractor
+// made, then the first frame rendered as the generator asks (its shaders compiled on first use).
+void Startup(benchmark::State& state) {
+  room_fixture.reset();
+  tour_fixture.reset();
+  read_fixture.reset();
+  tgrsim::sim::World world(TourFixture::Config());
+  const tgrsim::camera_model::CameraModel camera(tgrsim::camera_model::DefaultFisheye(1024, 1024, 180.0));
+  for (auto _ : state) {
+    FisheyeRenderer renderer(world.model(), camera.intrinsics(), tgrsim::sim::RendererConfig{512});
+    const tgrsim::sim::GroundTruthExtractor extractor(world.model(), camera, tgrsim::sim::GroundTruthConfig{});
+    const std::vector<char> person_geoms = extractor.PersonGeomMask();
+    const tgrsim::sim::FisheyeImages images =
+        renderer.Render(world.data(), world.CameraPose(), RenderOutputs{true, true, true, false, &person_geoms});
+    benchmark::DoNotOptimize(images);
+  }
+}
+
+BENCHMARK(Startup)->Name("Startup")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 }  // namespace
 
