@@ -17,6 +17,7 @@ add_library(tgrsim_sim
   offscreen_read.cc
   osmesa_context.cc
   person.cc
+  plane_blocks.cc
   render_images.cc
   robot.cc
   script.cc

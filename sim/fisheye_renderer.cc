@@ -20,6 +20,7 @@
 #include "sim/mujoco_guard.h"
 #include "sim/offscreen_read.h"
 #include "sim/osmesa_context.h"
+#include "sim/plane_blocks.h"
 #include "sim/segment_draw.h"
 
 namespace tgrsim::sim {
@@ -199,18 +200,22 @@ struct PassContext {
         mjr_setBuffer(mjFB_OFFSCREEN, &context);
       });
       if (context.currentBuffer != mjFB_OFFSCREEN) throw MujocoError("MuJoCo: off-screen buffer not available");
+      planes = std::make_unique<PlaneBlocks>(model, context);
       face_geoms.resize(num_faces);
+      face_frustum.resize(num_faces);
       face_region.assign(num_faces, mjrRect{0, 0, 0, 0});
       face_own_draw.assign(num_faces, 0);
       for (std::vector<mjvGeom>& kept : face_geoms) kept.reserve(static_cast<size_t>(scene.maxgeom));
     } catch (...) {
       // the destructor does not run for a constructor that throws
+      planes.reset();
       mjr_freeContext(&context);
       mjv_freeScene(&scene);
       throw;
     }
   }
   ~PassContext() {
+    planes.reset();  // its lists first, in this GL context
     mjr_freeContext(&context);
     mjv_freeScene(&scene);
   }
@@ -220,7 +225,9 @@ struct PassContext {
   OsMesaContext gl;  // made current first: mjr_makeContext needs it
   mjvScene scene{};
   mjrContext context{};
+  std::unique_ptr<PlaneBlocks> planes;           // the planes' lists, drawn in blocks a face can see
   std::vector<std::vector<mjvGeom>> face_geoms;  // per viewport: its share of scene.geoms (CullFaces)
+  std::vector<FaceFrustum> face_frustum;         // per viewport: the frustum of what it draws (ChooseRegions)
   bool culled{false};                            // whether this frame's faces draw their shares
   // per viewport: the part of it this pass draws, in the atlas's bottom-up pixels (width 0: none;
   // ChooseRegions), and whether DrawSegmentIds draws it (else mjr_render, the whole viewport)
@@ -422,8 +429,18 @@ struct FisheyeRenderer::Impl {
       const mjrRect rect = ViewportRect(vp);
       if (pass.face_region[f].width == 0) continue;
       if (pass.culled) {
+        // the planes' blocks this face's frustum can reach (before the geoms are swapped: the
+        // plane's pose is read from the scene)
+        const FaceFrustum& frustum = pass.face_frustum[f];
+        const Eigen::Matrix3d R_FW = R_WF.transpose();
+        pass.planes->Choose(scene, [&](const Eigen::Vector3d& centre_W, double radius_m) {
+          return !SphereOutside(frustum, R_FW * (centre_W - X_WC.translation()),
+                                radius_m * (1.0 + kCullMarginRelative) + kCullMarginM);
+        });
         scene.geoms = pass.face_geoms[f].data();
         scene.ngeom = static_cast<int>(pass.face_geoms[f].size());
+      } else {
+        pass.planes->ChooseAll();
       }
       pass.draw_counts.all += all_count;
       pass.draw_counts.drawn += scene.ngeom;
@@ -492,10 +509,11 @@ struct FisheyeRenderer::Impl {
     for (size_t f = 0; f < pass.face_geoms.size(); ++f) {
       const FaceViewport& vp = lut.layout.viewports[f];
       const mjrRect whole = ViewportRect(vp);
+      const FaceFrustum frustum = FrustumOf(vp, near_m, far_m);
       pass.face_region[f] = whole;
       pass.face_own_draw[f] = 0;
+      pass.face_frustum[f] = frustum;
       if (!choose) continue;
-      const FaceFrustum frustum = FrustumOf(vp, near_m, far_m);
       const Eigen::Matrix3d R_FW = (R_WC * camera_model::FaceRotation(vp.face)).transpose();
       const auto in_face = [&](const mjvGeom& geom) {
         return Eigen::Vector3d(R_FW * (Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]) - X_WC.translation()));
@@ -519,6 +537,7 @@ struct FisheyeRenderer::Impl {
       pass.face_region[f] = {whole.left + box.col_begin, whole.bottom + box.row_begin, box.col_end - box.col_begin,
                              box.row_end - box.row_begin};
       pass.face_own_draw[f] = 1;
+      pass.face_frustum[f] = part;
     }
   }
 
@@ -809,6 +828,7 @@ cv::Mat FisheyeRenderer::RenderPinhole(mjData& data, const Eigen::Isometry3d& X_
   SetGlCamera(pass.scene, X_WC.translation(), X_WC.rotation(), s.near_m, s.far_m, 0.0, -top, top);
   const mjrRect rect{0, 0, width_px, height_px};
   cv::Mat bottom_up(height_px, width_px, CV_8UC3);
+  pass.planes->ChooseAll();  // every plane whole: a pinhole view is not a cube face
   GuardMujoco("mjr_render", [&] { mjr_render(rect, &pass.scene, &pass.context); });
   GuardMujoco("mjr_readPixels", [&] { mjr_readPixels(bottom_up.data, nullptr, rect, &pass.context); });
   cv::Mat image;

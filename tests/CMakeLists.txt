@@ -161,7 +161,8 @@ if(NOT TGRSIM_SANITIZE)
 endif()
 
 tgrsim_add_test(sim_render_test
-  SOURCES sim/fisheye_renderer_test.cc sim/ground_truth_test.cc sim/offscreen_read_test.cc sim/segment_draw_test.cc
+  SOURCES sim/fisheye_renderer_test.cc sim/ground_truth_test.cc sim/offscreen_read_test.cc sim/plane_blocks_test.cc
+    sim/segment_draw_test.cc
   LIBS tgrsim::sim opencv_imgcodecs opencv_imgproc
   LABEL render)
 target_compile_definitions(sim_render_test PRIVATE

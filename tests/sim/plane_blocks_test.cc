@@ -1,0 +1,132 @@
+#include "sim/plane_blocks.h"
+
+#include <cstring>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/mujoco_model.h"
+#include "sim/osmesa_context.h"
+
+namespace tgrsim::sim {
+namespace {
+
+// A textured floor of finite size (some 3,000 grid cells), a tilted finite plane and an infinite
+// plane (left to MuJoCo), a box standing on the floor, lit; looked at obliquely from above.
+constexpr const char* kPlanesXml = R"(
+<mujoco model="plane_blocks">
+  <visual><global offwidth="320" offheight="240"/><quality offsamples="0"/></visual>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.6 0.6 0.6" rgb2="0.3 0.3 0.3" width="64" height="64"/>
+    <material name="floor" texture="grid" texrepeat="6 4"/>
+  </asset>
+  <worldbody>
+    <light directional="true" pos="0 0 5" dir="0.2 0.3 -1" specular="0.3 0.3 0.3"/>
+    <geom name="floor" type="plane" size="6 4 0.05" material="floor"/>
+    <geom name="ramp" type="plane" pos="2 -1 0.4" euler="20 10 30" size="1.5 0.7 0.1" rgba="0.3 0.6 0.8 1"/>
+    <geom name="far" type="plane" pos="0 0 -0.5" size="0 0 1" rgba="0.5 0.3 0.2 1"/>
+    <geom name="box" type="box" pos="0.5 0.5 0.3" size="0.3 0.3 0.3" rgba="0.8 0.2 0.2 1"/>
+  </worldbody>
+</mujoco>)";
+
+constexpr int kPlaneWidthPx = 320;
+constexpr int kPlaneHeightPx = 240;
+
+class PlaneBlocksTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = LoadModelFromXml(kPlanesXml, "plane_blocks");
+    data_ = MakeData(*model_);
+    mj_forward(model_.get(), data_.get());
+    mjv_defaultOption(&option_);
+    mjv_defaultCamera(&camera_);
+    camera_.lookat[0] = 1.0;
+    camera_.lookat[1] = 0.0;
+    camera_.lookat[2] = 0.0;
+    camera_.distance = 4.0;
+    camera_.azimuth = 35.0;
+    camera_.elevation = -30.0;
+    mjv_defaultScene(&scene_);
+    mjr_defaultContext(&context_);
+    mjv_makeScene(model_.get(), &scene_, 100);
+    mjr_makeContext(model_.get(), &context_, mjFONTSCALE_100);
+    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+    mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  }
+  void TearDown() override {
+    blocks_.reset();
+    mjr_freeContext(&context_);
+    mjv_freeScene(&scene_);
+  }
+
+  struct Image {
+    std::vector<unsigned char> rgb = std::vector<unsigned char>(static_cast<size_t>(kPlaneWidthPx) * kPlaneHeightPx * 3);
+    std::vector<float> depth = std::vector<float>(static_cast<size_t>(kPlaneWidthPx) * kPlaneHeightPx);
+  };
+  Image Render(bool segmentation = false) {
+    scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
+    scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
+    const mjrRect view{0, 0, kPlaneWidthPx, kPlaneHeightPx};
+    mjr_render(view, &scene_, &context_);
+    Image image;
+    mjr_readPixels(image.rgb.data(), image.depth.data(), view, &context_);
+    return image;
+  }
+  static void ExpectSame(const Image& a, const Image& b) {
+    EXPECT_EQ(std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size()), 0) << "colours differ";
+    EXPECT_EQ(std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)), 0) << "depths differ";
+  }
+
+  OsMesaContext gl_;  // current before MuJoCo's context is made
+  ModelPtr model_;
+  DataPtr data_;
+  mjvOption option_{};
+  mjvCamera camera_{};
+  mjvScene scene_{};
+  mjrContext context_{};
+  std::unique_ptr<PlaneBlocks> blocks_;
+};
+
+// Every block drawn through the block lists, and the whole list rebuilt: MuJoCo's images to the
+// bit, in colour and in id colours.
+TEST_F(PlaneBlocksTest, BlocksAndTheRebuiltListDrawWhatMujocosListDraws) {
+  for (const bool segmentation : {false, true}) {
+    SCOPED_TRACE(segmentation ? "segmentation" : "colour");
+    const Image mujocos = Render(segmentation);
+    blocks_ = std::make_unique<PlaneBlocks>(*model_, context_);
+    // MuJoCo's grid: an even number of 2 x size[2] cells and a pad cell at each end. Floor:
+    // 6 / 0.05 = 120 + 2 = 122 cells -> 16 blocks of 8, 4 / 0.05 = 80 + 2 = 82 -> 11; ramp:
+    // 1.5 / 0.1 = 15 -> 14 + 2 = 16 -> 2, 0.7 / 0.1 = 7 -> 6 + 2 = 8 -> 1; the infinite plane none
+    EXPECT_EQ(blocks_->total_blocks(), 16 * 11 + 2 * 1);
+    blocks_->Choose(scene_, [](const Eigen::Vector3d&, double) { return true; });
+    ExpectSame(Render(segmentation), mujocos);
+    blocks_->ChooseAll();
+    ExpectSame(Render(segmentation), mujocos);
+    blocks_.reset();
+  }
+}
+
+// Left-out blocks are not drawn (what was floor there is now the infinite plane below it), and
+// the blocks kept look as before.
+TEST_F(PlaneBlocksTest, LeftOutBlocksAreNotDrawn) {
+  const Image mujocos = Render();
+  blocks_ = std::make_unique<PlaneBlocks>(*model_, context_);
+  int kept = 0;
+  blocks_->Choose(scene_, [&](const Eigen::Vector3d& centre_W, double radius_m) {
+    EXPECT_GT(radius_m, 0.0);
+    const bool keep = centre_W.x() < 1.0;
+    kept += keep ? 1 : 0;
+    return keep;
+  });
+  EXPECT_EQ(blocks_->chosen_blocks(), kept);
+  EXPECT_LT(kept, blocks_->total_blocks());
+  const Image part = Render();
+  int changed = 0;
+  for (size_t p = 0; p < part.depth.size(); ++p) changed += part.depth[p] != mujocos.depth[p] ? 1 : 0;
+  EXPECT_GT(changed, 1000);
+  blocks_->ChooseAll();
+  ExpectSame(Render(), mujocos);
+}
+
+}  // namespace
+}  // namespace tgrsim::sim
