@@ -1,5 +1,6 @@
 #include "sim/plane_blocks.h"
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -104,6 +105,44 @@ TEST_F(PlaneBlocksTest, BlocksAndTheRebuiltListDrawWhatMujocosListDraws) {
     ExpectSame(Render(segmentation), mujocos);
     blocks_.reset();
   }
+}
+
+// The blocks the predicate is asked about lie on their planes, within their extents, in the world
+// frame of mjData's geom poses (a tilted plane included): the frame Choose culls them in.
+TEST_F(PlaneBlocksTest, BlockSpheresLieOnTheirPlanesInTheWorld) {
+  blocks_ = std::make_unique<PlaneBlocks>(*model_, context_);
+  struct Frame {
+    Eigen::Vector3d p_W, x_W, y_W, z_W;
+    double half_x, half_y;
+  };
+  std::vector<Frame> planes;
+  for (const char* name : {"floor", "ramp"}) {
+    const int g = mj_name2id(model_.get(), mjOBJ_GEOM, name);
+    const mjtNum* R = data_->geom_xmat + 9 * g;  // row-major: columns are the geom's axes
+    planes.push_back({Eigen::Vector3d(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]),
+                      Eigen::Vector3d(R[0], R[3], R[6]), Eigen::Vector3d(R[1], R[4], R[7]), Eigen::Vector3d(R[2], R[5], R[8]),
+                      model_->geom_size[3 * g], model_->geom_size[3 * g + 1]});
+  }
+  int on_floor = 0;
+  int on_ramp = 0;
+  int elsewhere = 0;
+  blocks_->Choose(scene_, [&](const Eigen::Vector3d& centre_W, double radius_m) {
+    bool found = false;
+    for (size_t k = 0; k < planes.size() && !found; ++k) {
+      const Frame& f = planes[k];
+      const Eigen::Vector3d d = centre_W - f.p_W;
+      if (std::abs(d.dot(f.z_W)) < 1e-5 && std::abs(d.dot(f.x_W)) < f.half_x && std::abs(d.dot(f.y_W)) < f.half_y &&
+          radius_m < f.half_x + f.half_y) {
+        (k == 0 ? on_floor : on_ramp) += 1;
+        found = true;
+      }
+    }
+    if (!found) ++elsewhere;
+    return true;
+  });
+  EXPECT_EQ(on_floor, 16 * 11);
+  EXPECT_EQ(on_ramp, 2);
+  EXPECT_EQ(elsewhere, 0);
 }
 
 // Left-out blocks are not drawn (what was floor there is now the infinite plane below it), and
