@@ -12,9 +12,9 @@
 #include <GL/glext.h>
 #include <gtest/gtest.h>
 
+#include "mujoco_view.h"
 #include "sim/mujoco_guard.h"
 #include "sim/mujoco_model.h"
-#include "sim/osmesa_context.h"
 #include "test_scene.h"
 
 namespace tgrsim::sim {
@@ -25,48 +25,28 @@ constexpr int kReadHeightPx = 240;
 
 // The test room from a free camera inside it (floor, walls, people, near and far), in colour and in
 // id colours; each read of ours against mjr_readPixels' RGB and float reads, which convert in GL.
+// The test room at 320 x 240, no MSAA.
+ModelPtr SmallTestRoom() {
+  ModelPtr model = LoadModelFromFile(testing::kTestRoomPath);
+  model->vis.global.offwidth = kReadWidthPx;
+  model->vis.global.offheight = kReadHeightPx;
+  model->vis.quality.offsamples = 0;
+  return model;
+}
+
 class OffscreenReadTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    model_ = LoadModelFromFile(testing::kTestRoomPath);
-    model_->vis.global.offwidth = kReadWidthPx;
-    model_->vis.global.offheight = kReadHeightPx;
-    model_->vis.quality.offsamples = 0;
-    data_ = MakeData(*model_);
-    mj_forward(model_.get(), data_.get());
-    mjv_defaultOption(&option_);
-    mjv_defaultCamera(&camera_);
-    camera_.lookat[0] = 1.5;  // inside the room, looking down past people at the floor and a wall
-    camera_.lookat[1] = 0.0;
-    camera_.lookat[2] = 0.6;
-    camera_.distance = 1.8;
-    camera_.azimuth = 10.0;
-    camera_.elevation = -25.0;
-    mjv_defaultScene(&scene_);
-    mjr_defaultContext(&context_);
-    mjv_makeScene(model_.get(), &scene_, 200);
-    mjr_makeContext(model_.get(), &context_, mjFONTSCALE_100);
-    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-    mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  }
-  void TearDown() override {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-  }
-
-  void Render(bool segmentation) {
-    scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
-    scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
-    mjr_render(kView, &scene_, &context_);
+  OffscreenReadTest() {
+    view_.Aim(1.5, 0.0, 0.6, 1.8, 10.0, -25.0);  // inside the room, looking down past people at the floor and a wall
   }
 
   // Every pixel of our reads against MuJoCo's: the same colour bytes, the same depth floats to the
   // bit. Returns how many distinct depths the view holds.
   size_t ExpectSameAsMujocosRead() {
     const size_t n = static_cast<size_t>(kReadWidthPx) * kReadHeightPx;
-    std::vector<unsigned char> rgb(3 * n);
-    std::vector<float> depth(n);
-    mjr_readPixels(rgb.data(), depth.data(), kView, &context_);
+    const testing::MujocoView::Pixels mujocos = view_.Read(kView);
+    const std::vector<unsigned char>& rgb = mujocos.rgb;
+    const std::vector<float>& depth = mujocos.depth;
     std::vector<unsigned char> rgba(4 * n);
     std::vector<uint32_t> packed(n);
     ReadOffscreenRgba(kView, context_, rgba.data());
@@ -86,22 +66,17 @@ class OffscreenReadTest : public ::testing::Test {
   }
 
   static constexpr mjrRect kView{0, 0, kReadWidthPx, kReadHeightPx};
-  OsMesaContext gl_;  // current before MuJoCo's context is made
-  ModelPtr model_;
-  DataPtr data_;
-  mjvOption option_{};
-  mjvCamera camera_{};
-  mjvScene scene_{};
-  mjrContext context_{};
+  testing::MujocoView view_{SmallTestRoom(), 200};
+  const mjrContext& context_ = view_.context;
 };
 
 TEST_F(OffscreenReadTest, ColourAndDepthAsMujocosReadsGiveThem) {
-  Render(false);
+  view_.Render(kView);
   EXPECT_GT(ExpectSameAsMujocosRead(), 5000u);  // a view of many depths, not a flat wall
 }
 
 TEST_F(OffscreenReadTest, IdColoursAsMujocosReadsGiveThem) {
-  Render(true);
+  view_.Render(kView, /*segmentation=*/true);
   EXPECT_GT(ExpectSameAsMujocosRead(), 5000u);
 }
 

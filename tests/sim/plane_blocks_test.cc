@@ -2,12 +2,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "mujoco_view.h"
 #include "sim/mujoco_model.h"
-#include "sim/osmesa_context.h"
 
 namespace tgrsim::sim {
 namespace {
@@ -35,56 +36,25 @@ constexpr int kPlaneHeightPx = 240;
 
 class PlaneBlocksTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    model_ = LoadModelFromXml(kPlanesXml, "plane_blocks");
-    data_ = MakeData(*model_);
-    mj_forward(model_.get(), data_.get());
-    mjv_defaultOption(&option_);
-    mjv_defaultCamera(&camera_);
-    camera_.lookat[0] = 1.0;
-    camera_.lookat[1] = 0.0;
-    camera_.lookat[2] = 0.0;
-    camera_.distance = 4.0;
-    camera_.azimuth = 35.0;
-    camera_.elevation = -30.0;
-    mjv_defaultScene(&scene_);
-    mjr_defaultContext(&context_);
-    mjv_makeScene(model_.get(), &scene_, 100);
-    mjr_makeContext(model_.get(), &context_, mjFONTSCALE_100);
-    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-    mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  }
-  void TearDown() override {
-    blocks_.reset();
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-  }
+  PlaneBlocksTest() { view_.Aim(1.0, 0.0, 0.0, 4.0, 35.0, -30.0); }
 
-  struct Image {
-    std::vector<unsigned char> rgb = std::vector<unsigned char>(static_cast<size_t>(kPlaneWidthPx) * kPlaneHeightPx * 3);
-    std::vector<float> depth = std::vector<float>(static_cast<size_t>(kPlaneWidthPx) * kPlaneHeightPx);
-  };
+  using Image = testing::MujocoView::Pixels;
   Image Render(bool segmentation = false) {
-    scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
-    scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
     const mjrRect view{0, 0, kPlaneWidthPx, kPlaneHeightPx};
-    mjr_render(view, &scene_, &context_);
-    Image image;
-    mjr_readPixels(image.rgb.data(), image.depth.data(), view, &context_);
-    return image;
+    view_.Render(view, segmentation);
+    return view_.Read(view);
   }
   static void ExpectSame(const Image& a, const Image& b) {
     EXPECT_EQ(std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size()), 0) << "colours differ";
     EXPECT_EQ(std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)), 0) << "depths differ";
   }
 
-  OsMesaContext gl_;  // current before MuJoCo's context is made
-  ModelPtr model_;
-  DataPtr data_;
-  mjvOption option_{};
-  mjvCamera camera_{};
-  mjvScene scene_{};
-  mjrContext context_{};
+  testing::MujocoView view_{LoadModelFromXml(kPlanesXml, "plane_blocks"), 100};
+  mjvScene& scene_ = view_.scene;
+  const mjrContext& context_ = view_.context;
+  const mjModel& model_ = *view_.model;
+  const mjData& data_ = *view_.data;
+  // after view_: its lists are freed first, in the GL context
   std::unique_ptr<PlaneBlocks> blocks_;
 };
 
@@ -94,7 +64,7 @@ TEST_F(PlaneBlocksTest, BlocksAndTheRebuiltListDrawWhatMujocosListDraws) {
   for (const bool segmentation : {false, true}) {
     SCOPED_TRACE(segmentation ? "segmentation" : "colour");
     const Image mujocos = Render(segmentation);
-    blocks_ = std::make_unique<PlaneBlocks>(*model_, context_);
+    blocks_ = std::make_unique<PlaneBlocks>(model_, context_);
     // MuJoCo's grid: an even number of 2 x size[2] cells and a pad cell at each end. Floor:
     // 6 / 0.05 = 120 + 2 = 122 cells -> 16 blocks of 8, 4 / 0.05 = 80 + 2 = 82 -> 11; ramp:
     // 1.5 / 0.1 = 15 -> 14 + 2 = 16 -> 2, 0.7 / 0.1 = 7 -> 6 + 2 = 8 -> 1; the infinite plane none
@@ -110,18 +80,18 @@ TEST_F(PlaneBlocksTest, BlocksAndTheRebuiltListDrawWhatMujocosListDraws) {
 // The blocks the predicate is asked about lie on their planes, within their extents, in the world
 // frame of mjData's geom poses (a tilted plane included): the frame Choose culls them in.
 TEST_F(PlaneBlocksTest, BlockSpheresLieOnTheirPlanesInTheWorld) {
-  blocks_ = std::make_unique<PlaneBlocks>(*model_, context_);
+  blocks_ = std::make_unique<PlaneBlocks>(model_, context_);
   struct Frame {
     Eigen::Vector3d p_W, x_W, y_W, z_W;
     double half_x, half_y;
   };
   std::vector<Frame> planes;
   for (const char* name : {"floor", "ramp"}) {
-    const int g = mj_name2id(model_.get(), mjOBJ_GEOM, name);
-    const mjtNum* R = data_->geom_xmat + 9 * g;  // row-major: columns are the geom's axes
-    planes.push_back({Eigen::Vector3d(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]),
+    const int g = mj_name2id(&model_, mjOBJ_GEOM, name);
+    const mjtNum* R = data_.geom_xmat + 9 * g;  // row-major: columns are the geom's axes
+    planes.push_back({Eigen::Vector3d(data_.geom_xpos[3 * g], data_.geom_xpos[3 * g + 1], data_.geom_xpos[3 * g + 2]),
                       Eigen::Vector3d(R[0], R[3], R[6]), Eigen::Vector3d(R[1], R[4], R[7]), Eigen::Vector3d(R[2], R[5], R[8]),
-                      model_->geom_size[3 * g], model_->geom_size[3 * g + 1]});
+                      model_.geom_size[3 * g], model_.geom_size[3 * g + 1]});
   }
   int on_floor = 0;
   int on_ramp = 0;
@@ -149,7 +119,7 @@ TEST_F(PlaneBlocksTest, BlockSpheresLieOnTheirPlanesInTheWorld) {
 // the blocks kept look as before.
 TEST_F(PlaneBlocksTest, LeftOutBlocksAreNotDrawn) {
   const Image mujocos = Render();
-  blocks_ = std::make_unique<PlaneBlocks>(*model_, context_);
+  blocks_ = std::make_unique<PlaneBlocks>(model_, context_);
   int kept = 0;
   blocks_->Choose(scene_, [&](const Eigen::Vector3d& centre_W, double radius_m) {
     EXPECT_GT(radius_m, 0.0);

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mujoco_view.h"
 #include "sim/mujoco_model.h"
-#include "sim/osmesa_context.h"
 
 namespace tgrsim::sim {
 namespace {
@@ -52,59 +52,26 @@ void SetEyes(mjvScene& scene, const float p[3], const float forward[3], const fl
   }
 }
 
-struct Buffers {
-  std::vector<unsigned char> rgb = std::vector<unsigned char>(static_cast<size_t>(kWidthPx) * kHeightPx * 3);
-  std::vector<float> depth = std::vector<float>(static_cast<size_t>(kWidthPx) * kHeightPx);
-};
+using Buffers = testing::MujocoView::Pixels;
 
 class SegmentDrawTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    model_ = LoadModelFromXml(kShapesXml, "segment_shapes");
-    data_ = MakeData(*model_);
-    mj_forward(model_.get(), data_.get());
-    mjv_defaultOption(&option_);
-    mjv_defaultCamera(&camera_);
-    mjv_defaultScene(&scene_);
-    mjr_defaultContext(&context_);
-    mjv_makeScene(model_.get(), &scene_, 100);
-    mjr_makeContext(model_.get(), &context_, mjFONTSCALE_100);
-    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-    mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  }
-  void TearDown() override {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-  }
-
   // MuJoCo's own segmentation pass over the whole viewport: the reference.
   Buffers MujocoIds() {
-    scene_.flags[mjRND_SEGMENT] = 1;
-    scene_.flags[mjRND_IDCOLOR] = 1;
-    mjr_render(kViewport, &scene_, &context_);
-    scene_.flags[mjRND_SEGMENT] = 0;
-    scene_.flags[mjRND_IDCOLOR] = 0;
-    Buffers out;
-    mjr_readPixels(out.rgb.data(), out.depth.data(), kViewport, &context_);
-    return out;
+    view_.Render(kViewport, /*segmentation=*/true);
+    return view_.Read(kViewport);
   }
 
   // The colour pass: what lies in the buffer before DrawSegmentIds draws over part of it.
   Buffers ColourImage() {
-    mjr_render(kViewport, &scene_, &context_);
-    Buffers out;
-    mjr_readPixels(out.rgb.data(), out.depth.data(), kViewport, &context_);
-    return out;
+    view_.Render(kViewport);
+    return view_.Read(kViewport);
   }
 
   static constexpr mjrRect kViewport{0, 0, kWidthPx, kHeightPx};
-  OsMesaContext gl_;  // current before MuJoCo's context is made
-  ModelPtr model_;
-  DataPtr data_;
-  mjvOption option_{};
-  mjvCamera camera_{};
-  mjvScene scene_{};
-  mjrContext context_{};
+  testing::MujocoView view_{LoadModelFromXml(kShapesXml, "segment_shapes"), 100};
+  mjvScene& scene_ = view_.scene;
+  const mjrContext& context_ = view_.context;
 };
 
 // Inside the scissor every id colour and depth is mjr_render's to the bit; outside it the colour
@@ -129,8 +96,7 @@ TEST_F(SegmentDrawTest, InsideTheScissorTheIdsAndDepthsAreMujocosAndOutsideNothi
     const Buffers before = ColourImage();
     ASSERT_TRUE(CanDrawSegmentIds(scene_, {scene_.geoms, static_cast<size_t>(scene_.ngeom)}));
     DrawSegmentIds(kViewport, scissor, scene_, {scene_.geoms, static_cast<size_t>(scene_.ngeom)}, context_);
-    Buffers after;
-    mjr_readPixels(after.rgb.data(), after.depth.data(), kViewport, &context_);
+    const Buffers after = view_.Read(kViewport);
     int inside_ids = 0;
     int geoms_seen = 0;
     std::vector<char> seen(static_cast<size_t>(scene_.ngeom) + 1, 0);
@@ -163,15 +129,14 @@ TEST_F(SegmentDrawTest, DrawsOnlyTheGeomsGiven) {
   const float forward[3] = {1.0f, 0.0f, 0.0f};
   const float up[3] = {0.0f, 0.0f, 1.0f};
   SetEyes(scene_, p, forward, up, 0.0f);
-  const int sphere = mj_name2id(model_.get(), mjOBJ_GEOM, "sphere");
+  const int sphere = mj_name2id(view_.model.get(), mjOBJ_GEOM, "sphere");
   std::vector<mjvGeom> without_sphere;
   for (int k = 0; k < scene_.ngeom; ++k) {
     if (!(scene_.geoms[k].objtype == mjOBJ_GEOM && scene_.geoms[k].objid == sphere)) without_sphere.push_back(scene_.geoms[k]);
   }
   ASSERT_EQ(static_cast<int>(without_sphere.size()), scene_.ngeom - 1);
   DrawSegmentIds(kViewport, kViewport, scene_, without_sphere, context_);
-  Buffers out;
-  mjr_readPixels(out.rgb.data(), out.depth.data(), kViewport, &context_);
+  const Buffers out = view_.Read(kViewport);
   int sphere_pixels = 0;
   int pixels = 0;
   for (size_t q = 0; q < out.depth.size(); ++q) {
