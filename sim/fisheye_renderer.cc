@@ -16,6 +16,7 @@
 
 #include "common/input_error.h"
 #include "common/ordered_worker.h"
+#include "sim/atlas_remap.h"
 #include "sim/frames.h"
 #include "sim/mujoco_guard.h"
 #include "sim/offscreen_read.h"
@@ -235,9 +236,8 @@ struct PassContext {
   std::vector<char> face_own_draw;
   FisheyeRenderer::DrawCounts draw_counts;  // this pass's draws in the last frame
   // read-back buffers, sized on first use: RGBA bytes and packed 24-bit depths as GL copies them
-  // (sim/offscreen_read.h), the colour also as RGB for the remap
+  // (sim/offscreen_read.h)
   std::vector<unsigned char> atlas_rgba;
-  std::vector<unsigned char> atlas_rgb;
   std::vector<uint32_t> atlas_depth;
   std::vector<unsigned char> atlas_ids;
 };
@@ -338,8 +338,7 @@ struct FisheyeRenderer::Impl {
     lut = camera_model::BuildCubeMapLut(camera, config.face_size_px);
     main_pass = std::make_unique<PassContext>(m, max_geoms, num_faces, config.shadows);
 
-    // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip; the colour
-    // maps in OpenCV's fixed-point form, which cv::remap computes from float maps on every call
+    // look-up tables in OpenGL's bottom-up row order, so the read buffer needs no flip
     cv::Mat map_x(lut.height_px, lut.width_px, CV_32FC1);
     cv::Mat map_y(lut.height_px, lut.width_px, CV_32FC1);
     nearest.resize(lut.nearest.size());
@@ -372,7 +371,7 @@ struct FisheyeRenderer::Impl {
       }
       span_begin[static_cast<size_t>(v) + 1] = spans.size();
     }
-    cv::convertMaps(map_x, map_y, remap_xy, remap_fraction, CV_16SC2);
+    colour_remap = AtlasRemap(map_x, map_y, atlas_width, atlas_height);
   }
 
   // The segmentation pass's worker, started by the constructor with parallel passes (else on first
@@ -552,10 +551,7 @@ struct FisheyeRenderer::Impl {
     if (profiling) profile.colour_read_ms = MsSince(clock, true);
     if (outputs.color) {
       clock = std::chrono::steady_clock::now();
-      pass.atlas_rgb.resize(static_cast<size_t>(atlas_width) * atlas_height * 3);
-      cv::Mat atlas_rgb(atlas_height, atlas_width, CV_8UC3, pass.atlas_rgb.data());
-      cv::cvtColor(cv::Mat(atlas_height, atlas_width, CV_8UC4, pass.atlas_rgba.data()), atlas_rgb, cv::COLOR_RGBA2RGB);
-      cv::remap(atlas_rgb, images.color_rgb, remap_xy, remap_fraction, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+      colour_remap.Apply(pass.atlas_rgba, images.color_rgb);
       if (profiling) profile.remap_ms = MsSince(clock, false);
     }
     if (depth) {
@@ -694,10 +690,9 @@ struct FisheyeRenderer::Impl {
   mjvCamera free_camera{};
   std::unique_ptr<PassContext> main_pass;  // on the constructing thread: every pass, or the colour pass
   std::unique_ptr<PassWorker> worker;      // the segmentation pass beside the colour pass (parallel_passes)
-  cv::Mat remap_xy;                        // colour look-up table, fixed point (cv::convertMaps)
-  cv::Mat remap_fraction;
-  std::vector<int> nearest;            // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
-  std::vector<uint16_t> texel_column;  // per output pixel: that texel's column and bottom-up row
+  AtlasRemap colour_remap;                 // the colour atlas into the fisheye image
+  std::vector<int> nearest;                // per output pixel: its nearest atlas texel (bottom-up rows), -1 outside
+  std::vector<uint16_t> texel_column;      // per output pixel: that texel's column and bottom-up row
   std::vector<uint16_t> texel_row;
   struct Span {
     int begin;  // output columns [begin, end) of one row

@@ -76,6 +76,7 @@ add_dependencies(apps_test tgrsim)
 
 tgrsim_add_test(sim_test
   SOURCES
+    sim/atlas_remap_test.cc
     sim/frames_test.cc
     sim/gait_test.cc
     sim/hall_test.cc
@@ -88,7 +89,7 @@ tgrsim_add_test(sim_test
     sim/script_test.cc
     sim/social_force_test.cc
     sim/tour_test.cc
-  LIBS tgrsim::sim)
+  LIBS tgrsim::sim opencv_imgproc)
 
 # Whole tours: minutes under the sanitizers, so the asan preset leaves out the label `slow` (the
 # code they run is covered there by the shorter tests) and does not build the two executables that
