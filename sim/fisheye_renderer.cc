@@ -161,6 +161,89 @@ double MsSince(std::chrono::steady_clock::time_point start, bool finish) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// What the decoder reads and writes for one pass (FisheyeRenderer::Impl::Decode).
+struct DecodeTables {
+  const uint32_t* depth;         // the atlas's packed depths
+  const unsigned char* id_rgba;  // the atlas's id colours, RGBA
+  const int* geom_of_segment;    // per id colour: model geom id, -1 for none
+  const int* body_of_segment;    // per id colour: model body id, -1 for none
+  int num_scene_geoms;
+  const int* texel_of;        // per output pixel: its nearest atlas texel
+  const uint16_t* column_of;  // that texel's column and bottom-up row
+  const uint16_t* row_of;
+  const float* inv_cos;  // per output pixel: 1 / cos of its ray's angle to the face's axis
+  float nf;              // near * far, far, far - near (m)
+  float f;
+  float f_minus_n;
+  float* range_out;
+  int* geom_out;
+  int* body_out;
+};
+
+// Decodes output pixels [begin, end), each from its nearest texel (in a viewport drawn in part,
+// only if that texel lies in the drawn rectangle): depth -> range, id colour -> geom and body id.
+// One instance per set of outputs, with the tables in locals, so that the loop keeps them in
+// registers and tests no flag per pixel.
+template <bool kRange, bool kIds, bool kBody, bool kPartial>
+void DecodeSpan(const DecodeTables& tables, size_t begin, size_t end, const mjrRect& drawn) {
+  const uint32_t* const __restrict depth = tables.depth;
+  const unsigned char* const __restrict id_rgba = tables.id_rgba;
+  const int* const __restrict geom_table = tables.geom_of_segment;
+  const int* const __restrict body_table = tables.body_of_segment;
+  const int* const __restrict texel_of = tables.texel_of;
+  const uint16_t* const __restrict column_of = tables.column_of;
+  const uint16_t* const __restrict row_of = tables.row_of;
+  const float* const __restrict inv_cos = tables.inv_cos;
+  float* const __restrict range_out = tables.range_out;
+  int* const __restrict geom_out = tables.geom_out;
+  int* const __restrict body_out = tables.body_out;
+  const float nf = tables.nf;
+  const float f = tables.f;
+  const float f_minus_n = tables.f_minus_n;
+  const int num_scene_geoms = tables.num_scene_geoms;
+  const auto left = static_cast<unsigned>(drawn.left);
+  const auto bottom = static_cast<unsigned>(drawn.bottom);
+  const auto width = static_cast<unsigned>(drawn.width);
+  const auto height = static_cast<unsigned>(drawn.height);
+  for (size_t p = begin; p < end; ++p) {
+    int texel = texel_of[p];
+    if constexpr (kPartial) {
+      const bool inside = column_of[p] - left < width && row_of[p] - bottom < height;
+      if (!inside) texel = -1;
+    }
+    if constexpr (kRange) {
+      float r = 0.0f;
+      if (!kPartial || texel >= 0) {
+        const float d = DepthOfPacked(depth[texel]);  // what a float read gives, to the bit
+        if (d < kFarDepth) r = nf / (f - d * f_minus_n) * inv_cos[p];
+      }
+      range_out[p] = r;
+    }
+    if constexpr (kIds) {
+      int segment = 0;
+      if (!kPartial || texel >= 0) {
+        const unsigned char* rgb = id_rgba + static_cast<size_t>(texel) * 4;
+        segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
+        if (segment > num_scene_geoms) segment = 0;
+      }
+      geom_out[p] = geom_table[segment];
+      if constexpr (kBody) body_out[p] = body_table[segment];
+    }
+  }
+}
+
+using DecodeSpanFunction = void (*)(const DecodeTables&, size_t, size_t, const mjrRect&);
+
+template <bool kPartial>
+DecodeSpanFunction ChooseDecodeSpan(bool range, bool ids, bool body) {
+  if (range) {
+    if (!ids) return DecodeSpan<true, false, false, kPartial>;
+    return body ? DecodeSpan<true, true, true, kPartial> : DecodeSpan<true, true, false, kPartial>;
+  }
+  if (!ids) return DecodeSpan<false, false, false, kPartial>;
+  return body ? DecodeSpan<false, true, true, kPartial> : DecodeSpan<false, true, false, kPartial>;
+}
+
 }  // namespace
 
 double RenderProfile::total_ms() const {
@@ -593,22 +676,18 @@ struct FisheyeRenderer::Impl {
         body_of_segment[static_cast<size_t>(k) + 1] = model->geom_bodyid[geom.objid];
       }
     }
-    // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
-    const float nf = static_cast<float>(near_m * far_m);
-    const float f = static_cast<float>(far_m);
-    const float f_minus_n = static_cast<float>(far_m - near_m);
     const bool range = outputs.range;
     const bool body = ids && outputs.body_ids;
-    const uint32_t* const depth = pass.atlas_depth.data();
-    const unsigned char* const id_rgba = pass.atlas_ids.data();
-    const int* const geom_table = geom_of_segment.data();
-    const int* const body_table = body_of_segment.data();
+    const DecodeTables tables{pass.atlas_depth.data(), pass.atlas_ids.data(), geom_of_segment.data(), body_of_segment.data(),
+                              num_scene_geoms, nearest.data(), texel_column.data(), texel_row.data(), lut.inv_cos.data(),
+                              // MuJoCo 2.2.2 keeps standard (not reversed) depth: z = n f / (f - d (f - n))
+                              static_cast<float>(near_m * far_m), static_cast<float>(far_m), static_cast<float>(far_m - near_m),
+                              range ? images.range_m.ptr<float>() : nullptr, ids ? images.geom_id.ptr<int>() : nullptr,
+                              body ? images.body_id.ptr<int>() : nullptr};
+    const DecodeSpanFunction decode_whole = ChooseDecodeSpan<false>(range, ids, body);
+    const DecodeSpanFunction decode_part = ChooseDecodeSpan<true>(range, ids, body);
     const int width = lut.width_px;
     const mjrRect* const region = pass.face_region.data();
-    const uint16_t* const column_of = texel_column.data();
-    const uint16_t* const row_of = texel_row.data();
-    const int* const texel_of = nearest.data();
-    const float* const inv_cos = lut.inv_cos.data();
     // per viewport: 0 not drawn, 1 drawn whole, 2 drawn in part (then each texel is checked)
     std::vector<char> coverage(pass.face_region.size(), 0);
     for (size_t v = 0; v < pass.face_region.size(); ++v) {
@@ -616,36 +695,12 @@ struct FisheyeRenderer::Impl {
       const FaceViewport& vp = lut.layout.viewports[v];
       coverage[v] = drawn.width <= 0 ? 0 : (drawn.width == vp.width_px && drawn.height == vp.height_px ? 1 : 2);
     }
-    float* const range_out = range ? images.range_m.ptr<float>() : nullptr;
-    int* const geom_out = ids ? images.geom_id.ptr<int>() : nullptr;
-    int* const body_out = body ? images.body_id.ptr<int>() : nullptr;
     // pixels [begin, end) see nothing: outside the field of view, or in a viewport (or the part of
     // one) this pass did not draw, whose texels hold an older frame
     const auto nothing = [&](size_t begin, size_t end) {
-      if (range) std::fill(range_out + begin, range_out + end, 0.0f);
-      if (ids) std::fill(geom_out + begin, geom_out + end, -1);
-      if (body) std::fill(body_out + begin, body_out + end, -1);
-    };
-    // pixel p takes texel `texel` (-1: nothing seen)
-    const auto decode = [&](size_t p, int texel) {
-      if (range) {
-        float r = 0.0f;
-        if (texel >= 0) {
-          const float d = DepthOfPacked(depth[texel]);  // what a float read gives, to the bit
-          if (d < kFarDepth) r = nf / (f - d * f_minus_n) * inv_cos[p];
-        }
-        range_out[p] = r;
-      }
-      if (ids) {
-        int segment = 0;
-        if (texel >= 0) {
-          const unsigned char* rgb = id_rgba + static_cast<size_t>(texel) * 4;
-          segment = rgb[0] + 256 * rgb[1] + 65536 * rgb[2];
-          if (segment > num_scene_geoms) segment = 0;
-        }
-        geom_out[p] = geom_table[segment];
-        if (body) body_out[p] = body_table[segment];
-      }
+      if (range) std::fill(tables.range_out + begin, tables.range_out + end, 0.0f);
+      if (ids) std::fill(tables.geom_out + begin, tables.geom_out + end, -1);
+      if (body) std::fill(tables.body_out + begin, tables.body_out + end, -1);
     };
     cv::parallel_for_(cv::Range(0, lut.height_px), [&](const cv::Range& rows) {
       for (int v = rows.start; v < rows.end; ++v) {
@@ -661,14 +716,9 @@ struct FisheyeRenderer::Impl {
           if (covered == 0) {
             nothing(begin, end);
           } else if (covered == 1) {
-            for (size_t p = begin; p < end; ++p) decode(p, texel_of[p]);
+            decode_whole(tables, begin, end, region[span.viewport]);
           } else {
-            const mjrRect& drawn = region[span.viewport];
-            for (size_t p = begin; p < end; ++p) {
-              const bool inside = static_cast<unsigned>(column_of[p] - drawn.left) < static_cast<unsigned>(drawn.width) &&
-                                  static_cast<unsigned>(row_of[p] - drawn.bottom) < static_cast<unsigned>(drawn.height);
-              decode(p, inside ? texel_of[p] : -1);
-            }
+            decode_part(tables, begin, end, region[span.viewport]);
           }
         }
         nothing(done, row + static_cast<size_t>(width));
