@@ -19,19 +19,21 @@ constexpr int kFractionMask = (1 << kFractionBits) - 1;
 constexpr int kSteps = 1 << kFractionBits;
 constexpr int kWeightBits = 15;  // OpenCV's INTER_REMAP_COEF_BITS
 
-// One channel of an edge pixel: taps outside the atlas count as black (BORDER_CONSTANT 0).
-int EdgeBlend(const unsigned char* atlas, int atlas_width, int atlas_height, int x, int y, int fx, int fy, int channel) {
+// One pixel on the atlas's edge, its top-left tap at (x, y): taps outside the atlas count as black
+// (BORDER_CONSTANT 0).
+void BlendEdge(const unsigned char* atlas, int atlas_width, int atlas_height, int x, int y, int fx, int fy, unsigned char* rgb) {
   const int weights[4] = {(kSteps - fx) * (kSteps - fy) * kSteps, fx * (kSteps - fy) * kSteps, (kSteps - fx) * fy * kSteps,
                           fx * fy * kSteps};
-  int sum = 0;
+  int sums[3] = {0, 0, 0};
   for (int k = 0; k < 4; ++k) {
     const int tap_x = x + (k & 1);
     const int tap_y = y + (k >> 1);
     if (tap_x < 0 || tap_y < 0 || tap_x >= atlas_width || tap_y >= atlas_height) continue;
-    sum += weights[k] * atlas[(static_cast<size_t>(tap_y) * static_cast<size_t>(atlas_width) + static_cast<size_t>(tap_x)) * 4 +
-                              static_cast<size_t>(channel)];
+    const unsigned char* texel =
+        atlas + (static_cast<size_t>(tap_y) * static_cast<size_t>(atlas_width) + static_cast<size_t>(tap_x)) * 4;
+    for (int c = 0; c < 3; ++c) sums[c] += weights[k] * texel[c];
   }
-  return (sum + (1 << (kWeightBits - 1))) >> kWeightBits;
+  for (int c = 0; c < 3; ++c) rgb[c] = static_cast<unsigned char>((sums[c] + (1 << (kWeightBits - 1))) >> kWeightBits);
 }
 
 // Pixels [begin, end), each with its four taps inside the atlas. The blend is the weights' sum
@@ -153,10 +155,7 @@ void AtlasRemap::Apply(std::span<const unsigned char> atlas_rgba, cv::Mat& rgb) 
             const int y = static_cast<int16_t>(packed >> 16);
             const int fx = fraction_[static_cast<size_t>(p)] & kFractionMask;
             const int fy = fraction_[static_cast<size_t>(p)] >> kFractionBits;
-            for (int c = 0; c < 3; ++c) {
-              out[static_cast<size_t>(p) * 3 + static_cast<size_t>(c)] =
-                  static_cast<unsigned char>(EdgeBlend(atlas, atlas_width_px_, atlas_height_px_, x, y, fx, fy, c));
-            }
+            BlendEdge(atlas, atlas_width_px_, atlas_height_px_, x, y, fx, fy, out + static_cast<size_t>(p) * 3);
           }
           break;
       }

@@ -30,9 +30,6 @@ class AtlasRemap {
   // the atlas holds another number of bytes.
   void Apply(std::span<const unsigned char> atlas_rgba, cv::Mat& rgb) const;
 
-  int width_px() const { return width_px_; }
-  int height_px() const { return height_px_; }
-
  private:
   enum class RunKind : uint8_t { kOutside, kInside, kEdge };
   struct Run {

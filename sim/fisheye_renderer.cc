@@ -12,7 +12,6 @@
 #include <vector>
 
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
 #include "common/ordered_worker.h"
